@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(mnemo VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(MNEMO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Werror)
+if(MNEMO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Boost REQUIRED)
+find_path(BUDDY_INCLUDE_DIR bdd.h REQUIRED)
+find_library(BUDDY_LIBRARY bdd REQUIRED)
+add_library(buddy::bdd UNKNOWN IMPORTED)
+set_target_properties(buddy::bdd PROPERTIES
+  IMPORTED_LOCATION "${BUDDY_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${BUDDY_INCLUDE_DIR}")
+
+# Read-only data beside the repository (tests that use it skip where it is absent).
+set(MNEMO_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared/ data folder")
+
+enable_testing()
+add_subdirectory(src)
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,40 @@
+# The two commands of the README:
+#   make run   installs what is missing, builds, runs the main job
+#   make test  the same, then the whole test suite
+# Other targets: build, bench, sanitize (tests under ASan+UBSan), clean.
+
+BUILD      ?= build
+SAN_BUILD  ?= build-sanitize
+JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
+CMAKE_TYPE ?= Release
+
+.PHONY: all deps configure build run test sanitize bench clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(CMAKE_TYPE) > /dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	@bash scripts/main-job.sh $(BUILD)/mnemo
+
+test: build
+	@bash scripts/main-job.sh $(BUILD)/mnemo
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+sanitize: deps
+	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMNEMO_SANITIZE=ON > /dev/null
+	@cmake --build $(SAN_BUILD) -j $(JOBS)
+	@cd $(SAN_BUILD) && ctest --output-on-failure -j $(JOBS) -L sanitize
+
+bench: build
+	@bash bench/run-slugsin.sh $(BUILD)/mnemo
+
+clean:
+	rm -rf $(BUILD) $(SAN_BUILD)

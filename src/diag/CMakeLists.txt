@@ -1,0 +1,1 @@
+mnemo_library(mnemo_diag SOURCES diagnostic.cpp)

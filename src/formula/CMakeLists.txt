@@ -1,0 +1,1 @@
+mnemo_library(mnemo_formula SOURCES formula.cpp)

@@ -1,0 +1,23 @@
+include(GoogleTest)
+
+# mnemo_test(NAME SOURCES a.cpp ... DEPS lib ... [SLOW])
+# Every test gets the label "sanitize" (run again under ASan+UBSan by `make sanitize`) unless SLOW.
+# Tests find shared data through the MNEMO_SHARED_DIR definition and skip where it is absent.
+function(mnemo_test name)
+  cmake_parse_arguments(ARG "SLOW" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    MNEMO_SHARED_DIR="${MNEMO_SHARED_DIR}"
+    MNEMO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    MNEMO_BINARY="$<TARGET_FILE:mnemo>")
+  if(ARG_SLOW)
+    set(labels slow)
+  else()
+    set(labels sanitize)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)

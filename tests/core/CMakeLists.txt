@@ -1,0 +1,1 @@
+mnemo_test(test_slugsin SOURCES test_slugsin.cpp DEPS mnemo_io)

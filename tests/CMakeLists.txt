@@ -21,3 +21,8 @@ function(mnemo_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(synth)
+add_subdirectory(explicit)
+add_subdirectory(cli)
+add_subdirectory(ltlmop)
+add_subdirectory(english)

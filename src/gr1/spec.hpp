@@ -25,6 +25,13 @@ namespace mnemo {
 
 enum class Owner { Env, Sys };
 
+// Which initial states the system must win from.
+//   Standard (slugs' default): for every input allowed by env_init the system may pick outputs
+//     satisfying sys_init from which it wins.
+//   Robotics (slugs' --sysInitRoboticsSemantics, LTLMoP's): every state allowed by
+//     env_init & sys_init must be winning.
+enum class InitSemantics { Standard, Robotics };
+
 struct Variable {
   std::string name;
   Owner owner = Owner::Sys;

@@ -1,0 +1,41 @@
+// Explicit-state GR(1): the oracle the BDD engine is tested against, and the controller verifier.
+//
+// Both enumerate valuations one by one and evaluate formulas directly (no BDDs), so they share no
+// code with synth/ and can check it.
+#pragma once
+
+#include <random>
+#include <string>
+
+#include "automaton/controller.hpp"
+#include "gr1/spec.hpp"
+
+namespace mnemo {
+
+// Realizability by the GR(1) fixpoint over explicitly enumerated states (all 2^n valuations).
+// Meant for small specifications (n up to about 10).
+bool explicit_realizable(const Gr1Spec& spec, InitSemantics semantics);
+
+struct VerifyResult {
+  bool ok = true;
+  std::string violation;  // the first violation found, in words, naming states and requirements
+};
+
+// Checks that `controller` implements `spec` (columns matched by name; every proposition of the spec
+// must be a column): the initial states the semantics demands are present; every edge whose target
+// keeps the environment's safety keeps the system's; every next input the environment may choose has
+// a successor; no cycle on which every environment liveness holds infinitely often misses a system
+// liveness.
+VerifyResult verify_controller(const Gr1Spec& spec, const Controller& controller, InitSemantics semantics);
+
+struct RandomSpecShape {
+  int inputs = 2;
+  int outputs = 3;
+  int max_requirements = 3;  // per part
+  int max_depth = 3;         // of each random formula
+};
+
+// A random specification of the given shape, each part obeying slugs' rules for what it may read.
+Gr1Spec random_spec(std::mt19937_64& rng, const RandomSpecShape& shape);
+
+}  // namespace mnemo

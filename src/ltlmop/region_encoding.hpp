@@ -1,0 +1,44 @@
+// The robot's region as system propositions, and the map's topology as GR(1) requirements.
+//
+// As LTLMoP with `use_region_bit_encoding`: the k proposition regions are encoded on
+// ceil(log2 k) bits `bit0 ... bitN` (bit0 the most significant), region i (in region-file order,
+// boundary and obstacles skipped) having code i. Requirements added to a spec: topology
+// G(r_i -> X(r_i | neighbours of r_i)), a valid code always (codes >= k forbidden), and, when the
+// task names one, the initial region.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "formula/formula.hpp"
+#include "gr1/spec.hpp"
+#include "ltlmop/region_map.hpp"
+
+namespace mnemo::ltlmop {
+
+class RegionEncoding {
+ public:
+  // Declares the bit propositions as system variables of `spec` (appended after the outputs it
+  // already has) and remembers the map.
+  RegionEncoding(const RegionMap& map, Gr1Spec& spec);
+
+  const std::vector<std::string>& region_names() const { return names_; }  // proposition regions
+  int find(const std::string& region) const;                                // index in region_names, or -1
+  const std::vector<int>& bit_vars() const { return bits_; }                // variable indices in spec
+
+  // "the robot is in region i", read now or (primed) in the next state.
+  Formula in_region(int region, bool primed = false) const;
+  // X bits = bits: the robot stays where it is.
+  Formula stay() const;
+
+  // Topology and valid-code requirements, appended to spec's sys_trans and sys_init.
+  void add_topology(Gr1Spec& spec) const;
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<int> map_index_;   // region_names index -> RegionMap::regions index
+  std::vector<int> bits_;
+  std::vector<std::vector<int>> neighbours_;
+};
+
+}  // namespace mnemo::ltlmop

@@ -1,0 +1,43 @@
+// GR(1) synthesis on BDDs (BuDDy): realizability and an explicit controller.
+//
+// Computes the system's winning region of the GR(1) game of a Gr1Spec with the fixpoint of
+// Piterman, Pnueli and Sa'ar ("Synthesis of Reactive(1) Designs", VMCAI 2006; Bloem et al., JCSS
+// 2012), with transition-based livenesses as slugs (Ehlers and Raman, CAV 2016):
+//
+//   Z = nu Z. /\_j mu Y. \/_i nu X. cpre( (J^s_j & Z') | Y' | (!J^e_i & X') )
+//   cpre(Q) = forall x'. rho_e -> exists y'. rho_s & Q
+//
+// and decides realizability under the chosen initial-state semantics (gr1/spec.hpp). When realizable
+// and asked for, it extracts an explicit controller: from the initial states only the reachable
+// states, one per valuation and goal index, the same controller for the same input.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "automaton/controller.hpp"
+#include "gr1/spec.hpp"
+
+namespace mnemo {
+
+struct SynthesisOptions {
+  InitSemantics semantics = InitSemantics::Standard;
+  bool extract_controller = true;
+};
+
+// Figures for `mnemo synth --stats`: one line each, in the order measured.
+struct SynthesisStat {
+  std::string name;   // "time.fixpoint", "bdd.rho_s.nodes", "iterations.z", ...
+  double value = 0;
+};
+
+struct SynthesisResult {
+  bool realizable = false;
+  std::optional<Controller> controller;  // set when realizable and extract_controller
+  std::vector<SynthesisStat> stats;
+};
+
+SynthesisResult synthesize(const Gr1Spec& spec, const SynthesisOptions& options = {});
+
+}  // namespace mnemo

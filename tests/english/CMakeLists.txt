@@ -1,0 +1,1 @@
+# tests of src/english (see tests/CMakeLists.txt for mnemo_test)

@@ -1,0 +1,1 @@
+# tests of src/explicit (see tests/CMakeLists.txt for mnemo_test)

@@ -1,0 +1,1 @@
+# tests of src/ltlmop (see tests/CMakeLists.txt for mnemo_test)

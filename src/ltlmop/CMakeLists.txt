@@ -1,1 +1,3 @@
-# filled in by the ltlmop stage
+mnemo_library(mnemo_ltlmop
+  SOURCES lines.cpp spec_file.cpp region_map.cpp shared_edges.cpp
+  DEPS mnemo_gr1 mnemo_io nlohmann_json::nlohmann_json Boost::headers)

@@ -1,0 +1,137 @@
+// The explicit-state GR(1) oracle: the same fixpoint as synth/synthesis.hpp (Piterman, Pnueli and
+// Sa'ar 2006, with slugs' transition-based livenesses), computed over all 2^n valuations with every
+// requirement evaluated on every pair of states. Deliberately naive, so that it is obviously right.
+#include <stdexcept>
+#include <vector>
+
+#include "explicit/explicit.hpp"
+
+namespace mnemo {
+
+namespace {
+
+using StateSet = std::vector<char>;  // indexed by state: bit k of a state is variable k
+
+// Every requirement evaluated once on every pair (v, w) of states, flattened as v * size + w.
+struct ExplicitGame {
+  int num_inputs = 0;
+  int num_outputs = 0;
+  std::size_t size = 0;
+  std::vector<std::vector<bool>> valuation;  // of each state
+  std::vector<char> env_safe, sys_safe;      // rho_e, rho_s
+  std::vector<std::vector<char>> env_live, sys_live;
+  StateSet env_init, sys_init;  // on states (they read no primes)
+
+  std::size_t state(std::size_t x, std::size_t y) const { return x | (y << num_inputs); }
+};
+
+std::vector<char> on_pairs(const Formula& f, const ExplicitGame& g) {
+  CompiledFormula c(f);
+  std::vector<char> r(g.size * g.size);
+  for (std::size_t v = 0; v < g.size; ++v)
+    for (std::size_t w = 0; w < g.size; ++w) r[v * g.size + w] = c(g.valuation[v], g.valuation[w]) ? 1 : 0;
+  return r;
+}
+
+StateSet on_states(const Formula& f, const ExplicitGame& g) {
+  CompiledFormula c(f);
+  StateSet r(g.size);
+  for (std::size_t v = 0; v < g.size; ++v) r[v] = c(g.valuation[v], g.valuation[v]) ? 1 : 0;
+  return r;
+}
+
+ExplicitGame build_game(const Gr1Spec& spec) {
+  ExplicitGame g;
+  g.num_inputs = static_cast<int>(spec.inputs().size());
+  g.num_outputs = spec.num_vars() - g.num_inputs;
+  g.size = std::size_t{1} << spec.num_vars();
+  g.valuation.resize(g.size);
+  for (std::size_t s = 0; s < g.size; ++s)
+    for (int k = 0; k < spec.num_vars(); ++k) g.valuation[s].push_back(((s >> k) & 1) != 0);
+  g.env_safe = on_pairs(spec.conjunction(Part::EnvTrans), g);
+  g.sys_safe = on_pairs(spec.conjunction(Part::SysTrans), g);
+  for (const Formula& f : spec.livenesses(Part::EnvLiveness)) g.env_live.push_back(on_pairs(f, g));
+  for (const Formula& f : spec.livenesses(Part::SysLiveness)) g.sys_live.push_back(on_pairs(f, g));
+  g.env_init = on_states(spec.conjunction(Part::EnvInit), g);
+  g.sys_init = on_states(spec.conjunction(Part::SysInit), g);
+  return g;
+}
+
+// The controllable predecessor of a set of transitions: the states v from which, for every next
+// input x' the environment's safety allows, some next output y' keeps the system's safety and lands
+// in `target`. rho_e reads no primed outputs, so it is read at y' = 0.
+template <class Target>
+StateSet cpre(const ExplicitGame& g, Target target) {
+  const std::size_t inputs = std::size_t{1} << g.num_inputs, outputs = std::size_t{1} << g.num_outputs;
+  StateSet r(g.size, 0);
+  for (std::size_t v = 0; v < g.size; ++v) {
+    bool forall = true;
+    for (std::size_t x = 0; x < inputs && forall; ++x) {
+      if (!g.env_safe[v * g.size + g.state(x, 0)]) continue;
+      bool exists = false;
+      for (std::size_t y = 0; y < outputs && !exists; ++y) {
+        std::size_t w = g.state(x, y);
+        exists = g.sys_safe[v * g.size + w] && target(v, w);
+      }
+      forall = exists;
+    }
+    r[v] = forall ? 1 : 0;
+  }
+  return r;
+}
+
+// Z = nu Z. /\_j mu Y. \/_i nu X. cpre((J^s_j & Z') | Y' | (!J^e_i & X'))
+StateSet winning_states(const ExplicitGame& g) {
+  StateSet z(g.size, 1);
+  for (;;) {
+    StateSet next_z(g.size, 1);
+    for (const std::vector<char>& goal : g.sys_live) {
+      StateSet y(g.size, 0);
+      for (;;) {
+        StateSet next_y(g.size, 0);
+        for (const std::vector<char>& assumption : g.env_live) {
+          StateSet x(g.size, 1);
+          for (;;) {
+            StateSet next_x = cpre(g, [&](std::size_t v, std::size_t w) {
+              std::size_t e = v * g.size + w;
+              return (goal[e] && z[w]) || y[w] || (!assumption[e] && x[w]);
+            });
+            if (next_x == x) break;
+            x = std::move(next_x);
+          }
+          for (std::size_t s = 0; s < g.size; ++s) next_y[s] = next_y[s] || x[s];
+        }
+        if (next_y == y) break;
+        y = std::move(next_y);
+      }
+      for (std::size_t s = 0; s < g.size; ++s) next_z[s] = next_z[s] && y[s];
+    }
+    if (next_z == z) return z;
+    z = std::move(next_z);
+  }
+}
+
+}  // namespace
+
+bool explicit_realizable(const Gr1Spec& spec, InitSemantics semantics) {
+  if (spec.num_vars() > 12)
+    throw std::invalid_argument("explicit_realizable enumerates 4^n state pairs: at most 12 variables");
+  check_parts(spec);  // the oracle relies on rho_e and the initial conditions reading what slugs allows
+  const ExplicitGame g = build_game(spec);
+  const StateSet z = winning_states(g);
+  const std::size_t inputs = std::size_t{1} << g.num_inputs, outputs = std::size_t{1} << g.num_outputs;
+  for (std::size_t x = 0; x < inputs; ++x) {
+    if (!g.env_init[g.state(x, 0)]) continue;
+    bool some = false, all = true;
+    for (std::size_t y = 0; y < outputs; ++y) {
+      std::size_t s = g.state(x, y);
+      if (!g.sys_init[s]) continue;
+      some = some || z[s];
+      all = all && z[s];
+    }
+    if (semantics == InitSemantics::Standard ? !some : !all) return false;
+  }
+  return true;
+}
+
+}  // namespace mnemo

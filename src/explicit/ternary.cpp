@@ -1,0 +1,74 @@
+#include "explicit/ternary.hpp"
+
+#include <unordered_map>
+#include <utility>
+
+namespace mnemo {
+
+namespace {
+
+Truth t_not(Truth a) {
+  if (a == Truth::Unknown) return a;
+  return a == Truth::True ? Truth::False : Truth::True;
+}
+
+Truth t_and(Truth a, Truth b) {
+  if (a == Truth::False || b == Truth::False) return Truth::False;
+  if (a == Truth::True && b == Truth::True) return Truth::True;
+  return Truth::Unknown;
+}
+
+Truth t_or(Truth a, Truth b) { return t_not(t_and(t_not(a), t_not(b))); }
+
+Truth t_xor(Truth a, Truth b) {
+  if (a == Truth::Unknown || b == Truth::Unknown) return Truth::Unknown;
+  return a != b ? Truth::True : Truth::False;
+}
+
+}  // namespace
+
+TernaryFormula::TernaryFormula(const Formula& f) {
+  // Iterative post-order over the DAG's distinct nodes: slugs' buffers nest deeply and share.
+  std::unordered_map<const FormulaNode*, int> index;
+  std::vector<std::pair<const FormulaNode*, bool>> stack{{f.get(), false}};
+  while (!stack.empty()) {
+    auto [n, expanded] = stack.back();
+    stack.pop_back();
+    if (index.count(n)) continue;
+    if (!expanded) {
+      stack.push_back({n, true});
+      if (n->rhs) stack.push_back({n->rhs.get(), false});
+      if (n->lhs) stack.push_back({n->lhs.get(), false});
+      continue;
+    }
+    Step s{n->op, n->var, n->primed, -1, -1};
+    if (n->lhs) s.lhs = index.at(n->lhs.get());
+    if (n->rhs) s.rhs = index.at(n->rhs.get());
+    index[n] = static_cast<int>(steps_.size());
+    steps_.push_back(s);
+  }
+  value_.resize(steps_.size());
+}
+
+Truth TernaryFormula::operator()(const PartialValuation& current, const PartialValuation& next) const {
+  auto v = [&](int k) { return value_[static_cast<std::size_t>(k)]; };
+  for (std::size_t i = 0; i < steps_.size(); ++i) {
+    const Step& s = steps_[i];
+    Truth r = Truth::Unknown;
+    switch (s.op) {
+      case Op::False: r = Truth::False; break;
+      case Op::True: r = Truth::True; break;
+      case Op::Atom: r = (s.primed ? next : current)[static_cast<std::size_t>(s.var)]; break;
+      case Op::Not: r = t_not(v(s.lhs)); break;
+      case Op::And: r = t_and(v(s.lhs), v(s.rhs)); break;
+      case Op::Or: r = t_or(v(s.lhs), v(s.rhs)); break;
+      case Op::Xor: r = t_xor(v(s.lhs), v(s.rhs)); break;
+      case Op::Implies: r = t_or(t_not(v(s.lhs)), v(s.rhs)); break;
+      case Op::Iff: r = t_not(t_xor(v(s.lhs), v(s.rhs))); break;
+    }
+    value_[i] = r;
+  }
+  return value_.back();
+}
+
+}  // namespace mnemo

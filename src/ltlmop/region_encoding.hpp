@@ -4,7 +4,11 @@
 // ceil(log2 k) bits `bit0 ... bitN` (bit0 the most significant), region i (in region-file order,
 // boundary and obstacles skipped) having code i. Requirements added to a spec: topology
 // G(r_i -> X(r_i | neighbours of r_i)), a valid code always (codes >= k forbidden), and, when the
-// task names one, the initial region.
+// task names one, the initial region. With k == 1 one bit is used; when k is a power of two every
+// code is valid and no valid-code requirement is added.
+//
+// The encoding stores variable indices: declare the inputs (sensors) before constructing it, since
+// Gr1Spec::add_variable renumbers outputs when an input is added.
 #pragma once
 
 #include <string>
@@ -19,12 +23,14 @@ namespace mnemo::ltlmop {
 class RegionEncoding {
  public:
   // Declares the bit propositions as system variables of `spec` (appended after the outputs it
-  // already has) and remembers the map.
+  // already has) and remembers the map. Throws InputError when the map has no proposition region
+  // or `spec` already has a proposition named like a bit.
   RegionEncoding(const RegionMap& map, Gr1Spec& spec);
 
   const std::vector<std::string>& region_names() const { return names_; }  // proposition regions
   int find(const std::string& region) const;                                // index in region_names, or -1
   const std::vector<int>& bit_vars() const { return bits_; }                // variable indices in spec
+  const std::vector<int>& neighbours(int region) const { return neighbours_.at(region); }
 
   // "the robot is in region i", read now or (primed) in the next state.
   Formula in_region(int region, bool primed = false) const;
@@ -38,7 +44,9 @@ class RegionEncoding {
   std::vector<std::string> names_;
   std::vector<int> map_index_;   // region_names index -> RegionMap::regions index
   std::vector<int> bits_;
-  std::vector<std::vector<int>> neighbours_;
+  std::vector<std::vector<int>> neighbours_;  // region_names indices, without the region itself
+  std::vector<SourceLocation> where_;         // each region's definition in the .regions file
+  std::string map_path_;
 };
 
 }  // namespace mnemo::ltlmop

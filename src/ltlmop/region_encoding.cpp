@@ -1,0 +1,77 @@
+#include "ltlmop/region_encoding.hpp"
+
+#include <stdexcept>
+
+namespace mnemo::ltlmop {
+
+RegionEncoding::RegionEncoding(const RegionMap& map, Gr1Spec& spec) : map_path_(map.path) {
+  for (int i : map.proposition_regions()) {
+    names_.push_back(map.regions[i].name);
+    map_index_.push_back(i);
+    where_.push_back(map.regions[i].where);
+  }
+  const int k = static_cast<int>(names_.size());
+  if (k == 0) {
+    throw InputError(SourceLocation::whole_file(map.path), "the map has no region the robot can be in",
+                     {"every region is the boundary or an obstacle"});
+  }
+  int bits = 1;
+  while ((1 << bits) < k) ++bits;
+  for (int b = 0; b < bits; ++b) {
+    std::string name = "bit" + std::to_string(b);
+    if (spec.find(name)) {
+      throw InputError(SourceLocation::whole_file(map.path), "proposition '" + name + "' is already declared",
+                       {"the region encoding names its bits bit0, bit1, ...: rename the proposition"});
+    }
+    bits_.push_back(spec.add_variable(name, Owner::Sys));
+  }
+  neighbours_.resize(k);
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < k; ++j)
+      if (i != j && map.adjacent(map_index_[i], map_index_[j])) neighbours_[i].push_back(j);
+}
+
+int RegionEncoding::find(const std::string& region) const {
+  for (int i = 0; i < static_cast<int>(names_.size()); ++i)
+    if (names_[i] == region) return i;
+  return -1;
+}
+
+Formula RegionEncoding::in_region(int region, bool primed) const {
+  if (region < 0 || region >= static_cast<int>(names_.size())) throw std::out_of_range("region index");
+  const int n = static_cast<int>(bits_.size());
+  std::vector<Formula> literals;
+  for (int b = 0; b < n; ++b) {
+    bool set = (region >> (n - 1 - b)) & 1;  // bit0 is the most significant, as in LTLMoP
+    Formula atom = f_atom(bits_[b], primed);
+    literals.push_back(set ? atom : f_not(atom));
+  }
+  return f_and(literals);
+}
+
+Formula RegionEncoding::stay() const {
+  std::vector<Formula> same;
+  for (int v : bits_) same.push_back(f_iff(f_atom(v, true), f_atom(v, false)));
+  return f_and(same);
+}
+
+void RegionEncoding::add_topology(Gr1Spec& spec) const {
+  const int k = static_cast<int>(names_.size());
+  for (int i = 0; i < k; ++i) {
+    std::vector<Formula> next{in_region(i, true)};
+    for (int j : neighbours_[i]) next.push_back(in_region(j, true));
+    spec[Part::SysTrans].push_back({f_implies(in_region(i), f_or(next)), where_[i], -1});
+  }
+  if (k == (1 << bits_.size())) return;  // every code names a region
+  std::vector<Formula> now, next;
+  for (int i = 0; i < k; ++i) {
+    now.push_back(in_region(i));
+    next.push_back(in_region(i, true));
+  }
+  // From a valid code topology alone keeps the robot on valid codes; stating it for the next state
+  // too keeps every transition relation self-contained (for checking and for readable diagnostics).
+  spec[Part::SysInit].push_back({f_or(now), SourceLocation::whole_file(map_path_), -1});
+  spec[Part::SysTrans].push_back({f_or(next), SourceLocation::whole_file(map_path_), -1});
+}
+
+}  // namespace mnemo::ltlmop

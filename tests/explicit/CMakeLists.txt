@@ -1,2 +1,3 @@
 # tests of src/explicit (see tests/CMakeLists.txt for mnemo_test)
 mnemo_test(test_explicit_oracle SOURCES test_oracle.cpp DEPS mnemo_explicit mnemo_io)
+mnemo_test(test_explicit_verifier SOURCES test_verifier.cpp DEPS mnemo_explicit mnemo_io)

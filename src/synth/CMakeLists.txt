@@ -1,1 +1,3 @@
-# filled in by the synth stage
+mnemo_library(mnemo_synth
+  SOURCES bdd_manager.cpp symbolic_game.cpp gr1_fixpoint.cpp strategy_extraction.cpp synthesis.cpp
+  DEPS mnemo_gr1 mnemo_automaton buddy::bdd)

@@ -1,0 +1,72 @@
+// mnemo-bench: GR(1) realizability (and optionally controller extraction) of one slugsin file,
+// for bench/run-slugsin.sh. Prints one line of key=value fields:
+//   RESULT: realizable seconds=1.23 peak_mib=25.1 [extraction_seconds=... states=...]
+// then, with --stats, the engine's figures one a line. Exit 0 realizable, 1 unrealizable, 2 bad input.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "diag/diagnostic.hpp"
+#include "io/slugsin.hpp"
+#include "synth/synthesis.hpp"
+
+namespace {
+
+double peak_mib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: KiB
+}
+
+int usage() {
+  std::fprintf(stderr, "usage: mnemo-bench FILE.slugsin [--extract] [--robotics] [--stats]\n");
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string file;
+  bool extract = false, stats = false;
+  mnemo::SynthesisOptions options;
+  for (int a = 1; a < argc; ++a) {
+    if (!std::strcmp(argv[a], "--extract")) extract = true;
+    else if (!std::strcmp(argv[a], "--robotics")) options.semantics = mnemo::InitSemantics::Robotics;
+    else if (!std::strcmp(argv[a], "--stats")) stats = true;
+    else if (argv[a][0] == '-' || !file.empty()) return usage();
+    else file = argv[a];
+  }
+  if (file.empty()) return usage();
+  try {
+    mnemo::Gr1Spec spec = mnemo::read_slugsin(file);
+    options.extract_controller = false;
+    auto start = std::chrono::steady_clock::now();
+    mnemo::SynthesisResult r = mnemo::synthesize(spec, options);
+    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("RESULT: %s seconds=%.3f peak_mib=%.1f", r.realizable ? "realizable" : "unrealizable", seconds,
+                peak_mib());
+    if (extract && r.realizable) {
+      options.extract_controller = true;
+      start = std::chrono::steady_clock::now();
+      mnemo::SynthesisResult full = mnemo::synthesize(spec, options);
+      double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::printf(" with_extraction_seconds=%.3f states=%zu peak_mib=%.1f", total, full.controller->states.size(),
+                  peak_mib());
+      if (stats) r = std::move(full);
+    }
+    std::printf("\n");
+    if (stats)
+      for (const mnemo::SynthesisStat& s : r.stats) std::printf("%s %g\n", s.name.c_str(), s.value);
+    return r.realizable ? 0 : 1;
+  } catch (const mnemo::InputError& e) {
+    std::fprintf(stderr, "%s\n", mnemo::render(e.diagnostic()).c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mnemo-bench: internal error: %s\n", e.what());
+    return 3;
+  }
+}

@@ -1,0 +1,44 @@
+// The owner of BuDDy's global state, and the settings GR(1) synthesis runs best with.
+//
+// BuDDy keeps one node table per process; a BddManager initializes it (bdd_init) and shuts it down
+// (bdd_done), so only one may be alive at a time, and every `bdd` must be destroyed before it. BuDDy
+// is re-initialized cleanly by the next manager.
+//
+// The settings follow what was measured on the slugsin corpus (shared/notes/buddy-tuning.md):
+// BuDDy reorders only inside a garbage collection, so the table starts small (20 000 nodes) and
+// grows; automatic SIFT reordering with a block per (x, x') pair, each primed copy next to its
+// unprimed variable; a small operation cache. BuDDy's own printing is silenced and its errors become
+// BddError exceptions instead of exit().
+#pragma once
+
+#include <stdexcept>
+
+#include <bdd.h>
+
+namespace mnemo {
+
+// A failure inside BuDDy (out of memory, misuse): an internal error, not bad input.
+class BddError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class BddManager {
+ public:
+  // Allocates 2 * num_props BuDDy variables: variable k of the specification is BuDDy variable 2k,
+  // its primed copy 2k+1, and each pair is one reordering block.
+  explicit BddManager(int num_props);
+  ~BddManager();
+  BddManager(const BddManager&) = delete;
+  BddManager& operator=(const BddManager&) = delete;
+
+  static int unprimed(int prop) { return 2 * prop; }
+  static int primed(int prop) { return 2 * prop + 1; }
+
+  // Automatic reorderings and garbage collections so far, and the largest node table allocated.
+  int reorderings() const;
+  int garbage_collections() const;
+  int peak_table_nodes() const;
+};
+
+}  // namespace mnemo

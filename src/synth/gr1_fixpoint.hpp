@@ -1,0 +1,44 @@
+// The system's winning region of a GR(1) game (Piterman, Pnueli and Sa'ar, VMCAI 2006; with
+// transition-based livenesses as in slugs, Ehlers and Raman, CAV 2016):
+//
+//   Z = nu Z. /\_j mu Y. \/_i nu X. cpre( (J^s_j & Z') | Y' | (!J^e_i & X') )
+//
+// The outer iteration conjoins each goal's Y into Z as soon as it is computed: every iterate still
+// contains the greatest fixpoint (monotonicity) and a round that changes nothing is a post-fixpoint,
+// so the result is the same Z. Each iterate over-approximates the winning region, which lets the
+// caller stop early once the initial states are lost.
+//
+// With `keep_strategy`, the last round (Z at its fixpoint) keeps, for every goal j, the layers
+// Y_j^0 = false, Y_j^{r+1} = \/_i X_{j,r,i}, and the X_{j,r,i}: what strategy extraction needs.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include <bdd.h>
+
+#include "synth/symbolic_game.hpp"
+
+namespace mnemo {
+
+struct GoalStrategy {
+  std::vector<bdd> y;               // y[r] = Y_j^r, y[0] = false; the last is the goal's whole Y_j
+  std::vector<std::vector<bdd>> x;  // x[r][i] = X_{j,r,i}, for r < y.size() - 1
+};
+
+struct WinningRegion {
+  bdd z;
+  bool stopped_early = false;      // `still_winnable` said no: z is then only an over-approximation
+  std::vector<GoalStrategy> goals;  // filled when keep_strategy and not stopped early
+  long z_iterations = 0, y_iterations = 0, x_iterations = 0;
+};
+
+struct FixpointOptions {
+  bool keep_strategy = false;
+  // Called with each new Z iterate; returning false stops (the initial states are already lost).
+  std::function<bool(const bdd&)> still_winnable;
+};
+
+WinningRegion winning_region(const SymbolicGame& game, const FixpointOptions& options);
+
+}  // namespace mnemo

@@ -1,0 +1,90 @@
+#include "synth/symbolic_game.hpp"
+
+#include <unordered_map>
+#include <utility>
+
+namespace mnemo {
+
+namespace {
+
+bdd cube(const std::vector<int>& props, bool primed) {
+  bdd c = bddtrue;
+  for (int k : props) c &= bdd_ithvar(primed ? BddManager::primed(k) : BddManager::unprimed(k));
+  return c;
+}
+
+}  // namespace
+
+SymbolicGame::SymbolicGame(const Gr1Spec& s) : spec(s) {
+  to_next_ = bdd_newpair();
+  to_current_ = bdd_newpair();
+  for (int k = 0; k < spec.num_vars(); ++k) {
+    bdd_setpair(to_next_, BddManager::unprimed(k), BddManager::primed(k));
+    bdd_setpair(to_current_, BddManager::primed(k), BddManager::unprimed(k));
+  }
+  inputs = cube(spec.inputs(), false);
+  outputs = cube(spec.outputs(), false);
+  next_inputs = cube(spec.inputs(), true);
+  next_outputs = cube(spec.outputs(), true);
+
+  EncodeMemo memo;
+  auto conjoin = [&](Part p) {
+    bdd r = bddtrue;
+    for (const Requirement& q : spec[p]) r &= encode(q.formula, memo);
+    return r;
+  };
+  env_init = conjoin(Part::EnvInit);
+  sys_init = conjoin(Part::SysInit);
+  env_trans = conjoin(Part::EnvTrans);
+  sys_trans = conjoin(Part::SysTrans);
+  for (const Formula& f : spec.livenesses(Part::EnvLiveness)) env_liveness.push_back(encode(f, memo));
+  for (const Formula& f : spec.livenesses(Part::SysLiveness)) sys_liveness.push_back(encode(f, memo));
+}
+
+SymbolicGame::~SymbolicGame() {
+  bdd_freepair(to_next_);
+  bdd_freepair(to_current_);
+}
+
+bdd SymbolicGame::encode(const Formula& root, EncodeMemo& done) {
+  // Post-order over the DAG with an explicit stack: formulas can be deep (long conjunctions).
+  std::vector<std::pair<const FormulaNode*, bool>> stack{{root.get(), false}};
+  while (!stack.empty()) {
+    auto [node, children_done] = stack.back();
+    stack.pop_back();
+    if (done.count(node)) continue;
+    if (!children_done && (node->lhs || node->rhs)) {
+      stack.push_back({node, true});
+      if (node->rhs) stack.push_back({node->rhs.get(), false});
+      if (node->lhs) stack.push_back({node->lhs.get(), false});
+      continue;
+    }
+    auto arg = [&](const Formula& f) -> const bdd& { return done.at(f.get()); };
+    bdd r;
+    switch (node->op) {
+      case Op::False: r = bddfalse; break;
+      case Op::True: r = bddtrue; break;
+      case Op::Atom:
+        r = bdd_ithvar(node->primed ? BddManager::primed(node->var) : BddManager::unprimed(node->var));
+        break;
+      case Op::Not: r = !arg(node->lhs); break;
+      case Op::And: r = arg(node->lhs) & arg(node->rhs); break;
+      case Op::Or: r = arg(node->lhs) | arg(node->rhs); break;
+      case Op::Xor: r = arg(node->lhs) ^ arg(node->rhs); break;
+      case Op::Implies: r = arg(node->lhs) >> arg(node->rhs); break;
+      case Op::Iff: r = bdd_biimp(arg(node->lhs), arg(node->rhs)); break;
+    }
+    done.emplace(node, r);
+  }
+  return done.at(root.get());
+}
+
+bdd SymbolicGame::prime(const bdd& current) const { return bdd_replace(current, to_next_); }
+bdd SymbolicGame::unprime(const bdd& next) const { return bdd_replace(next, to_current_); }
+
+bdd SymbolicGame::cpre(const bdd& target) const {
+  bdd system_can = bdd_appex(sys_trans, target, bddop_and, next_outputs);
+  return bdd_appall(env_trans, system_can, bddop_imp, next_inputs);
+}
+
+}  // namespace mnemo

@@ -1,0 +1,54 @@
+// The GR(1) game of a specification as BDDs: initial conditions, transition relations, livenesses,
+// and the controllable predecessor the fixpoint is built from.
+//
+// Variable k of the specification is BuDDy variable 2k in the current state and 2k+1 in the next
+// (BddManager). Formulas are shared DAGs, so encoding memoizes on the node and walks iteratively:
+// a `$` buffer that doubles a subformula costs one BDD, not an exponential tree.
+//
+//   cpre(Q)(v) = forall x'. rho_e(v, x') -> exists y'. rho_s(v, x', y') & Q(v, x', y')
+//
+// is the set of states from which the system can force the next transition into Q, whatever input the
+// environment picks; where rho_e allows no x' at all the system wins vacuously.
+#pragma once
+
+#include <unordered_map>
+#include <vector>
+
+#include <bdd.h>
+
+#include "gr1/spec.hpp"
+#include "synth/bdd_manager.hpp"
+
+namespace mnemo {
+
+class SymbolicGame {
+ public:
+  // Needs a live BddManager for spec.num_vars() propositions.
+  explicit SymbolicGame(const Gr1Spec& spec);
+  ~SymbolicGame();
+  SymbolicGame(const SymbolicGame&) = delete;
+  SymbolicGame& operator=(const SymbolicGame&) = delete;
+
+  // Memo from formula node to its BDD, shared by every requirement of one specification.
+  using EncodeMemo = std::unordered_map<const FormulaNode*, bdd>;
+  static bdd encode(const Formula& f, EncodeMemo& memo);
+
+  // Q over current-state variables -> the same set read in the next state, and back.
+  bdd prime(const bdd& current) const;
+  bdd unprime(const bdd& next) const;
+
+  // `target` may read current and next variables (transition-based livenesses do).
+  bdd cpre(const bdd& target) const;
+
+  const Gr1Spec& spec;
+  bdd env_init, sys_init, env_trans, sys_trans;
+  std::vector<bdd> env_liveness, sys_liveness;  // never empty (an empty list is one `true`)
+  bdd inputs, outputs;                          // cubes of the current-state variables
+  bdd next_inputs, next_outputs;                // cubes of the primed ones
+
+ private:
+  bddPair* to_next_ = nullptr;
+  bddPair* to_current_ = nullptr;
+};
+
+}  // namespace mnemo

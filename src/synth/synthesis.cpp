@@ -1,0 +1,68 @@
+// The synthesis pipeline: encode the game, solve the fixpoint, decide realizability, extract.
+#include "synth/synthesis.hpp"
+
+#include <chrono>
+
+#include "synth/bdd_manager.hpp"
+#include "synth/gr1_fixpoint.hpp"
+#include "synth/strategy_extraction.hpp"
+#include "synth/symbolic_game.hpp"
+
+namespace mnemo {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Whether the system wins from the initial states the semantics demands, given a (candidate)
+// winning region z. Over-approximations of the winning region give over-approximate answers.
+bool initial_states_win(const SymbolicGame& game, const bdd& z, InitSemantics semantics) {
+  if (semantics == InitSemantics::Robotics) return (game.env_init & game.sys_init & !z) == bddfalse;
+  const bdd choosable = bdd_exist(game.sys_init & z, game.outputs);
+  return bdd_appall(game.env_init, choosable, bddop_imp, game.inputs) == bddtrue;
+}
+
+}  // namespace
+
+SynthesisResult synthesize(const Gr1Spec& spec, const SynthesisOptions& options) {
+  SynthesisResult result;
+  auto stat = [&](const char* name, double value) { result.stats.push_back({name, value}); };
+
+  BddManager manager(spec.num_vars());
+  {
+    auto start = Clock::now();
+    SymbolicGame game(spec);
+    stat("time.encode", seconds_since(start));
+    stat("bdd.rho_e.nodes", bdd_nodecount(game.env_trans));
+    stat("bdd.rho_s.nodes", bdd_nodecount(game.sys_trans));
+
+    start = Clock::now();
+    FixpointOptions fixpoint;
+    fixpoint.keep_strategy = options.extract_controller;
+    fixpoint.still_winnable = [&](const bdd& z) { return initial_states_win(game, z, options.semantics); };
+    WinningRegion region = winning_region(game, fixpoint);
+    result.realizable = !region.stopped_early && initial_states_win(game, region.z, options.semantics);
+    stat("time.fixpoint", seconds_since(start));
+    stat("bdd.winning.nodes", bdd_nodecount(region.z));
+    stat("iterations.z", static_cast<double>(region.z_iterations));
+    stat("iterations.y", static_cast<double>(region.y_iterations));
+    stat("iterations.x", static_cast<double>(region.x_iterations));
+
+    if (result.realizable && options.extract_controller) {
+      start = Clock::now();
+      result.controller = extract_controller(game, region, options.semantics);
+      stat("time.extraction", seconds_since(start));
+      stat("controller.states", static_cast<double>(result.controller->states.size()));
+    }
+  }
+  stat("bdd.reorderings", manager.reorderings());
+  stat("bdd.garbage_collections", manager.garbage_collections());
+  stat("bdd.peak_table_nodes", manager.peak_table_nodes());
+  return result;
+}
+
+}  // namespace mnemo

@@ -1,0 +1,97 @@
+// Standard and robotics initial-state semantics, where they differ; and extraction is deterministic.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "controller_checks.hpp"
+#include "io/slugsin.hpp"
+#include "synth/synthesis.hpp"
+
+namespace fs = std::filesystem;
+using namespace mnemo;
+
+namespace {
+
+bool realizable(const std::string& text, InitSemantics semantics) {
+  SynthesisOptions o;
+  o.semantics = semantics;
+  o.extract_controller = false;
+  return synthesize(parse_slugsin(text, "t.slugsin"), o).realizable;
+}
+
+// sys_trans reads bit0 unprimed: the system must start with bit0 and keep it. Standard semantics
+// lets it pick bit0 initially; robotics semantics demands the start with !bit0 be winning too.
+const char* kPickStart = "[INPUT]\nperson\n[OUTPUT]\nbit0\n[SYS_TRANS]\nbit0\n[ENV_LIVENESS]\nperson\n! person\n";
+
+}  // namespace
+
+TEST(Semantics, StandardLetsTheSystemPickItsStart) {
+  EXPECT_TRUE(realizable(kPickStart, InitSemantics::Standard));
+  EXPECT_FALSE(realizable(kPickStart, InitSemantics::Robotics));
+}
+
+TEST(Semantics, SysInitRestrictsRoboticsStarts) {
+  std::string text = std::string(kPickStart) + "[SYS_INIT]\nbit0\n";
+  EXPECT_TRUE(realizable(text, InitSemantics::Standard));
+  EXPECT_TRUE(realizable(text, InitSemantics::Robotics));
+}
+
+TEST(Semantics, StandardNeedsAWinningStartForEveryInput) {
+  // The output must equal the input from the start on; sys_init fixes it to 0, so input 1 loses.
+  const char* text = "[INPUT]\na\n[OUTPUT]\nb\n[SYS_INIT]\n! b\n[SYS_TRANS]\n! ^ a b\n";
+  EXPECT_FALSE(realizable(text, InitSemantics::Standard));
+  EXPECT_FALSE(realizable(text, InitSemantics::Robotics));
+  std::string fixed = std::string(text) + "[ENV_INIT]\n! a\n";
+  EXPECT_TRUE(realizable(fixed, InitSemantics::Standard));
+  EXPECT_TRUE(realizable(fixed, InitSemantics::Robotics));
+}
+
+TEST(Semantics, LivenessAgainstAnUnfairEnvironment) {
+  // The system must see `a` infinitely often but cannot influence it: unrealizable unless the
+  // environment promises it.
+  const char* text = "[INPUT]\na\n[OUTPUT]\nb\n[SYS_LIVENESS]\n& a b\n";
+  EXPECT_FALSE(realizable(text, InitSemantics::Standard));
+  std::string fair = std::string(text) + "[ENV_LIVENESS]\na\n";
+  EXPECT_TRUE(realizable(fair, InitSemantics::Standard));
+}
+
+TEST(Semantics, CorpusExampleDiffers) {
+  fs::path file = fs::path(MNEMO_SHARED_DIR) / "bench" / "slugsin" / "examples" / "semantics_diference.slugsin";
+  if (!fs::exists(file)) GTEST_SKIP() << "shared bench not found: " << file;
+  Gr1Spec spec = read_slugsin(file.string());
+  SynthesisOptions o;
+  o.extract_controller = false;
+  EXPECT_TRUE(synthesize(spec, o).realizable);
+  o.semantics = InitSemantics::Robotics;
+  EXPECT_FALSE(synthesize(spec, o).realizable);
+}
+
+TEST(Semantics, RoboticsControllerStartsEverywhereAllowed) {
+  std::string text = std::string(kPickStart) + "[SYS_INIT]\nbit0\n";
+  Gr1Spec spec = parse_slugsin(text, "t.slugsin");
+  SynthesisOptions o;
+  o.semantics = InitSemantics::Robotics;
+  SynthesisResult r = synthesize(spec, o);
+  ASSERT_TRUE(r.controller);
+  // env_init is empty: both values of `person` with bit0 start the controller.
+  EXPECT_EQ(r.controller->initial.size(), 2u);
+  expect_safe_controller(spec, *r.controller, InitSemantics::Robotics, "pick start");
+}
+
+TEST(Extraction, SameInputGivesTheSameController) {
+  fs::path dir = fs::path(MNEMO_SHARED_DIR) / "bench" / "slugsin";
+  if (!fs::exists(dir)) GTEST_SKIP() << "shared bench not found at " << dir;
+  for (const char* name : {"examples/firefighting.slugsin", "examples/multi_robot_scenario.slugsin",
+                           "genbuf/genbuf_05.slugsin", "amba/amba_01.slugsin"}) {
+    Gr1Spec spec = read_slugsin((dir / name).string());
+    Controller a = *synthesize(spec).controller;
+    Controller b = *synthesize(spec).controller;
+    ASSERT_EQ(a.states.size(), b.states.size()) << name;
+    EXPECT_EQ(a.initial, b.initial) << name;
+    for (std::size_t s = 0; s < a.states.size(); ++s) {
+      EXPECT_EQ(a.states[s].valuation, b.states[s].valuation) << name << " state " << s;
+      EXPECT_EQ(a.states[s].rank, b.states[s].rank) << name << " state " << s;
+      EXPECT_EQ(a.states[s].successors, b.states[s].successors) << name << " state " << s;
+    }
+  }
+}

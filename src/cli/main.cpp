@@ -1,17 +1,54 @@
-// The `mnemo` command: one program, one subcommand per face of the library.
+// The `mnemo` command: one program, one subcommand per face of the library (cmd_<name>.cpp).
+//
+// Every error reaches the user from here: bad input (InputError) rendered with its location, exit 2;
+// anything else is a bug in mnemo, reported in one line, exit 3.
 #include <CLI/CLI.hpp>
 
+#include <exception>
 #include <iostream>
+#include <new>
 
+#include "cli/commands.hpp"
 #include "diag/diagnostic.hpp"
 
+namespace {
+
+int run_reporting_errors(const std::function<int()>& run) {
+  using mnemo::ExitCode;
+  try {
+    return run();
+  } catch (const mnemo::InputError& e) {
+    std::cerr << mnemo::render(e.diagnostic());
+    return static_cast<int>(ExitCode::BadInput);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "mnemo: internal error: out of memory\n";
+  } catch (const std::exception& e) {
+    std::cerr << "mnemo: internal error: " << e.what() << " (please report this)\n";
+  } catch (...) {
+    std::cerr << "mnemo: internal error: unknown exception (please report this)\n";
+  }
+  return static_cast<int>(ExitCode::Internal);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"mnemo: provably correct high-level robot control"};
+  CLI::App app{"mnemo: provably correct high-level robot control.\n"
+               "Synthesizes GR(1) controllers (slugs' .slugsin format) and checks them (.aut files).\n"
+               "Exit codes: 0 ok/realizable, 1 unrealizable/violation, 2 bad input or usage, 3 internal error."};
+  app.set_version_flag("--version", std::string("mnemo ") + MNEMO_VERSION);
   app.require_subcommand(1);
+  std::vector<mnemo::cli::Command> commands = {mnemo::cli::add_synth_command(app),
+                                               mnemo::cli::add_verify_command(app)};
   try {
     app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : static_cast<int>(mnemo::ExitCode::BadInput);
+    std::cerr << "mnemo: error: " << e.what() << "\nnote: run 'mnemo --help' or 'mnemo <command> --help' for usage\n";
+    return static_cast<int>(mnemo::ExitCode::BadInput);
   }
-  return 0;
+  for (const auto& command : commands)
+    if (command.app->parsed()) return run_reporting_errors(command.run);
+  return static_cast<int>(mnemo::ExitCode::BadInput);
 }

@@ -1,1 +1,5 @@
-# tests of src/cli (see tests/CMakeLists.txt for mnemo_test)
+# tests of src/cli (see tests/CMakeLists.txt for mnemo_test): they run the built `mnemo` binary.
+mnemo_test(test_cli_synth SOURCES test_cli_synth.cpp DEPS mnemo_io nlohmann_json::nlohmann_json)
+mnemo_test(test_cli_errors SOURCES test_cli_errors.cpp DEPS mnemo_io)
+add_dependencies(test_cli_synth mnemo)
+add_dependencies(test_cli_errors mnemo)

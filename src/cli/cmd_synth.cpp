@@ -1,0 +1,165 @@
+// `mnemo synth SPEC`: decide realizability and, when an output is asked for, write the controller.
+//
+// The controller is only extracted when some output file is requested (extraction costs time and
+// memory on large specifications); without one, synth decides realizability alone. Every output is
+// rendered in memory before the first is written, and each is written atomically, so that an
+// unrealizable specification, bad input or an error leaves no output file behind.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "cli/load_spec.hpp"
+#include "io/aut.hpp"
+#include "io/controller_json.hpp"
+#include "io/dot.hpp"
+#include "io/text_file.hpp"
+#include "synth/synthesis.hpp"
+
+namespace mnemo::cli {
+
+namespace {
+
+struct SynthArgs {
+  std::string spec;
+  std::string aut, json, dot;
+  std::string semantics;
+  bool realizability_only = false;
+  bool stats = false;
+};
+
+struct Output {
+  std::string path;  // "-" is stdout
+  std::string content;
+};
+
+// Before synthesis, which may take long, and so that a bad path costs nothing: the file's folder
+// exists and may be written.
+void check_writable(const std::string& path) {
+  if (path.empty() || path == "-") return;
+  namespace fs = std::filesystem;
+  fs::path p(path);
+  fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (fs::is_directory(p, ec)) throw InputError(SourceLocation::whole_file(path), "cannot write file: it is a directory");
+  if (!fs::is_directory(dir, ec))
+    throw InputError(SourceLocation::whole_file(path), "cannot write file: folder '" + dir.string() + "' does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw InputError(SourceLocation::whole_file(path), "cannot write file: folder '" + dir.string() + "' is not writable");
+}
+
+// All outputs or none: a failure after some were written removes the ones this run created.
+void write_all(const std::vector<Output>& outputs) {
+  std::vector<std::string> created;
+  try {
+    for (const Output& out : outputs) {
+      if (out.path == "-") continue;
+      bool existed = std::filesystem::exists(out.path);
+      write_text_file(out.path, out.content);
+      if (!existed) created.push_back(out.path);
+    }
+  } catch (...) {
+    for (const std::string& path : created) std::filesystem::remove(path);
+    throw;
+  }
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+int run_synth(const SynthArgs& args) {
+  using Clock = std::chrono::steady_clock;
+  int to_stdout = (args.aut == "-") + (args.json == "-") + (args.dot == "-");
+  if (to_stdout > 1)
+    throw InputError(SourceLocation{}, "only one of --aut, --json, --dot can be '-' (standard output)");
+  bool want_controller = !args.aut.empty() || !args.json.empty() || !args.dot.empty();
+  for (const std::string* path : {&args.aut, &args.json, &args.dot}) check_writable(*path);
+  // With a file on stdout, stdout holds that file alone and the result line moves to stderr.
+  std::ostream& report = to_stdout ? std::cerr : std::cout;
+
+  auto start = Clock::now();
+  LoadedSpec loaded = load_spec(args.spec);
+  double parse_time = seconds_since(start);
+
+  SynthesisOptions options;
+  options.semantics = chosen_semantics(args.semantics, loaded.default_semantics);
+  options.extract_controller = want_controller;
+  start = Clock::now();
+  SynthesisResult result = synthesize(loaded.spec, options);
+  double synthesis_time = seconds_since(start);
+
+  auto print_stats = [&](double write_time) {
+    if (!args.stats) return;
+    std::cerr << fmt::format("stat time.parse {:.6f}\nstat time.synthesis {:.6f}\n", parse_time, synthesis_time);
+    if (write_time >= 0) std::cerr << fmt::format("stat time.write {:.6f}\n", write_time);
+    std::cerr << fmt::format("stat spec.inputs {}\nstat spec.outputs {}\n", loaded.spec.inputs().size(),
+                             loaded.spec.outputs().size());
+    for (const SynthesisStat& s : result.stats) std::cerr << fmt::format("stat {} {}\n", s.name, s.value);
+  };
+
+  if (!result.realizable) {
+    report << "RESULT: unrealizable\n";
+    print_stats(-1);
+    return static_cast<int>(ExitCode::Unrealizable);
+  }
+  if (!want_controller) {
+    report << "RESULT: realizable\n";
+    print_stats(-1);
+    return static_cast<int>(ExitCode::Ok);
+  }
+  if (!result.controller) throw std::logic_error("synthesis found the specification realizable but returned no controller");
+
+  start = Clock::now();
+  Controller& controller = *result.controller;
+  if (controller.num_inputs == 0 && controller.variables == loaded.spec.names())
+    controller.num_inputs = loaded.spec.inputs().size();
+  std::vector<Output> outputs;
+  if (!args.aut.empty()) outputs.push_back({args.aut, write_aut(controller)});
+  if (!args.json.empty()) outputs.push_back({args.json, write_controller_json(controller)});
+  if (!args.dot.empty()) outputs.push_back({args.dot, write_dot(controller)});
+  write_all(outputs);
+  std::string stdout_content;
+  for (const Output& out : outputs)
+    if (out.path == "-") stdout_content = out.content;
+  double write_time = seconds_since(start);
+
+  report << "RESULT: realizable\n";
+  std::size_t transitions = 0;
+  for (const ControllerState& s : controller.states) transitions += s.successors.size();
+  for (const Output& out : outputs)
+    if (out.path != "-")
+      std::cerr << fmt::format("wrote {} ({} states, {} transitions)\n", out.path, controller.states.size(), transitions);
+  std::cout << stdout_content << std::flush;
+  print_stats(write_time);
+  return static_cast<int>(ExitCode::Ok);
+}
+
+}  // namespace
+
+Command add_synth_command(CLI::App& parent) {
+  auto args = std::make_shared<SynthArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "synth",
+      "Synthesize a controller for a GR(1) specification. Prints 'RESULT: realizable' (exit 0) or "
+      "'RESULT: unrealizable' (exit 1); bad input: exit 2. Without an output option only realizability is decided.");
+  app->add_option("SPEC", args->spec, "the specification (.slugsin)")->required();
+  auto* aut = app->add_option("--aut", args->aut, "write the controller in .aut format ('-': standard output)");
+  auto* json = app->add_option("--json", args->json, "write the controller as JSON, slugs' --jsonOutput shape ('-': stdout)");
+  auto* dot = app->add_option("--dot", args->dot, "write the controller as a Graphviz graph ('-': stdout)");
+  add_semantics_option(app, args->semantics);
+  app->add_flag("--realizability-only", args->realizability_only,
+                "decide realizability only (the default without output options)")
+      ->excludes(aut)
+      ->excludes(json)
+      ->excludes(dot);
+  app->add_flag("--stats", args->stats, "print times per phase and the engine's figures on stderr, one 'stat NAME VALUE' a line");
+  return {app, [args] { return run_synth(*args); }};
+}
+
+}  // namespace mnemo::cli

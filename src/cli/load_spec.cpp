@@ -1,0 +1,19 @@
+#include "cli/load_spec.hpp"
+
+#include <filesystem>
+
+#include "diag/diagnostic.hpp"
+#include "io/slugsin.hpp"
+
+namespace mnemo {
+
+LoadedSpec load_spec(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  if (extension == ".slugsin") return {read_slugsin(path), InitSemantics::Standard};
+  throw InputError(SourceLocation::whole_file(path),
+                   extension.empty() ? "cannot tell the format of a file without an extension"
+                                     : "unknown specification format '" + extension + "'",
+                   {"expected a .slugsin file (slugs' input format)"});
+}
+
+}  // namespace mnemo

@@ -1,3 +1,3 @@
 mnemo_library(mnemo_ltlmop
-  SOURCES lines.cpp spec_file.cpp region_map.cpp shared_edges.cpp region_encoding.cpp
+  SOURCES lines.cpp spec_file.cpp region_map.cpp shared_edges.cpp region_encoding.cpp jtlv.cpp
   DEPS mnemo_gr1 mnemo_io nlohmann_json::nlohmann_json Boost::headers)

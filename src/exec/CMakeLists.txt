@@ -1,0 +1,3 @@
+mnemo_library(mnemo_exec
+  SOURCES execution_model.cpp executor.cpp monitor.cpp
+  DEPS mnemo_gr1 mnemo_automaton mnemo_diag)

@@ -1,0 +1,91 @@
+#include "exec/execution_model.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace mnemo {
+
+std::vector<int> proposition_regions(const ltlmop::RegionMap& map) {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < map.regions.size(); ++i)
+    if (static_cast<int>(i) != map.boundary && !map.regions[i].obstacle) out.push_back(static_cast<int>(i));
+  return out;
+}
+
+ExecutionModel default_execution_model(const Controller& controller, const ltlmop::RegionMap& map,
+                                       const std::vector<std::string>& actions,
+                                       const std::vector<std::string>& memory) {
+  ExecutionModel model;
+  model.actions = actions;
+  model.memory = memory;
+  for (std::size_t i = 0; i < controller.num_inputs && i < controller.variables.size(); ++i)
+    model.sensors.push_back(controller.variables[i]);
+  for (int b = 0; controller.column("bit" + std::to_string(b)); ++b) model.region_bits.push_back("bit" + std::to_string(b));
+  auto listed = [&](const std::string& name) {
+    return std::find(actions.begin(), actions.end(), name) != actions.end() ||
+           std::find(memory.begin(), memory.end(), name) != memory.end() ||
+           std::find(model.region_bits.begin(), model.region_bits.end(), name) != model.region_bits.end();
+  };
+  for (std::size_t i = controller.num_inputs; i < controller.variables.size(); ++i)
+    if (!listed(controller.variables[i])) model.customs.push_back(controller.variables[i]);
+  model.region_of_code = proposition_regions(map);
+  for (const auto& r : map.regions) model.region_names.push_back(r.name);
+  ResolvedModel check(model, controller);  // throws on a name the controller lacks
+  return model;
+}
+
+namespace {
+
+std::vector<int> columns(const std::vector<std::string>& names, const Controller& c, const char* what) {
+  std::vector<int> out;
+  for (const auto& n : names) {
+    auto col = c.column(n);
+    if (!col) throw std::invalid_argument(std::string("the controller has no column for the ") + what + " '" + n + "'");
+    out.push_back(*col);
+  }
+  return out;
+}
+
+}  // namespace
+
+ResolvedModel::ResolvedModel(const ExecutionModel& model, const Controller& controller)
+    : sensors(columns(model.sensors, controller, "sensor")),
+      actions(columns(model.actions, controller, "action")),
+      customs(columns(model.customs, controller, "custom proposition")),
+      memory(columns(model.memory, controller, "memory proposition")),
+      region_bits(columns(model.region_bits, controller, "region bit")),
+      region_of_code(model.region_of_code), region_names(model.region_names) {
+  for (const auto& [name, value] : model.initial_actions) {
+    auto col = controller.column(name);
+    if (!col) throw std::invalid_argument("the controller has no column for the initial action '" + name + "'");
+    initial_actions.emplace_back(*col, value);
+  }
+  // Every input must be read from a sensor, or successor matching would compare against garbage.
+  for (std::size_t i = 0; i < controller.num_inputs; ++i)
+    if (std::find(sensors.begin(), sensors.end(), static_cast<int>(i)) == sensors.end())
+      throw std::invalid_argument("the controller input '" + controller.variables[i] + "' is not a sensor of the model");
+  for (int s : sensors)
+    if (s >= static_cast<int>(controller.num_inputs))
+      throw std::invalid_argument("the sensor '" + controller.variables[static_cast<std::size_t>(s)] +
+                                  "' is an output of the controller");
+}
+
+int ResolvedModel::region(const std::vector<bool>& valuation) const {
+  if (region_bits.empty()) return region_of_code.size() == 1 ? region_of_code[0] : -1;
+  std::size_t code = 0;
+  for (int bit : region_bits) code = code * 2 + (valuation[static_cast<std::size_t>(bit)] ? 1 : 0);
+  return code < region_of_code.size() ? region_of_code[code] : -1;
+}
+
+}  // namespace mnemo
+
+namespace mnemo {
+
+std::string ResolvedModel::region_name(int region) const {
+  if (region < 0) return "(none)";
+  if (region < static_cast<int>(region_names.size())) return region_names[static_cast<std::size_t>(region)];
+  std::string out = std::to_string(region);
+  return out.insert(0, 1, '#');
+}
+
+}  // namespace mnemo

@@ -1,0 +1,57 @@
+// What the executor needs to know about a controller's columns, beyond the controller itself.
+//
+// A controller is only a table of valuations; to run it the executor must know which columns are
+// sensors (read from the robot), actions (sent to the robot), customs and memory propositions
+// (internal), and which columns are the region bits and what region each code means (LTLMoP's
+// bit encoding, ltlmop/region_encoding.hpp: region i has code i on bit0.. with bit0 the most
+// significant). The compiler knows all of this; default_execution_model() guesses it from the
+// column names for controllers from elsewhere.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "automaton/controller.hpp"
+#include "ltlmop/region_map.hpp"
+
+namespace mnemo {
+
+struct ExecutionModel {
+  std::vector<std::string> sensors;      // controller inputs, read from the SensorHandler
+  std::vector<std::string> actions;      // outputs sent to the ActuatorHandler
+  std::vector<std::string> customs;      // internal outputs
+  std::vector<std::string> memory;       // memory propositions (internal outputs, start false)
+  std::vector<std::string> region_bits;  // bit0 first (the most significant)
+  std::vector<int> region_of_code;       // code -> index into RegionMap::regions (-1: no region)
+  // Values the start state must have (LTLMoP's initial actuator values); unlisted ones are free.
+  std::map<std::string, bool> initial_actions;
+  std::vector<std::string> region_names;  // by RegionMap index, for messages
+};
+
+// The proposition regions of a map (not the boundary, not obstacles), in file order: region code i
+// is the i-th of them.
+std::vector<int> proposition_regions(const ltlmop::RegionMap& map);
+
+// A model read from column names: inputs are sensors, `bit0, bit1, ...` the region bits over the
+// map's proposition regions, `memory` and `actions` as given (names absent from the controller are
+// an error), every other output a custom. Throws std::invalid_argument naming a missing column.
+ExecutionModel default_execution_model(const Controller& controller, const ltlmop::RegionMap& map,
+                                       const std::vector<std::string>& actions,
+                                       const std::vector<std::string>& memory);
+
+// The model resolved against one controller's columns, for fast lookups each tick.
+struct ResolvedModel {
+  std::vector<int> sensors, actions, customs, memory, region_bits;  // column indices
+  std::vector<int> region_of_code;
+  std::vector<std::pair<int, bool>> initial_actions;  // column, value
+  std::vector<std::string> region_names;
+
+  // Throws std::invalid_argument when a named column is missing or an input is not a sensor.
+  ResolvedModel(const ExecutionModel& model, const Controller& controller);
+  // The RegionMap index a valuation's region bits encode, or -1 (no bits, or an unused code).
+  int region(const std::vector<bool>& valuation) const;
+  std::string region_name(int region) const;  // "#3" when the model has no names
+};
+
+}  // namespace mnemo

@@ -1,0 +1,113 @@
+#include "sim/report.hpp"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+namespace mnemo::sim {
+
+namespace {
+
+using nlohmann::json;
+
+std::string region_name(const ltlmop::RegionMap& map, int r) {
+  return r >= 0 && r < static_cast<int>(map.regions.size()) ? map.regions[static_cast<std::size_t>(r)].name : "";
+}
+
+json region_json(const ltlmop::RegionMap& map, int r) { return r < 0 ? json(nullptr) : json(region_name(map, r)); }
+
+struct Arrival {
+  double time;
+  int region;
+};
+
+std::vector<Arrival> arrivals(const SimulationResult& result) {
+  std::vector<Arrival> out;
+  int last = -2;
+  for (const auto& row : result.trace)
+    if (row.region != last) {
+      if (row.region >= 0) out.push_back({row.time, row.region});
+      last = row.region;
+    }
+  return out;
+}
+
+}  // namespace
+
+std::string trace_jsonl(const SimulationResult& result, const ltlmop::RegionMap& map) {
+  std::string out;
+  for (const auto& row : result.trace) {
+    json props = json::object();
+    for (std::size_t c = 0; c < result.columns.size(); ++c) props[result.columns[c]] = static_cast<bool>(row.values[c]);
+    json line = {{"t", row.time},
+                 {"x", row.pose.x},
+                 {"y", row.pose.y},
+                 {"region", region_json(map, row.region)},
+                 {"state", row.state},
+                 {"chosen", row.chosen},
+                 {"target", region_json(map, row.target_region)},
+                 {"props", props}};
+    out += line.dump();
+    out += '\n';
+  }
+  return out;
+}
+
+std::string summary_json(const SimulationResult& result, const ltlmop::RegionMap& map) {
+  json goals = json::array();
+  for (std::size_t g = 0; g < result.num_goals; ++g) {
+    json times = json::array();
+    std::string text;
+    for (const auto& r : result.goals)
+      if (r.goal == static_cast<int>(g)) times.push_back(r.time), text = r.text;
+    goals.push_back({{"goal", g}, {"text", text}, {"reached", times}});
+  }
+  auto changes = [](const std::vector<std::string>& names, const std::vector<PropositionChange>& all, const char* on,
+                    const char* off) {
+    json out = json::array();
+    for (const auto& name : names) {
+      json up = json::array(), down = json::array();
+      for (const auto& c : all)
+        if (c.name == name) (c.value ? up : down).push_back(c.time);
+      out.push_back({{"name", name}, {on, up}, {off, down}});
+    }
+    return out;
+  };
+  json visits = json::array();
+  for (const auto& a : arrivals(result)) visits.push_back({{"t", a.time}, {"region", region_name(map, a.region)}});
+  json violations = json::array();
+  for (const auto& v : result.violations)
+    violations.push_back({{"t", v.time}, {"from", v.from_state}, {"to", v.to_state}, {"requirement", v.requirement},
+                          {"line", v.where.line}, {"states", v.states}});
+  json s = {{"seed", result.seed},
+            {"duration", result.duration},
+            {"ticks", result.trace.size()},
+            {"commits", result.commits.size()},
+            {"rechoices_during_motion", result.rechoices_during_motion},
+            {"distance", result.distance},
+            {"wall_seconds", result.wall_seconds},
+            {"goals", goals},
+            {"memory", changes(result.model.memory, result.memory_changes, "set", "reset")},
+            {"actions", changes(result.model.actions, result.action_changes, "on", "off")},
+            {"arrivals", visits},
+            {"violations", violations},
+            {"warnings", result.warnings}};
+  return s.dump(2) + "\n";
+}
+
+std::string summary_text(const SimulationResult& result, const ltlmop::RegionMap& map) {
+  std::string out = fmt::format("simulated {:.1f} s in {:.3f} s ({} ticks, {} steps committed, {} re-choices during motion)\n",
+                                result.duration, result.wall_seconds, result.trace.size(), result.commits.size(),
+                                result.rechoices_during_motion);
+  std::vector<int> count(result.num_goals, 0);
+  for (const auto& g : result.goals) ++count[static_cast<std::size_t>(g.goal)];
+  for (std::size_t g = 0; g < result.num_goals; ++g) out += fmt::format("goal {} reached {} times\n", g, count[g]);
+  for (const auto& m : result.memory_changes)
+    out += fmt::format("{:8.2f} s  {} {} in {}\n", m.time, m.name, m.value ? "set" : "reset", region_name(map, m.region));
+  for (const auto& v : result.violations)
+    out += fmt::format("{:8.2f} s  VIOLATION of {} ({})\n", v.time, v.requirement, v.states);
+  for (const auto& w : result.warnings) out += "warning: " + w + "\n";
+  return out;
+}
+
+}  // namespace mnemo::sim

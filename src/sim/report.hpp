@@ -1,0 +1,21 @@
+// What a run wrote down, as text: the trace (JSON lines, one a tick) and the summary (one JSON
+// object; also a few lines for a terminal).
+//
+// Trace line: {"t", "x", "y", "region", "state", "chosen", "target", "props": {name: bool, ...}}
+// with the sensors as read that tick and the outputs of the current state. Summary: the goals
+// reached, each memory proposition's set and reset times, the actions' switching times, the
+// arrivals in regions, the monitor's violations, warnings and run figures.
+#pragma once
+
+#include <string>
+
+#include "ltlmop/region_map.hpp"
+#include "sim/simulate.hpp"
+
+namespace mnemo::sim {
+
+std::string trace_jsonl(const SimulationResult& result, const ltlmop::RegionMap& map);
+std::string summary_json(const SimulationResult& result, const ltlmop::RegionMap& map);
+std::string summary_text(const SimulationResult& result, const ltlmop::RegionMap& map);
+
+}  // namespace mnemo::sim

@@ -1,0 +1,281 @@
+#include "sim/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "io/text_file.hpp"
+#include "sim/geometry.hpp"
+#include "sim/located_json.hpp"
+
+namespace mnemo::sim {
+
+namespace {
+
+using nlohmann::json;
+
+class Reader {
+ public:
+  explicit Reader(const LocatedJson& doc) : doc_(doc) {}
+
+  [[noreturn]] void fail(const std::string& ptr, const std::string& message, std::vector<std::string> notes = {}) const {
+    throw InputError(doc_.at(ptr), message, std::move(notes));
+  }
+
+  const json& object(const std::string& ptr, const json& v, const std::vector<std::string>& keys) const {
+    if (!v.is_object()) fail(ptr, "expected an object here");
+    for (auto it = v.begin(); it != v.end(); ++it)
+      if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) {
+        std::vector<std::string> notes;
+        std::string near = closest_name(it.key(), keys);
+        if (!near.empty()) notes.push_back("did you mean '" + near + "'?");
+        std::string all;
+        for (const auto& k : keys) all += (all.empty() ? "" : ", ") + k;
+        notes.push_back("expected one of: " + all);
+        fail(ptr + "/" + it.key(), "unknown key '" + it.key() + "'", notes);
+      }
+    return v;
+  }
+
+  double number(const std::string& ptr, const json& v, double min, bool strictly_above = false) const {
+    if (!v.is_number()) fail(ptr, "expected a number");
+    double d = v.get<double>();
+    if (d < min || (strictly_above && d <= min))
+      fail(ptr, "value " + v.dump() + " out of range",
+           {std::string("expected a number ") + (strictly_above ? "above " : "at least ") + json(min).dump()});
+    return d;
+  }
+  bool boolean(const std::string& ptr, const json& v) const {
+    if (!v.is_boolean()) fail(ptr, "expected true or false");
+    return v.get<bool>();
+  }
+  std::string string(const std::string& ptr, const json& v) const {
+    if (!v.is_string() || v.get<std::string>().empty()) fail(ptr, "expected a non-empty string (a name)");
+    return v.get<std::string>();
+  }
+
+  SourceLocation at(const std::string& ptr) const { return doc_.at(ptr); }
+
+ private:
+  const LocatedJson& doc_;
+};
+
+SensorEvent read_event(const Reader& rd, const std::string& ptr, const json& e) {
+  SensorEvent ev;
+  ev.where = rd.at(ptr);
+  if (!e.is_object()) rd.fail(ptr, "expected an event object", {"expected e.g. {\"sensor\": \"truck\", \"at\": 3.0, \"value\": true}"});
+  if (!e.contains("sensor")) rd.fail(ptr, "event without a \"sensor\"", {"expected a key \"sensor\" naming the sensor"});
+  ev.sensor = rd.string(ptr + "/sensor", e["sensor"]);
+  auto window = [&] {
+    if (e.contains("from")) ev.from = rd.number(ptr + "/from", e["from"], 0);
+    if (e.contains("to")) ev.to = rd.number(ptr + "/to", e["to"], 0);
+    if (ev.to <= ev.from) rd.fail(ptr + "/to", "the window ends before it begins", {"expected \"to\" above \"from\""});
+  };
+  if (e.contains("at")) {
+    ev.kind = SensorEvent::Kind::At;
+    rd.object(ptr, e, {"sensor", "at", "value"});
+    ev.at = rd.number(ptr + "/at", e["at"], 0);
+    if (e.contains("value")) ev.value = rd.boolean(ptr + "/value", e["value"]);
+  } else if (e.contains("while_in")) {
+    ev.kind = SensorEvent::Kind::WhileIn;
+    rd.object(ptr, e, {"sensor", "while_in", "from", "to"});
+    ev.region = rd.string(ptr + "/while_in", e["while_in"]);
+    ev.region_where = rd.at(ptr + "/while_in");
+    window();
+  } else if (e.contains("on_entry")) {
+    ev.kind = SensorEvent::Kind::OnEntry;
+    rd.object(ptr, e, {"sensor", "on_entry", "delay", "length", "count"});
+    ev.region = rd.string(ptr + "/on_entry", e["on_entry"]);
+    ev.region_where = rd.at(ptr + "/on_entry");
+    if (e.contains("delay")) ev.delay = rd.number(ptr + "/delay", e["delay"], 0);
+    if (!e.contains("length")) rd.fail(ptr, "pulse without a \"length\"", {"expected \"length\": the pulse's seconds"});
+    ev.length = rd.number(ptr + "/length", e["length"], 0, true);
+    if (e.contains("count")) {
+      if (!e["count"].is_number_integer() || e["count"].get<long long>() < 1)
+        rd.fail(ptr + "/count", "expected a whole number of pulses, at least 1");
+      ev.count = static_cast<int>(std::min<long long>(e["count"].get<long long>(), 1 << 30));
+    }
+  } else if (e.contains("random")) {
+    ev.kind = SensorEvent::Kind::Random;
+    rd.object(ptr, e, {"sensor", "random", "from", "to"});
+    const json& r = rd.object(ptr + "/random", e["random"], {"mean_gap", "length"});
+    if (!r.contains("mean_gap") || !r.contains("length"))
+      rd.fail(ptr + "/random", "random pulses need \"mean_gap\" and \"length\"",
+              {"expected e.g. \"random\": {\"mean_gap\": 30, \"length\": 0.2}"});
+    ev.mean_gap = rd.number(ptr + "/random/mean_gap", r["mean_gap"], 0, true);
+    ev.length = rd.number(ptr + "/random/length", r["length"], 0, true);
+    window();
+  } else if (e.contains("from") || e.contains("to")) {
+    ev.kind = SensorEvent::Kind::Window;
+    rd.object(ptr, e, {"sensor", "from", "to"});
+    if (!e.contains("from") || !e.contains("to")) rd.fail(ptr, "a window needs both \"from\" and \"to\"");
+    window();
+  } else {
+    rd.fail(ptr, "event of unknown kind",
+            {"expected one of the keys \"at\", \"from\"/\"to\", \"while_in\", \"on_entry\", \"random\""});
+  }
+  return ev;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& path) {
+  LocatedJson doc(text, path);
+  Reader rd(doc);
+  const json& top = rd.object("", doc.value(),
+                              {"duration", "rate", "speed", "seed", "start", "actions", "sensors", "events"});
+  Scenario sc;
+  sc.path = path;
+  sc.start_where = SourceLocation::whole_file(path);
+  if (top.contains("duration")) sc.duration = rd.number("/duration", top["duration"], 0, true);
+  if (top.contains("rate")) sc.rate = rd.number("/rate", top["rate"], 0, true);
+  if (sc.duration * sc.rate > 1e8) rd.fail("/duration", "too many ticks", {"expected duration * rate at most 1e8"});
+  if (top.contains("speed")) sc.speed = rd.number("/speed", top["speed"], 0, true);
+  if (top.contains("seed")) {
+    const json& s = top["seed"];
+    if (!s.is_number_integer() || (s.is_number_integer() && !s.is_number_unsigned() && s.get<long long>() < 0))
+      rd.fail("/seed", "expected a whole number at least 0");
+    sc.seed = s.get<std::uint64_t>();
+  }
+  if (top.contains("start")) {
+    sc.start_where = rd.at("/start");
+    const json& s = rd.object("/start", top["start"], {"region", "x", "y"});
+    if (s.contains("region")) {
+      if (s.contains("x") || s.contains("y")) rd.fail("/start", "give the start as a region or as x and y, not both");
+      sc.start_region = rd.string("/start/region", s["region"]);
+      sc.start_where = rd.at("/start/region");
+    } else if (s.contains("x") && s.contains("y")) {
+      if (!s["x"].is_number()) rd.fail("/start/x", "expected a number");
+      if (!s["y"].is_number()) rd.fail("/start/y", "expected a number");
+      sc.start_point = Pose{s["x"].get<double>(), s["y"].get<double>()};
+    } else {
+      rd.fail("/start", "the start needs a \"region\" or both \"x\" and \"y\"");
+    }
+  }
+  for (const char* key : {"actions", "sensors"}) {
+    if (!top.contains(key)) continue;
+    std::string ptr = std::string("/") + key;
+    const json& m = top[key];
+    if (!m.is_object()) rd.fail(ptr, "expected an object of names and true/false");
+    for (auto it = m.begin(); it != m.end(); ++it) {
+      bool v = rd.boolean(ptr + "/" + it.key(), it.value());
+      (std::string(key) == "actions" ? sc.initial_actions : sc.initial_sensors)[it.key()] = v;
+      sc.name_where[std::string(key) + ":" + it.key()] = rd.at(ptr + "/" + it.key());
+    }
+  }
+  if (top.contains("events")) {
+    const json& evs = top["events"];
+    if (!evs.is_array()) rd.fail("/events", "expected an array of events");
+    for (std::size_t i = 0; i < evs.size(); ++i) sc.events.push_back(read_event(rd, "/events/" + std::to_string(i), evs[i]));
+  }
+  return sc;
+}
+
+Scenario read_scenario(const std::string& path) { return parse_scenario(read_text_file(path), path); }
+
+namespace {
+
+[[noreturn]] void unknown(const SourceLocation& where, const std::string& what, const std::string& name,
+                          const std::vector<std::string>& known) {
+  std::vector<std::string> notes;
+  std::string near = closest_name(name, known);
+  if (!near.empty()) notes.push_back("did you mean '" + near + "'?");
+  std::string all;
+  for (const auto& k : known) all += (all.empty() ? "" : ", ") + k;
+  notes.push_back(known.empty() ? "the controller has no " + what + "s" : "expected one of: " + all);
+  throw InputError(where, "unknown " + what + " '" + name + "'", notes);
+}
+
+}  // namespace
+
+Pose check_scenario(Scenario& sc, const ExecutionModel& model, const MapGeometry& geo) {
+  const auto& map = geo.map();
+  std::vector<std::string> places;
+  for (int r : geo.places()) places.push_back(map.regions[static_cast<std::size_t>(r)].name);
+  auto region_index = [&](const std::string& name, const SourceLocation& where) {
+    for (int r : geo.places())
+      if (map.regions[static_cast<std::size_t>(r)].name == name) return r;
+    unknown(where, "region", name, places);
+  };
+  auto is = [](const std::vector<std::string>& v, const std::string& n) { return std::find(v.begin(), v.end(), n) != v.end(); };
+  for (auto& ev : sc.events) {
+    if (!is(model.sensors, ev.sensor)) unknown(ev.where, "sensor", ev.sensor, model.sensors);
+    if (!ev.region.empty()) ev.region_index = region_index(ev.region, ev.region_where);
+  }
+  for (const auto& [name, v] : sc.initial_sensors)
+    if (!is(model.sensors, name)) unknown(sc.name_where.at("sensors:" + name), "sensor", name, model.sensors);
+  for (const auto& [name, v] : sc.initial_actions)
+    if (!is(model.actions, name)) unknown(sc.name_where.at("actions:" + name), "action", name, model.actions);
+  if (sc.start_point) {
+    if (geo.locate(*sc.start_point) < 0 || !geo.strictly_inside(*sc.start_point, geo.locate(*sc.start_point)))
+      throw InputError(sc.start_where, "the start point is not inside a region of the map",
+                       {"expected a point strictly inside one region, outside every obstacle"});
+    return *sc.start_point;
+  }
+  if (geo.places().empty()) throw InputError(SourceLocation::whole_file(map.path), "the map has no regions");
+  int r = sc.start_region ? region_index(*sc.start_region, sc.start_where) : geo.places().front();
+  return geo.interior_point(r);
+}
+
+ScenarioSensors::ScenarioSensors(const Scenario& scenario, std::uint64_t seed, double duration)
+    : scenario_(scenario), pulses_(scenario.events.size()) {
+  for (std::size_t i = 0; i < scenario.events.size(); ++i) {
+    const auto& ev = scenario.events[i];
+    if (ev.kind != SensorEvent::Kind::Random) continue;
+    std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), static_cast<std::uint32_t>(i)};
+    std::mt19937_64 rng(seq);
+    const double end = std::min(ev.to, duration);
+    for (double t = ev.from;;) {
+      double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // in [0, 1)
+      t += -ev.mean_gap * std::log1p(-u);
+      if (t >= end) break;
+      pulses_[i].emplace_back(t, std::min(t + ev.length, end));
+      t += ev.length;
+    }
+  }
+}
+
+void ScenarioSensors::advance(double time, int robot_region) {
+  time_ = time;
+  const bool entered = !started_ || robot_region != region_;
+  started_ = true;
+  region_ = robot_region;
+  if (!entered) return;
+  for (std::size_t i = 0; i < scenario_.events.size(); ++i) {
+    const auto& ev = scenario_.events[i];
+    if (ev.kind != SensorEvent::Kind::OnEntry || ev.region_index != robot_region) continue;
+    if (ev.count >= 0 && static_cast<int>(pulses_[i].size()) >= ev.count) continue;
+    pulses_[i].emplace_back(time + ev.delay, time + ev.delay + ev.length);
+  }
+}
+
+bool ScenarioSensors::value(const std::string& sensor) const {
+  bool base = false;
+  if (auto it = scenario_.initial_sensors.find(sensor); it != scenario_.initial_sensors.end()) base = it->second;
+  double last_at = -1;
+  for (std::size_t i = 0; i < scenario_.events.size(); ++i) {
+    const auto& ev = scenario_.events[i];
+    if (ev.sensor != sensor) continue;
+    switch (ev.kind) {
+      case SensorEvent::Kind::At:
+        if (ev.at <= time_ && ev.at >= last_at) base = ev.value, last_at = ev.at;
+        break;
+      case SensorEvent::Kind::Window:
+        if (ev.from <= time_ && time_ < ev.to) return true;
+        break;
+      case SensorEvent::Kind::WhileIn:
+        if (ev.region_index == region_ && ev.from <= time_ && time_ < ev.to) return true;
+        break;
+      case SensorEvent::Kind::OnEntry:
+      case SensorEvent::Kind::Random:
+        for (auto [b, e] : pulses_[i])
+          if (b <= time_ && time_ < e) return true;
+        break;
+    }
+  }
+  return base;
+}
+
+bool ScenarioSensors::read(const std::string& sensor) { return value(sensor); }
+
+}  // namespace mnemo::sim

@@ -1,0 +1,3 @@
+mnemo_test(sim_tests
+  SOURCES test_motion.cpp
+  DEPS mnemo_sim)

@@ -1,0 +1,97 @@
+// Small hand-made maps and controllers for the simulator's tests (the .regions reader and the
+// synthesizer are other stages; these tests must not depend on them).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "automaton/controller.hpp"
+#include "exec/execution_model.hpp"
+#include "ltlmop/region_map.hpp"
+
+namespace mnemo::test {
+
+inline ltlmop::Region region(std::string name, std::vector<ltlmop::Point> outline, std::array<int, 3> color = {200, 200, 200}) {
+  ltlmop::Region r;
+  r.name = std::move(name);
+  r.outline = std::move(outline);
+  r.color = color;
+  r.where = {"test.regions", 1, 1, 1, r.name};
+  return r;
+}
+
+inline ltlmop::Region rect(std::string name, double x0, double y0, double x1, double y1, std::array<int, 3> color = {200, 200, 200}) {
+  return region(std::move(name), {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, color);
+}
+
+inline void adjoin(ltlmop::RegionMap& map, int a, int b, std::vector<ltlmop::Face> faces) {
+  map.adjacency.push_back({std::min(a, b), std::max(a, b), std::move(faces)});
+}
+
+// A non-convex map: an L-shaped hall, a room A beside its arm and a room B in its elbow, B with a
+// pillar (an obstacle, and a hole in B). Regions: 0 boundary, 1 hall, 2 A, 3 B, 4 pillar.
+//
+//   (0,0)         (200,0)      (300,0)
+//     +--------------+-----------+
+//     |   hall       |     A     |
+//     |      (100,100)+----------+ (300,100)
+//     |       |          B       |
+//     |       |      [pillar]    |
+//     +-------+------------------+
+//   (0,200) (100,200)          (300,200)
+inline ltlmop::RegionMap l_map() {
+  ltlmop::RegionMap map;
+  map.path = "test.regions";
+  map.regions.push_back(rect("boundary", 0, 0, 300, 200));
+  map.boundary = 0;
+  map.regions.push_back(region("hall", {{0, 0}, {200, 0}, {200, 100}, {100, 100}, {100, 200}, {0, 200}}, {255, 220, 150}));
+  map.regions.push_back(rect("A", 200, 0, 300, 100, {150, 200, 255}));
+  auto b = rect("B", 100, 100, 300, 200, {170, 240, 170});
+  b.holes.push_back({{180, 130}, {220, 130}, {220, 170}, {180, 170}});
+  map.regions.push_back(b);
+  auto pillar = rect("pillar", 180, 130, 220, 170, {60, 60, 60});
+  pillar.obstacle = true;
+  map.regions.push_back(pillar);
+  adjoin(map, 1, 2, {{{200, 0}, {200, 100}}});
+  adjoin(map, 1, 3, {{{100, 100}, {200, 100}}, {{100, 100}, {100, 200}}});
+  adjoin(map, 2, 3, {{{200, 100}, {300, 100}}});
+  return map;
+}
+
+// Two rooms side by side: 0 r1 = [0,100]x[0,100], 1 r2 = [100,200]x[0,100] (no boundary).
+inline ltlmop::RegionMap two_rooms() {
+  ltlmop::RegionMap map;
+  map.path = "two.regions";
+  map.regions.push_back(rect("r1", 0, 0, 100, 100, {255, 200, 200}));
+  map.regions.push_back(rect("r2", 100, 0, 200, 100, {200, 200, 255}));
+  adjoin(map, 0, 1, {{{100, 0}, {100, 100}}});
+  return map;
+}
+
+// A controller over the columns order (input), m_order, bit0 (r1 = 0, r2 = 1).
+struct StateSpec {
+  bool order, m_order, in_r2;
+  std::vector<int> successors;
+};
+
+inline Controller order_controller(const std::vector<StateSpec>& states, std::vector<int> initial = {0}) {
+  Controller c;
+  c.variables = {"order", "m_order", "bit0"};
+  c.num_inputs = 1;
+  for (const auto& s : states) c.states.push_back({{s.order, s.m_order, s.in_r2}, "0", s.successors});
+  c.initial = std::move(initial);
+  return c;
+}
+
+inline ExecutionModel order_model() {
+  ExecutionModel m;
+  m.sensors = {"order"};
+  m.memory = {"m_order"};
+  m.region_bits = {"bit0"};
+  m.region_of_code = {0, 1};
+  return m;
+}
+
+}  // namespace mnemo::test

@@ -16,6 +16,13 @@ namespace mnemo {
 // Meant for small specifications (n up to about 10).
 bool explicit_realizable(const Gr1Spec& spec, InitSemantics semantics);
 
+// Both verdicts from one solve (the winning region does not depend on the semantics).
+struct ExplicitVerdicts {
+  bool standard = false;
+  bool robotics = false;
+};
+ExplicitVerdicts explicit_verdicts(const Gr1Spec& spec);
+
 struct VerifyResult {
   bool ok = true;
   std::string violation;  // the first violation found, in words, naming states and requirements

@@ -25,11 +25,14 @@ struct ExplicitGame {
   std::size_t state(std::size_t x, std::size_t y) const { return x | (y << num_inputs); }
 };
 
-std::vector<char> on_pairs(const Formula& f, const ExplicitGame& g) {
+// f on every pair that `needed` selects (the others stay false: cpre never reads them).
+template <class Needed>
+std::vector<char> on_pairs(const Formula& f, const ExplicitGame& g, Needed needed) {
   CompiledFormula c(f);
-  std::vector<char> r(g.size * g.size);
+  std::vector<char> r(g.size * g.size, 0);
   for (std::size_t v = 0; v < g.size; ++v)
-    for (std::size_t w = 0; w < g.size; ++w) r[v * g.size + w] = c(g.valuation[v], g.valuation[w]) ? 1 : 0;
+    for (std::size_t w = 0; w < g.size; ++w)
+      if (needed(v, w)) r[v * g.size + w] = c(g.valuation[v], g.valuation[w]) ? 1 : 0;
   return r;
 }
 
@@ -48,10 +51,17 @@ ExplicitGame build_game(const Gr1Spec& spec) {
   g.valuation.resize(g.size);
   for (std::size_t s = 0; s < g.size; ++s)
     for (int k = 0; k < spec.num_vars(); ++k) g.valuation[s].push_back(((s >> k) & 1) != 0);
-  g.env_safe = on_pairs(spec.conjunction(Part::EnvTrans), g);
-  g.sys_safe = on_pairs(spec.conjunction(Part::SysTrans), g);
-  for (const Formula& f : spec.livenesses(Part::EnvLiveness)) g.env_live.push_back(on_pairs(f, g));
-  for (const Formula& f : spec.livenesses(Part::SysLiveness)) g.sys_live.push_back(on_pairs(f, g));
+  // cpre reads rho_e at y' = 0 only (it reads no primed outputs), rho_s only where rho_e holds and
+  // the livenesses only where both do: evaluating nothing else saves most of the work.
+  const std::size_t outputs_mask = ((std::size_t{1} << g.num_outputs) - 1) << g.num_inputs;
+  const std::size_t inputs_mask = (std::size_t{1} << g.num_inputs) - 1;
+  g.env_safe = on_pairs(spec.conjunction(Part::EnvTrans), g,
+                        [&](std::size_t, std::size_t w) { return (w & outputs_mask) == 0; });
+  auto env_allows = [&](std::size_t v, std::size_t w) { return g.env_safe[v * g.size + (w & inputs_mask)] != 0; };
+  g.sys_safe = on_pairs(spec.conjunction(Part::SysTrans), g, env_allows);
+  auto both_allow = [&](std::size_t v, std::size_t w) { return g.sys_safe[v * g.size + w] != 0; };
+  for (const Formula& f : spec.livenesses(Part::EnvLiveness)) g.env_live.push_back(on_pairs(f, g, both_allow));
+  for (const Formula& f : spec.livenesses(Part::SysLiveness)) g.sys_live.push_back(on_pairs(f, g, both_allow));
   g.env_init = on_states(spec.conjunction(Part::EnvInit), g);
   g.sys_init = on_states(spec.conjunction(Part::SysInit), g);
   return g;
@@ -113,13 +123,14 @@ StateSet winning_states(const ExplicitGame& g) {
 
 }  // namespace
 
-bool explicit_realizable(const Gr1Spec& spec, InitSemantics semantics) {
+ExplicitVerdicts explicit_verdicts(const Gr1Spec& spec) {
   if (spec.num_vars() > 12)
-    throw std::invalid_argument("explicit_realizable enumerates 4^n state pairs: at most 12 variables");
+    throw std::invalid_argument("the explicit oracle enumerates 4^n state pairs: at most 12 variables");
   check_parts(spec);  // the oracle relies on rho_e and the initial conditions reading what slugs allows
   const ExplicitGame g = build_game(spec);
   const StateSet z = winning_states(g);
   const std::size_t inputs = std::size_t{1} << g.num_inputs, outputs = std::size_t{1} << g.num_outputs;
+  ExplicitVerdicts r{true, true};
   for (std::size_t x = 0; x < inputs; ++x) {
     if (!g.env_init[g.state(x, 0)]) continue;
     bool some = false, all = true;
@@ -129,9 +140,15 @@ bool explicit_realizable(const Gr1Spec& spec, InitSemantics semantics) {
       some = some || z[s];
       all = all && z[s];
     }
-    if (semantics == InitSemantics::Standard ? !some : !all) return false;
+    r.standard = r.standard && some;
+    r.robotics = r.robotics && all;
   }
-  return true;
+  return r;
+}
+
+bool explicit_realizable(const Gr1Spec& spec, InitSemantics semantics) {
+  const ExplicitVerdicts r = explicit_verdicts(spec);
+  return semantics == InitSemantics::Standard ? r.standard : r.robotics;
 }
 
 }  // namespace mnemo

@@ -75,9 +75,12 @@ class JsonReader {
       std::string key = string();
       std::string member = ptr + "/" + pointer_escape(key);
       if (obj.contains(key)) throw InputError(out_.at_offset(key_at, static_cast<int>(i_ - key_at)), "duplicate key '" + key + "'");
-      out_.spans_[member] = {key_at, static_cast<int>(i_ - key_at)};
+      out_.keys_[member] = {key_at, static_cast<int>(i_ - key_at)};
       expect(':');
+      skip();
+      std::size_t at = i_;
       obj[key] = value(member, depth + 1);
+      out_.values_[member] = {at, static_cast<int>(std::max<std::size_t>(1, i_ - at))};
       skip();
       if (i_ < s_.size() && s_[i_] == ',') {
         ++i_;
@@ -98,7 +101,7 @@ class JsonReader {
       std::string element = ptr + "/" + std::to_string(arr.size());
       std::size_t at = i_;
       arr.push_back(value(element, depth + 1));
-      out_.spans_[element] = {at, static_cast<int>(std::max<std::size_t>(1, i_ - at))};
+      out_.values_[element] = {at, static_cast<int>(std::max<std::size_t>(1, i_ - at))};
       skip();
       if (i_ < s_.size() && s_[i_] == ',') {
         ++i_;
@@ -237,8 +240,14 @@ SourceLocation LocatedJson::at_offset(std::size_t offset, int length) const {
 }
 
 SourceLocation LocatedJson::at(const std::string& pointer) const {
-  auto it = spans_.find(pointer);
-  if (it == spans_.end()) return SourceLocation::whole_file(file_);
+  auto it = values_.find(pointer);
+  if (it == values_.end()) return SourceLocation::whole_file(file_);
+  return at_offset(it->second.offset, it->second.length);
+}
+
+SourceLocation LocatedJson::key_at(const std::string& pointer) const {
+  auto it = keys_.find(pointer);
+  if (it == keys_.end()) return at(pointer);
   return at_offset(it->second.offset, it->second.length);
 }
 

@@ -1,8 +1,8 @@
 // JSON with places: a small reader that remembers where each value and each object key stands, so
 // that errors in a scenario file point at the line and column of what is wrong.
 //
-// The values are nlohmann::json; places are kept by JSON pointer ("/events/2/at"). For an object
-// member the place is its key; for an array element, the element. Strict RFC 8259 JSON, nesting
+// The values are nlohmann::json; places are kept by JSON pointer ("/events/2/at"), of each value
+// and of each member's key. Strict RFC 8259 JSON, nesting
 // limited to 256 levels so that no input can exhaust the stack.
 #pragma once
 
@@ -20,8 +20,10 @@ class LocatedJson {
   LocatedJson(const std::string& text, const std::string& file);
 
   const nlohmann::json& value() const { return value_; }
-  // The place of the value at `pointer` (its key for a member), or the whole file when unknown.
+  // The place of the value at `pointer`, or the whole file when unknown.
   SourceLocation at(const std::string& pointer) const;
+  // The place of a member's key (of the value itself for an array element).
+  SourceLocation key_at(const std::string& pointer) const;
   SourceLocation at_offset(std::size_t offset, int length) const;
 
  private:
@@ -31,7 +33,7 @@ class LocatedJson {
     std::size_t offset;
     int length;
   };
-  std::map<std::string, Span> spans_;
+  std::map<std::string, Span> values_, keys_;
   friend class JsonReader;
 };
 

@@ -32,7 +32,7 @@ class Reader {
         std::string all;
         for (const auto& k : keys) all += (all.empty() ? "" : ", ") + k;
         notes.push_back("expected one of: " + all);
-        fail(ptr + "/" + it.key(), "unknown key '" + it.key() + "'", notes);
+        throw InputError(doc_.key_at(ptr + "/" + it.key()), "unknown key '" + it.key() + "'", notes);
       }
     return v;
   }
@@ -55,6 +55,7 @@ class Reader {
   }
 
   SourceLocation at(const std::string& ptr) const { return doc_.at(ptr); }
+  SourceLocation key_at(const std::string& ptr) const { return doc_.key_at(ptr); }
 
  private:
   const LocatedJson& doc_;
@@ -66,6 +67,7 @@ SensorEvent read_event(const Reader& rd, const std::string& ptr, const json& e) 
   if (!e.is_object()) rd.fail(ptr, "expected an event object", {"expected e.g. {\"sensor\": \"truck\", \"at\": 3.0, \"value\": true}"});
   if (!e.contains("sensor")) rd.fail(ptr, "event without a \"sensor\"", {"expected a key \"sensor\" naming the sensor"});
   ev.sensor = rd.string(ptr + "/sensor", e["sensor"]);
+  ev.sensor_where = rd.at(ptr + "/sensor");
   auto window = [&] {
     if (e.contains("from")) ev.from = rd.number(ptr + "/from", e["from"], 0);
     if (e.contains("to")) ev.to = rd.number(ptr + "/to", e["to"], 0);
@@ -160,7 +162,7 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     for (auto it = m.begin(); it != m.end(); ++it) {
       bool v = rd.boolean(ptr + "/" + it.key(), it.value());
       (std::string(key) == "actions" ? sc.initial_actions : sc.initial_sensors)[it.key()] = v;
-      sc.name_where[std::string(key) + ":" + it.key()] = rd.at(ptr + "/" + it.key());
+      sc.name_where[std::string(key) + ":" + it.key()] = rd.key_at(ptr + "/" + it.key());
     }
   }
   if (top.contains("events")) {
@@ -199,7 +201,7 @@ Pose check_scenario(Scenario& sc, const ExecutionModel& model, const MapGeometry
   };
   auto is = [](const std::vector<std::string>& v, const std::string& n) { return std::find(v.begin(), v.end(), n) != v.end(); };
   for (auto& ev : sc.events) {
-    if (!is(model.sensors, ev.sensor)) unknown(ev.where, "sensor", ev.sensor, model.sensors);
+    if (!is(model.sensors, ev.sensor)) unknown(ev.sensor_where, "sensor", ev.sensor, model.sensors);
     if (!ev.region.empty()) ev.region_index = region_index(ev.region, ev.region_where);
   }
   for (const auto& [name, v] : sc.initial_sensors)

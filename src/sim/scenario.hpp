@@ -27,6 +27,7 @@ struct SensorEvent {
   Kind kind = Kind::At;
   std::string sensor;
   SourceLocation where;         // the event in the file
+  SourceLocation sensor_where;  // its sensor's name
   double at = 0;                // At: when the value is set
   bool value = true;            // At
   double from = 0, to = 1e300;  // Window, WhileIn, Random: when the event may be active

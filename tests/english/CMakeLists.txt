@@ -1,1 +1,2 @@
 # tests of src/english (see tests/CMakeLists.txt for mnemo_test)
+mnemo_test(test_english_table1 SOURCES test_table1.cpp DEPS mnemo_english)

@@ -1,0 +1,159 @@
+#include "english/compile.hpp"
+
+#include <filesystem>
+#include <sstream>
+#include <unordered_map>
+
+#include "english/lexer.hpp"
+#include "english/meaning.hpp"
+#include "english/parser.hpp"
+#include "ltlmop/region_encoding.hpp"
+
+namespace mnemo::english {
+
+namespace {
+
+// f with every atom replaced: shared subformulas are rewritten once.
+class Substitution {
+ public:
+  explicit Substitution(std::function<Formula(int, bool)> atom) : atom_(std::move(atom)) {}
+  Formula operator()(const Formula& f) {
+    auto it = memo_.find(f.get());
+    if (it != memo_.end()) return it->second;
+    Formula out;
+    switch (f->op) {
+      case Op::False:
+      case Op::True: out = f; break;
+      case Op::Atom: out = atom_(f->var, f->primed); break;
+      case Op::Not: out = f_not((*this)(f->lhs)); break;
+      case Op::And: out = f_and((*this)(f->lhs), (*this)(f->rhs)); break;
+      case Op::Or: out = f_or((*this)(f->lhs), (*this)(f->rhs)); break;
+      case Op::Xor: out = f_xor((*this)(f->lhs), (*this)(f->rhs)); break;
+      case Op::Implies: out = f_implies((*this)(f->lhs), (*this)(f->rhs)); break;
+      case Op::Iff: out = f_iff((*this)(f->lhs), (*this)(f->rhs)); break;
+    }
+    memo_.emplace(f.get(), out);
+    return out;
+  }
+
+ private:
+  std::function<Formula(int, bool)> atom_;
+  std::unordered_map<const FormulaNode*, Formula> memo_;
+};
+
+}  // namespace
+
+Grammar grammar_of(const ltlmop::SpecFile& file, const CompileOptions& options) {
+  if (options.grammar) return *options.grammar;
+  auto it = file.compile_options.find("parser");
+  if (it == file.compile_options.end() || it->second == "structured") return Grammar::Structured;
+  if (it->second == "memory") return Grammar::Memory;
+  throw InputError(SourceLocation::whole_file(file.path), "unsupported parser '" + it->second + "'",
+                   {"CompileOptions: 'parser: structured' (LTLMoP's grammar) or 'parser: memory' (implicit memory)",
+                    "or choose on the command line with --grammar structured|memory"});
+}
+
+CompiledTask compile_task(const std::string& spec_path, const CompileOptions& options) {
+  ltlmop::SpecFile file = ltlmop::read_spec_file(spec_path);
+  if (file.region_file.empty())
+    throw InputError(SourceLocation::whole_file(spec_path), "the task names no region file",
+                     {"add a 'RegionFile:' header followed by the .regions file's relative path"});
+  std::string region_path = file.region_path();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(region_path, ec))
+    throw InputError(file.region_file_where, "region file '" + file.region_file + "' does not exist",
+                     {"looked for " + region_path, "RegionFile: is relative to the .spec file's folder"});
+  ltlmop::RegionMap map = ltlmop::read_region_map(region_path);
+  return compile_spec(file, map, options);
+}
+
+CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap& map, const CompileOptions& options) {
+  CompiledTask task;
+  task.grammar = grammar_of(file, options);
+  task.file = file;
+
+  // Layer 1: sentences.
+  std::vector<Sentence> sentences = parse_sentences(split_sentences(file.spec, file.path), task.grammar);
+
+  // Layer 2: meaning, over the task's propositions with each region a proposition.
+  Vocabulary v;
+  for (const auto& p : file.sensors) {
+    if (p.enabled) v.add(p.name, PropKind::Sensor);
+    else v.disabled.push_back(p.name);
+  }
+  for (const auto& p : file.actions) {
+    if (p.enabled) v.add(p.name, PropKind::Action);
+    else v.disabled.push_back(p.name);
+  }
+  for (const auto& p : file.customs) v.add(p.name, PropKind::Custom);
+  for (int i : map.proposition_regions()) {
+    const std::string& name = map.regions[static_cast<std::size_t>(i)].name;
+    if (v.find(name) >= 0)
+      throw InputError(map.regions[static_cast<std::size_t>(i)].where,
+                       "region '" + name + "' has the name of a proposition of the task",
+                       {"rename the region or the proposition"});
+    v.add(name, PropKind::Region);
+    task.regions.push_back(name);
+  }
+  v.add("stay_there", PropKind::Stay);
+  Translation t = translate(sentences, std::move(v), MeaningOptions{task.grammar, options.stay_there});
+  task.task_names = t.vocabulary.names();
+
+  // Layer 3: the GR(1) variables (sensors, actions, customs, memories, bits) and the encoding.
+  const auto& props = t.vocabulary.propositions();
+  std::vector<int> to_spec(props.size(), -1);
+  auto declare = [&](PropKind kind, Owner owner) {
+    for (std::size_t i = 0; i < props.size(); ++i)
+      if (props[i].kind == kind) to_spec[i] = task.spec.add_variable(props[i].name, owner);
+  };
+  declare(PropKind::Sensor, Owner::Env);
+  declare(PropKind::Action, Owner::Sys);
+  declare(PropKind::Custom, Owner::Sys);
+  declare(PropKind::Memory, Owner::Sys);
+  ltlmop::RegionEncoding encoding(map, task.spec);
+  Substitution encode([&](int var, bool primed) -> Formula {
+    const TaskProposition& p = props[static_cast<std::size_t>(var)];
+    if (p.kind == PropKind::Stay) return encoding.stay();
+    if (p.kind == PropKind::Region) return encoding.in_region(encoding.find(p.name), primed);
+    return f_atom(to_spec[static_cast<std::size_t>(var)], primed);
+  });
+
+  for (std::size_t i = 0; i < sentences.size(); ++i) {
+    const Sentence& s = sentences[i];
+    CompiledSentence out;
+    out.index = s.index;
+    out.where = s.source.where();
+    out.text = s.source.text;
+    out.form = s.form;
+    for (const auto& r : t.sentences[i].requirements) {
+      auto& part = task.spec[r.part];
+      out.requirements.push_back({r.part, r.formula, part.size()});
+      part.push_back({encode(r.formula), out.where, s.index});
+    }
+    task.sentences.push_back(std::move(out));
+  }
+  for (const auto& m : t.memories)
+    task.memories.push_back({m.name, m.remembers, to_spec[static_cast<std::size_t>(m.var)], m.sentence,
+                             m.stay && options.stay_there});
+  encoding.add_topology(task.spec);
+  check_parts(task.spec);
+  return task;
+}
+
+int count_task_words(const CompiledTask& task) {
+  int words = 0;
+  for (const auto& s : task.sentences) {
+    if (s.form == Form::EnvStarts || s.form == Form::RobotStarts) continue;
+    bool environment_only = !s.requirements.empty();
+    for (const auto& r : s.requirements)
+      environment_only = environment_only && (r.part == Part::EnvInit || r.part == Part::EnvTrans ||
+                                              r.part == Part::EnvLiveness);
+    if (environment_only) continue;
+    std::istringstream in(s.text);
+    std::string w;
+    while (in >> w) ++words;
+  }
+  return words;
+}
+
+}  // namespace mnemo::english

@@ -1,0 +1,74 @@
+// The compiler from a structured-English task (.spec + .regions) to a GR(1) specification: the one
+// entry point the command line uses (layer 3 of 3: files, variables, regions, assembly).
+//
+//   read the .spec -> cut sentences -> parse (parser.hpp) -> meaning (meaning.hpp, table1.cpp)
+//   -> variables: sensors, then actions, customs, memory propositions, then the region bits
+//   -> regions and "stay there" encoded on the bits (LTLMoP's use_region_bit_encoding), topology,
+//      valid codes -> one Gr1Spec whose requirements point back at their sentences
+//      (origin = sentence index, where = file:line:column).
+// Which grammar: CompileOptions.grammar, else the file's `parser:` option (`memory` = the paper's
+// grammar with implicit memory; `structured` or none = LTLMoP's).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "english/ast.hpp"
+#include "gr1/spec.hpp"
+#include "ltlmop/region_map.hpp"
+#include "ltlmop/spec_file.hpp"
+
+namespace mnemo::english {
+
+struct CompileOptions {
+  std::optional<Grammar> grammar;  // overrides the file's parser: option
+  bool stay_there = true;          // false: leave out the stays (to show the forgetting)
+};
+
+struct CompiledRequirement {
+  Part part;
+  Formula formula;    // over CompiledTask::task_names: regions by name, `stay_there`
+  std::size_t index;  // its place in spec[part]
+};
+
+struct CompiledSentence {
+  int index = 0;
+  SourceLocation where;
+  std::string text;
+  Form form = Form::Plain;
+  std::vector<CompiledRequirement> requirements;
+};
+
+struct CompiledMemory {
+  std::string name;
+  std::string remembers;  // in English
+  int var = -1;           // in spec
+  int sentence = -1;      // the first sentence that needed it
+  bool stay = false;      // sensor-triggered (a stay-there condition is added unless disabled)
+};
+
+struct CompiledTask {
+  Gr1Spec spec;
+  Grammar grammar = Grammar::Structured;
+  ltlmop::SpecFile file;
+  std::vector<std::string> regions;     // proposition regions, in code order
+  std::vector<std::string> task_names;  // names of the task-level propositions (see CompiledRequirement)
+  std::vector<CompiledSentence> sentences;
+  std::vector<CompiledMemory> memories;
+};
+
+// Reads SPEC.spec and the region file it names. Throws InputError (file:line:column) on any error.
+CompiledTask compile_task(const std::string& spec_path, const CompileOptions& options = {});
+// The same from files already read.
+CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap& map,
+                          const CompileOptions& options = {});
+
+// The grammar a file asks for (its `parser:` option), unless overridden.
+Grammar grammar_of(const ltlmop::SpecFile& file, const CompileOptions& options);
+
+// Words of the task the robot is given, as the paper counts Listing 2 (56 words) against Listing 3
+// (139): every sentence except the initial conditions and the environment assumptions.
+int count_task_words(const CompiledTask& task);
+
+}  // namespace mnemo::english

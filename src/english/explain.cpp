@@ -1,0 +1,60 @@
+#include "english/explain.hpp"
+
+#include <sstream>
+
+namespace mnemo::english {
+
+std::string part_description(Part p) {
+  switch (p) {
+    case Part::EnvInit: return "environment initial";
+    case Part::SysInit: return "system initial";
+    case Part::EnvTrans: return "environment safety";
+    case Part::SysTrans: return "system safety";
+    case Part::EnvLiveness: return "environment liveness";
+    case Part::SysLiveness: return "system liveness";
+  }
+  return "";
+}
+
+namespace {
+
+const char* temporal(Part p) {
+  switch (p) {
+    case Part::EnvInit:
+    case Part::SysInit: return "";
+    case Part::EnvTrans:
+    case Part::SysTrans: return "G ";
+    default: return "GF ";
+  }
+}
+
+}  // namespace
+
+std::string explain(const CompiledTask& task) {
+  std::ostringstream out;
+  out << task.file.path << ": " << (task.grammar == Grammar::Memory ? "grammar with implicit memory" : "LTLMoP's structured English")
+      << ", " << task.sentences.size() << " sentences\n";
+  for (const auto& s : task.sentences) {
+    out << "\n" << s.where.file << ":" << s.where.line << ":" << s.where.column << ": " << s.text << "\n";
+    const char* type = memory_type(s.form);
+    out << "  form: " << form_name(s.form);
+    if (*type) out << " (Table I type " << type << ")";
+    out << "\n";
+    for (const auto& r : s.requirements) {
+      out << "  " << part_description(r.part) << ": " << temporal(r.part) << "("
+          << to_infix(r.formula, task.task_names) << ")\n";
+    }
+  }
+  if (!task.memories.empty()) {
+    out << "\nmemory propositions:\n";
+    for (const auto& m : task.memories) {
+      out << "  " << m.name << ": remembers " << m.remembers << " (from line "
+          << task.sentences[static_cast<std::size_t>(m.sentence)].where.line << ")";
+      if (m.stay) out << "; stays there when it turns true";
+      out << "\n";
+    }
+  }
+  return out.str();
+}
+
+}  // namespace mnemo::english

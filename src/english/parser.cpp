@@ -1,0 +1,557 @@
+#include "english/parser.hpp"
+
+#include <set>
+
+namespace mnemo::english {
+
+const char* memory_type(Form f) {
+  switch (f) {
+    case Form::Once: return "1";
+    case Form::While: return "3";
+    case Form::Until: return "4";
+    case Form::OnlyOnce: return "*1";
+    case Form::EventuallyOnlyOnce: return "*2";
+    case Form::IfThenOnlyOnce: return "*3";
+    case Form::EachTime: return "*4";
+    case Form::FirstTime: return "*5";
+    default: return "";
+  }
+}
+
+const char* form_name(Form f) {
+  switch (f) {
+    case Form::Group: return "group definition";
+    case Form::EnvStarts: return "environment initial condition";
+    case Form::RobotStarts: return "robot initial condition";
+    case Form::SetReset: return "set/reset macro";
+    case Form::Toggle: return "toggle macro";
+    case Form::Plain: return "requirement";
+    case Form::IfThen: return "conditional (if ... then)";
+    case Form::Unless: return "conditional (unless)";
+    case Form::Iff: return "conditional (if and only if)";
+    case Form::Once: return "type 1 (once/after ... from now on/repeatedly)";
+    case Form::OnlyOnce: return "type *1 (only once/only after ...)";
+    case Form::EventuallyOnlyOnce: return "type *2 (eventually ... only once)";
+    case Form::While: return "type 3 (while ...)";
+    case Form::IfThenOnlyOnce: return "type *3 (if ... then ... only once)";
+    case Form::Until: return "type 4 (... until ...)";
+    case Form::EachTime: return "type *4 (after each time ...)";
+    case Form::FirstTime: return "type *5 (after the first time ...)";
+  }
+  return "";
+}
+
+namespace {
+
+// The sentence forms, keyed by their first word, for "which forms come closest".
+struct FormHint {
+  const char* first;
+  const char* text;
+  bool memory;  // grammar 2 only
+};
+const FormHint kForms[] = {
+    {"if", "if <condition> then <requirement>", false},
+    {"visit", "visit <region>  /  visit all <group>", false},
+    {"go", "go to <region> [and stay there]", false},
+    {"do", "do <action>  /  do not <action>", false},
+    {"always", "always <formula>", false},
+    {"never", "never <formula>", false},
+    {"infinitely", "infinitely often <formula>", false},
+    {"repeatedly", "repeatedly visit <region>", false},
+    {"stay", "stay there", false},
+    {"group", "group <name> is <a>, <b>, <c>", false},
+    {"env", "env starts with false|true|<formula>", false},
+    {"robot", "robot starts in <region> [with false|true|<formula>]", false},
+    {"is", "<proposition> is set on <condition> and reset on <condition>", false},
+    {"toggled", "<proposition> is toggled on <condition>", false},
+    {"unless", "<requirement> unless <condition>", false},
+    {"once", "once <condition> then <requirement> from now on", true},
+    {"after", "after <condition> then <requirement> repeatedly|until <condition>", true},
+    {"each", "after each time <condition>, <requirement>", true},
+    {"first", "after the first time <condition>, <requirement>", true},
+    {"only", "only once|only after <condition> then <requirement>", true},
+    {"while", "while <condition> then <requirement> [at least once]", true},
+    {"eventually", "eventually <requirement> only once", true},
+};
+
+const std::set<std::string> kStopWords = {
+    "you",  "the",  "it",     "robot",      "stay",       "reset",  "then", "if",   "unless",
+    "until", "from", "only",  "at",         "repeatedly", "start",  "end",  "with", "in",
+    "is",   "and",  "or",     "eventually", "after",      "once",   "each", "toggled"};
+
+const std::set<std::string> kLocatives = {"between", "near", "within"};
+
+class Parser {
+ public:
+  Parser(const SentenceSource& s, Grammar g) : s_(s), g_(g) {}
+
+  Sentence sentence(int index) {
+    Sentence out;
+    out.index = index;
+    out.source = s_;
+    parse(out);
+    if (pos_ < n()) fail(std::string("unexpected '") + tok(pos_).text + "' here", {"the sentence should end before it"});
+    return out;
+  }
+
+ private:
+  const SentenceSource& s_;
+  Grammar g_;
+  std::size_t pos_ = 0;
+
+  std::size_t n() const { return s_.tokens.size(); }
+  const Token& tok(std::size_t i) const { return s_.tokens[i]; }
+  bool is(std::size_t k, const char* w) const {
+    return pos_ + k < n() && tok(pos_ + k).kind == TokenKind::Word && tok(pos_ + k).word == w;
+  }
+  bool is_kind(std::size_t k, TokenKind kind) const { return pos_ + k < n() && tok(pos_ + k).kind == kind; }
+  bool accept(const char* w) {
+    if (!is(0, w)) return false;
+    ++pos_;
+    return true;
+  }
+  bool accept_seq(std::initializer_list<const char*> ws) {
+    std::size_t k = 0;
+    for (const char* w : ws)
+      if (!is(k++, w)) return false;
+    pos_ += ws.size();
+    return true;
+  }
+  void expect(const char* w, const std::string& context) {
+    if (!accept(w)) fail(std::string("expected '") + w + "' " + context);
+  }
+
+  std::vector<std::string> closest_forms() const {
+    std::vector<std::string> firsts;
+    for (const auto& f : kForms) firsts.push_back(f.first);
+    std::vector<std::string> notes;
+    std::string first = n() > 0 ? tok(0).word : "";
+    std::string second = n() > 1 ? tok(1).word : "";
+    std::string near = first.empty() ? "" : closest_name(first, firsts);
+    if (near.empty() && !second.empty()) near = closest_name(second, firsts);
+    for (const auto& f : kForms)
+      if (near == f.first || (first == "after" && (std::string(f.first) == "each" || std::string(f.first) == "first")))
+        notes.push_back(std::string("closest form: ") + f.text + (f.memory ? "  (parser: memory)" : ""));
+    if (notes.empty())
+      for (const char* f : {"if", "visit", "do", "always"})
+        for (const auto& h : kForms)
+          if (std::string(h.first) == f) notes.push_back(std::string("a sentence can be: ") + h.text);
+    return notes;
+  }
+
+  [[noreturn]] void fail_at(const SourceLocation& where, const std::string& msg, std::vector<std::string> notes = {}) {
+    for (auto& f : closest_forms()) notes.push_back(std::move(f));
+    throw InputError(where, msg, std::move(notes));
+  }
+  [[noreturn]] void fail(const std::string& msg, std::vector<std::string> notes = {}) {
+    fail_at(pos_ < n() ? s_.at(tok(pos_)) : s_.after_end(), msg, std::move(notes));
+  }
+  void need_memory(std::size_t at, const std::string& what) {
+    if (g_ == Grammar::Memory) return;
+    throw InputError(s_.at(tok(at)), what + " belongs to the grammar with implicit memory",
+                     {"this file is read with LTLMoP's structured grammar ('parser: structured' or no parser "
+                      "option)",
+                      "add 'parser: memory' under CompileOptions:, or pass --grammar memory"});
+  }
+
+  int col_of(std::size_t start) const { return start < n() ? tok(start).column : s_.end_column; }
+  int len_from(std::size_t start) const {
+    if (pos_ == 0 || start >= pos_) return 1;
+    const Token& last = tok(pos_ - 1);
+    return last.column + last.length - tok(start).column;
+  }
+  ExprPtr node(Expr::Kind kind, std::size_t start, ExprPtr a = nullptr, ExprPtr b = nullptr) const {
+    auto e = std::make_shared<Expr>();
+    e->kind = kind;
+    e->a = std::move(a);
+    e->b = std::move(b);
+    e->column = col_of(start);
+    e->length = len_from(start);
+    return e;
+  }
+
+  // ---- expressions over propositions ----
+  bool can_start_primary(std::size_t k) const {
+    if (pos_ + k >= n()) return false;
+    const Token& t = tok(pos_ + k);
+    if (t.kind == TokenKind::LParen) return true;
+    if (t.kind != TokenKind::Word) return false;
+    if (t.word == "not" || t.word == "true" || t.word == "false" || t.word == "any" || t.word == "all") return true;
+    return kStopWords.count(t.word) == 0;
+  }
+
+  ExprPtr expr() {
+    std::size_t start = pos_;
+    ExprPtr e = and_expr();
+    while (is(0, "or") && can_start_primary(1)) {
+      ++pos_;
+      e = node(Expr::Or, start, e, and_expr());
+    }
+    return e;
+  }
+  ExprPtr and_expr() {
+    std::size_t start = pos_;
+    ExprPtr e = unary();
+    while (is(0, "and") && can_start_primary(1)) {
+      ++pos_;
+      e = node(Expr::And, start, e, unary());
+    }
+    return e;
+  }
+  ExprPtr unary() {
+    std::size_t start = pos_;
+    if (accept("not")) return node(Expr::Not, start, unary());
+    return primary();
+  }
+  ExprPtr primary() {
+    std::size_t start = pos_;
+    if (pos_ >= n()) fail("expected a proposition here", {"the sentence ends too early"});
+    const Token& t = tok(pos_);
+    if (t.kind == TokenKind::LParen) {
+      ++pos_;
+      ExprPtr e = expr();
+      if (!is_kind(0, TokenKind::RParen)) fail("expected ')' to close the '(' at column " + std::to_string(t.column));
+      ++pos_;
+      return e;
+    }
+    if (t.kind != TokenKind::Word) fail("expected a proposition, not '" + t.text + "'");
+    if (kLocatives.count(t.word) != 0)
+      throw InputError(s_.at(t), "locatives are not supported yet ('" + t.text + "')",
+                       {"'between', 'near' and 'within' need the map decomposition of a later issue"});
+    if (accept("true")) return node(Expr::True, start);
+    if (accept("false")) return node(Expr::False, start);
+    if (t.word == "any" || t.word == "all") {
+      ++pos_;
+      if (!is_kind(0, TokenKind::Word)) fail("expected a group name after '" + t.text + "'");
+      auto e = std::make_shared<Expr>();
+      e->kind = t.word == "any" ? Expr::Any : Expr::All;
+      e->name = tok(pos_).text;
+      e->column = tok(pos_).column;
+      e->length = tok(pos_).length;
+      ++pos_;
+      return e;
+    }
+    if ((t.word == "start" || t.word == "end") && is(1, "of")) {
+      pos_ += 2;
+      ExprPtr body = primary();
+      return node(t.word == "start" ? Expr::StartOf : Expr::EndOf, start, body);
+    }
+    if (kStopWords.count(t.word) != 0 && t.word != "start" && t.word != "end")
+      fail("expected a proposition, not the word '" + t.text + "'");
+    auto e = std::make_shared<Expr>();
+    e->kind = Expr::Name;
+    e->name = t.text;
+    e->column = t.column;
+    e->length = t.length;
+    ++pos_;
+    return e;
+  }
+
+  // ---- conditions: clauses joined by and/or/not ----
+  bool is_subject(std::size_t k) const {
+    if (is(k, "you") || is(k, "it")) return true;
+    if (is(k, "the") && is(k + 1, "robot")) return true;
+    return is(k, "robot") && (is(k + 1, "is") || is(k + 1, "was") || is(k + 1, "sensed") ||
+                              is(k + 1, "activated") || is(k + 1, "did") || is(k + 1, "has"));
+  }
+  bool can_start_clause(std::size_t k) const {
+    return is_subject(k) || (is(k, "start") && is(k + 1, "of")) || (is(k, "end") && is(k + 1, "of")) ||
+           can_start_primary(k);
+  }
+  ExprPtr cond() {
+    std::size_t start = pos_;
+    ExprPtr e = cond_and();
+    while (is(0, "or") && can_start_clause(1)) {
+      ++pos_;
+      e = node(Expr::Or, start, e, cond_and());
+    }
+    return e;
+  }
+  ExprPtr cond_and() {
+    std::size_t start = pos_;
+    ExprPtr e = cond_unary();
+    while (is(0, "and") && can_start_clause(1)) {
+      ++pos_;
+      e = node(Expr::And, start, e, cond_unary());
+    }
+    return e;
+  }
+  ExprPtr cond_unary() {
+    std::size_t start = pos_;
+    if (accept("not")) return node(Expr::Not, start, cond_unary());
+    if (is_kind(0, TokenKind::LParen)) {
+      int open = tok(pos_).column;
+      ++pos_;
+      ExprPtr e = cond();
+      if (!is_kind(0, TokenKind::RParen)) fail("expected ')' to close the '(' at column " + std::to_string(open));
+      ++pos_;
+      return e;
+    }
+    if (is_subject(0)) return tensed();
+    if (pos_ >= n()) fail("expected a condition here", {"the sentence ends too early"});
+    return expr();
+  }
+  ExprPtr tensed() {
+    std::size_t start = pos_;
+    if (!accept("you") && !accept("it") && !accept("robot")) {
+      accept("the");
+      accept("robot");
+    }
+    Tense tense = Tense::Present;
+    bool negated = false;
+    Verb verb = Verb::Sense;
+    auto verb_of = [&](const char* context) {
+      if (accept("sensing") || accept("sense") || accept("sensed")) verb = Verb::Sense;
+      else if (accept("activating") || accept("activate") || accept("activated")) verb = Verb::Activate;
+      else if (accept("in") || accept("visited") || accept("visit") || accept_seq({"been", "in"})) verb = Verb::In;
+      else
+        fail(std::string("expected 'sensing', 'activating' or 'in' ") + context,
+             {"a condition reads like 'you are sensing s', 'you were in r', 'you activated a'"});
+    };
+    if (accept("are") || accept("is")) {
+      negated = accept("not");
+      verb_of("after 'are'");
+    } else if (accept("were") || accept("was")) {
+      tense = Tense::Past;
+      negated = accept("not");
+      verb_of("after 'were'");
+    } else if (is(0, "sensed") || is(0, "activated")) {
+      tense = Tense::Past;
+      verb_of("");
+    } else if (accept("did")) {
+      tense = Tense::Past;
+      expect("not", "after 'did'");
+      negated = true;
+      verb_of("after 'did not'");
+    } else if (is(0, "have") || is(0, "has")) {
+      need_memory(pos_, "the perfect tense ('you have sensed/activated/visited ...')");
+      ++pos_;
+      tense = Tense::Perfect;
+      negated = accept("not");
+      if (accept("sensed")) verb = Verb::Sense;
+      else if (accept("activated")) verb = Verb::Activate;
+      else if (accept("visited") || accept_seq({"been", "in"}) || accept_seq({"gone", "to"})) verb = Verb::In;
+      else fail("expected 'sensed', 'activated' or 'visited' after 'have'");
+    } else {
+      fail("expected a verb ('are sensing', 'were in', 'activated', 'have visited', ...)");
+    }
+    ExprPtr body = expr();
+    auto t = std::make_shared<Expr>();
+    t->kind = Expr::Tensed;
+    t->tense = tense;
+    t->verb = verb;
+    t->a = body;
+    t->column = col_of(start);
+    t->length = len_from(start);
+    ExprPtr e = t;
+    if (negated) e = node(Expr::Not, start, e);
+    return e;
+  }
+
+  // ---- requirements ----
+  Requirement req() {
+    std::size_t start = pos_;
+    Requirement r;
+    auto safety = [&](bool negate) {
+      r.kind = Requirement::Safety;
+      std::size_t s = pos_;
+      r.expr = expr();
+      if (negate) r.expr = node(Expr::Not, s, r.expr);
+    };
+    if (pos_ >= n()) fail("expected a requirement here", {"the sentence ends too early"});
+    if (accept("do")) {
+      safety(accept("not"));
+    } else if (accept("don't") || accept("dont")) {
+      safety(true);
+    } else if (accept("activate") || accept("sense")) {
+      safety(false);
+    } else if (accept("always")) {
+      if (!accept("do")) accept("sense");
+      safety(accept("not"));
+    } else if (accept("never")) {
+      safety(true);
+    } else if (accept("visit") || accept_seq({"go", "to"})) {
+      r.kind = Requirement::Visit;
+      r.expr = expr();
+    } else if (accept_seq({"infinitely", "often"}) || accept("repeatedly")) {
+      if (!accept("do") && !accept("sense") && !accept("visit")) accept_seq({"go", "to"});
+      r.kind = Requirement::Repeatedly;
+      r.expr = expr();
+    } else if (accept("stay")) {
+      accept("there");
+      r.kind = Requirement::Stay;
+    } else if (is(0, "eventually")) {
+      need_memory(pos_, "'eventually'");
+      ++pos_;
+      r = req();
+      r.eventually = true;
+    } else {
+      fail(std::string("expected a requirement, not '") + tok(pos_).text + "'",
+           {"a requirement reads like 'visit r', 'go to r', 'do a', 'always not r', 'stay there'"});
+    }
+    if (r.kind == Requirement::Visit && is(0, "and") && is(1, "stay")) {
+      pos_ += 2;
+      accept("there");
+      r.kind = Requirement::VisitAndStay;
+    }
+    if (is(0, "at") && is(1, "least") && is(2, "once")) {
+      need_memory(pos_, "'at least once'");
+      pos_ += 3;
+      r.at_least_once = true;
+    }
+    r.column = col_of(start);
+    r.length = len_from(start);
+    return r;
+  }
+
+  void separator() {
+    bool comma = false;
+    if (is_kind(0, TokenKind::Comma)) {
+      ++pos_;
+      comma = true;
+    }
+    if (!accept("then") && !comma) fail("expected 'then' or ',' after the condition");
+  }
+
+  // Optional "from now on" / "repeatedly" after a type-1 requirement.
+  bool persistent_suffix() { return accept_seq({"from", "now", "on"}) || accept("repeatedly"); }
+
+  NameRef name_here(const std::string& what) {
+    if (!is_kind(0, TokenKind::Word)) fail("expected " + what);
+    NameRef r{tok(pos_).text, tok(pos_).column, tok(pos_).length};
+    ++pos_;
+    return r;
+  }
+
+  void parse(Sentence& out) {
+    if (n() == 0) fail("empty sentence");
+    if (accept("group")) {
+      out.form = Form::Group;
+      out.name = name_here("the group's name after 'group'");
+      if (!accept("is") && !accept("are")) fail("expected 'is' after the group's name", {"group <name> is <a>, <b>, <c>"});
+      do {
+        accept("and");
+        out.members.push_back(name_here("a member of the group"));
+      } while ((is_kind(0, TokenKind::Comma) && (++pos_, true)) || is(0, "and"));
+      return;
+    }
+    if (is(0, "env") || is(0, "environment")) {
+      ++pos_;
+      out.form = Form::EnvStarts;
+      if (!accept("starts") && !accept("start")) fail("expected 'starts with' after 'env'");
+      expect("with", "after 'env starts'");
+      out.init_with = expr();
+      return;
+    }
+    if (((is(0, "robot") || is(0, "you")) && (is(1, "starts") || is(1, "start"))) || is(0, "starts") ||
+        is(0, "start")) {
+      if (!is(0, "starts") && !is(0, "start")) ++pos_;
+      ++pos_;
+      out.form = Form::RobotStarts;
+      if (accept("in")) out.init_region = expr();
+      if (accept("with")) out.init_with = expr();
+      if (!out.init_region && !out.init_with) fail("expected 'in <region>' or 'with <formula>' after 'starts'");
+      return;
+    }
+    if (accept("if")) {
+      out.cond = cond();
+      separator();
+      out.req = req();
+      out.form = Form::IfThen;
+      if (is(0, "only") && is(1, "once")) {
+        need_memory(pos_, "'only once'");
+        pos_ += 2;
+        out.form = Form::IfThenOnlyOnce;
+      }
+      return;
+    }
+    if (is(0, "once") || is(0, "after") || is(0, "only") || is(0, "while")) {
+      std::size_t first = pos_;
+      need_memory(first, "'" + tok(first).text + " ...'");
+      if (accept("while")) {
+        out.form = Form::While;
+        out.cond = cond();
+        separator();
+        out.req = req();
+        return;
+      }
+      if (accept("only")) {
+        if (!accept("once") && !accept("after")) fail("expected 'once' or 'after' after 'only'");
+        out.form = Form::OnlyOnce;
+        out.cond = cond();
+        separator();
+        out.req = req();
+        persistent_suffix();
+        return;
+      }
+      bool after = accept("after");
+      if (!after) accept("once");
+      if (after && accept_seq({"each", "time"})) {
+        out.form = Form::EachTime;
+      } else if (after && accept_seq({"the", "first", "time"})) {
+        out.form = Form::FirstTime;
+      } else {
+        out.form = Form::Once;
+      }
+      out.cond = cond();
+      separator();
+      out.req = req();
+      if (out.form == Form::Once) {
+        if (accept("until")) {
+          out.form = Form::Until;
+          out.cond2 = cond();
+        } else {
+          persistent_suffix();
+        }
+      }
+      return;
+    }
+    if (is_kind(0, TokenKind::Word) && is(1, "is") && (is(2, "set") || is(2, "toggled"))) {
+      out.name = name_here("a proposition");
+      ++pos_;
+      if (accept("set")) {
+        out.form = Form::SetReset;
+        expect("on", "after 'is set'");
+        out.cond = cond();
+        if (!accept_seq({"and", "reset", "on"}))
+          fail("expected 'and reset on <condition>'", {"<proposition> is set on <condition> and reset on <condition>"});
+        out.cond2 = cond();
+      } else {
+        ++pos_;
+        out.form = Form::Toggle;
+        if (!accept("on") && !accept("when")) fail("expected 'on' after 'is toggled'");
+        out.cond = cond();
+      }
+      return;
+    }
+    out.req = req();
+    out.form = Form::Plain;
+    if (out.req.eventually && is(0, "only") && is(1, "once")) {
+      pos_ += 2;
+      out.form = Form::EventuallyOnlyOnce;
+      return;
+    }
+    if (accept("unless")) {
+      out.form = Form::Unless;
+      out.cond = cond();
+    } else if (accept_seq({"if", "and", "only", "if"})) {
+      out.form = Form::Iff;
+      out.cond = cond();
+    }
+  }
+};
+
+}  // namespace
+
+Sentence parse_sentence(const SentenceSource& source, Grammar grammar, int index) {
+  return Parser(source, grammar).sentence(index);
+}
+
+std::vector<Sentence> parse_sentences(const std::vector<SentenceSource>& sources, Grammar grammar) {
+  std::vector<Sentence> out;
+  out.reserve(sources.size());
+  for (const auto& s : sources) out.push_back(parse_sentence(s, grammar, static_cast<int>(out.size())));
+  return out;
+}
+
+}  // namespace mnemo::english

@@ -128,7 +128,7 @@ class Parser {
     std::string first = n() > 0 ? tok(0).word : "";
     std::string second = n() > 1 ? tok(1).word : "";
     std::string near = first.empty() ? "" : closest_name(first, firsts);
-    if (near.empty() && !second.empty()) near = closest_name(second, firsts);
+    if (near.empty() && (second == "is" || second == "are")) near = "is";
     for (const auto& f : kForms)
       if (near == f.first || (first == "after" && (std::string(f.first) == "each" || std::string(f.first) == "first")))
         notes.push_back(std::string("closest form: ") + f.text + (f.memory ? "  (parser: memory)" : ""));
@@ -359,15 +359,17 @@ class Parser {
       if (negate) r.expr = node(Expr::Not, s, r.expr);
     };
     if (pos_ >= n()) fail("expected a requirement here", {"the sentence ends too early"});
+    // "do not a and b" and "always not a and b" are (not a) and b, as LTLMoP's regexes read them and
+    // as the usual precedence says; "never" and "don't" negate the whole requirement.
     if (accept("do")) {
-      safety(accept("not"));
+      safety(false);
     } else if (accept("don't") || accept("dont")) {
       safety(true);
     } else if (accept("activate") || accept("sense")) {
       safety(false);
     } else if (accept("always")) {
       if (!accept("do")) accept("sense");
-      safety(accept("not"));
+      safety(false);
     } else if (accept("never")) {
       safety(true);
     } else if (accept("visit") || accept_seq({"go", "to"})) {

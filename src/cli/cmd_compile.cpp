@@ -1,0 +1,93 @@
+// `mnemo compile SPEC.spec`: structured English (LTLMoP's .spec) to a GR(1) specification.
+//
+// Writes slugs' input (--slugsin) and/or LTLMoP's JTLV pair (--ltl with --smv); --explain prints
+// every sentence with the formulas it became and every memory proposition with what it remembers.
+// Every output is rendered before the first is written and written atomically, so bad input (exit 2,
+// located at file:line:column) leaves no output file behind.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "diag/diagnostic.hpp"
+#include "english/compile.hpp"
+#include "english/explain.hpp"
+#include "io/slugsin.hpp"
+#include "io/text_file.hpp"
+#include "ltlmop/jtlv.hpp"
+
+namespace mnemo::cli {
+
+namespace {
+
+struct CompileArgs {
+  std::string spec;
+  std::string slugsin, ltl, smv;
+  std::string grammar;
+  bool explain = false;
+  bool no_stay_there = false;
+};
+
+int run_compile(const CompileArgs& args) {
+  if (args.ltl.empty() != args.smv.empty())
+    throw InputError(SourceLocation{}, "--ltl and --smv go together",
+                     {"LTLMoP's JTLV input is a pair of files: give both, e.g. --ltl task.ltl --smv task.smv"});
+  english::CompileOptions options;
+  if (args.grammar == "structured") options.grammar = english::Grammar::Structured;
+  if (args.grammar == "memory") options.grammar = english::Grammar::Memory;
+  options.stay_there = !args.no_stay_there;
+  english::CompiledTask task = english::compile_task(args.spec, options);
+
+  struct Output {
+    std::string path, content;
+  };
+  std::vector<Output> outputs;
+  if (!args.slugsin.empty()) outputs.push_back({args.slugsin, write_slugsin(task.spec)});
+  if (!args.ltl.empty()) {
+    ltlmop::JtlvInput jtlv = ltlmop::write_jtlv(task.spec);
+    outputs.push_back({args.smv, jtlv.smv});
+    outputs.push_back({args.ltl, jtlv.ltl});
+  }
+  std::vector<std::string> created;
+  try {
+    for (const Output& out : outputs) {
+      if (out.path == "-") continue;
+      bool existed = std::filesystem::exists(out.path);
+      write_text_file(out.path, out.content);
+      if (!existed) created.push_back(out.path);
+    }
+  } catch (...) {
+    for (const std::string& path : created) std::filesystem::remove(path);
+    throw;
+  }
+  for (const Output& out : outputs)
+    if (out.path == "-") std::cout << out.content;
+  if (args.explain) std::cout << english::explain(task);
+  std::ostream& report = (args.slugsin == "-" || args.explain) ? std::cerr : std::cout;
+  report << "compiled " << task.sentences.size() << " sentences: " << task.spec.inputs().size() << " inputs, "
+         << task.spec.outputs().size() << " outputs, " << task.memories.size() << " memory propositions\n";
+  return static_cast<int>(ExitCode::Ok);
+}
+
+}  // namespace
+
+Command add_compile_command(CLI::App& parent) {
+  auto args = std::make_shared<CompileArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "compile",
+      "Compile a structured-English task (LTLMoP's .spec with its .regions) to GR(1). 'parser: memory' "
+      "in CompileOptions selects the grammar with implicit memory, else LTLMoP's. Bad input: exit 2, no output written.");
+  app->add_option("SPEC", args->spec, "the task (.spec)")->required();
+  app->add_option("--slugsin", args->slugsin, "write slugs' input format ('-': standard output)");
+  app->add_option("--ltl", args->ltl, "write the .ltl of LTLMoP's JTLV pair (with --smv)");
+  app->add_option("--smv", args->smv, "write the .smv of LTLMoP's JTLV pair (with --ltl)");
+  app->add_flag("--explain", args->explain,
+                "print each sentence, the formulas it became and their part, and each memory proposition");
+  app->add_option("--grammar", args->grammar, "override the file's parser: option")
+      ->check(CLI::IsMember({"structured", "memory"}));
+  app->add_flag("--no-stay-there", args->no_stay_there,
+                "leave out the stay-there conditions of sensor-triggered memories (to show the forgetting)");
+  return {app, [args] { return run_compile(*args); }};
+}
+
+}  // namespace mnemo::cli

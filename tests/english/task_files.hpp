@@ -1,0 +1,47 @@
+// Writes small .spec tasks beside a copy of the restaurant map, for the pipeline and CLI tests.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace mnemo::english::testing {
+
+inline std::string restaurant_dir() { return std::string(MNEMO_SOURCE_DIR) + "/examples/restaurant"; }
+
+class TaskDir {
+ public:
+  TaskDir() {
+    static int counter = 0;
+    dir_ = std::filesystem::temp_directory_path() /
+           ("mnemo_english_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    std::filesystem::create_directories(dir_);
+    std::filesystem::copy_file(restaurant_dir() + "/restaurant.regions", dir_ / "restaurant.regions");
+  }
+  ~TaskDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  // A restaurant task (sensors truck, customer, order; action wear_tux) with these Spec: lines. The
+  // Spec: text starts on line `spec_line()`.
+  std::string write(const std::string& name, const std::vector<std::string>& spec, const std::string& parser = "memory",
+                    const std::string& region_file = "restaurant.regions") const {
+    std::ofstream out(path(name));
+    out << "# test task\n\n======== SETTINGS ========\n\nActions:\nwear_tux, 1\nsmile, 0\n\nCompileOptions:\n"
+        << "parser: " << parser << "\n\nCustoms:\nbusy\n\nRegionFile:\n" << region_file
+        << "\n\nSensors:\ntruck, 1\ncustomer, 1\norder, 1\n\n======== SPECIFICATION ========\n\nSpec:\n";
+    for (const auto& line : spec) out << line << "\n";
+    return path(name);
+  }
+  static int spec_line() { return 26; }  // the line of the first Spec: sentence
+
+ private:
+  std::filesystem::path dir_;
+};
+
+}  // namespace mnemo::english::testing

@@ -1,0 +1,224 @@
+// The whole compiler on files: the restaurant in both grammars, the LTLMoP corpus, and each error a
+// user will make (located, with what was expected).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "english/compile.hpp"
+#include "english/explain.hpp"
+#include "task_files.hpp"
+
+namespace mnemo::english {
+namespace {
+
+using testing::restaurant_dir;
+using testing::TaskDir;
+
+std::vector<std::string> memory_names(const CompiledTask& t) {
+  std::vector<std::string> out;
+  for (const auto& m : t.memories) out.push_back(m.name);
+  return out;
+}
+
+TEST(Restaurant, CompilesWithThePapersMemories) {
+  CompiledTask t = compile_task(restaurant_dir() + "/restaurant.spec");
+  EXPECT_EQ(t.grammar, Grammar::Memory);
+  // The paper's m_check_in, m_truck, m_dock, m_customer_order, m_order_kitchen (named after the full
+  // region names), and the requirement memory of type *5 (Table I gives it; Listing 2's list omits it).
+  EXPECT_EQ(memory_names(t), (std::vector<std::string>{"m_check_in_desk", "m_truck", "m_truck_loading_dock",
+                                                       "m_loading_dock", "m_customer_order", "m_order_kitchen"}));
+  // Columns: sensors, then actions, customs and memory propositions, then the region bits.
+  std::vector<std::string> names = t.spec.names();
+  std::vector<std::string> want = {"truck", "customer", "order", "wear_tux", "m_check_in_desk", "m_truck",
+                                   "m_truck_loading_dock", "m_loading_dock", "m_customer_order", "m_order_kitchen",
+                                   "bit0", "bit1", "bit2"};
+  EXPECT_EQ(names, want);
+  // Sensor-triggered memories stay there; those set by arrivals do not.
+  for (const auto& m : t.memories)
+    EXPECT_EQ(m.stay, m.name == "m_truck" || m.name == "m_customer_order" || m.name == "m_order_kitchen") << m.name;
+  // Every requirement of a sentence points back at it.
+  for (const auto& s : t.sentences)
+    for (const auto& r : s.requirements) {
+      const mnemo::Requirement& req = t.spec[r.part][r.index];
+      EXPECT_EQ(req.origin, s.index);
+      EXPECT_EQ(req.where.line, s.where.line);
+    }
+}
+
+TEST(Restaurant, ExplainNamesEveryMemoryInEnglish) {
+  CompiledTask t = compile_task(restaurant_dir() + "/restaurant.spec");
+  std::string text = explain(t);
+  EXPECT_NE(text.find("m_order_kitchen: remembers that you have sensed order (forgotten on reaching kitchen)"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("system liveness: GF (m_order_kitchen -> kitchen)"), std::string::npos);
+  EXPECT_NE(text.find("restaurant.spec:37:1: After each time you have sensed order, go to kitchen"), std::string::npos);
+}
+
+TEST(Restaurant, ExplicitListing3Compiles) {
+  CompiledTask t = compile_task(restaurant_dir() + "/restaurant_explicit.spec");
+  EXPECT_EQ(t.grammar, Grammar::Structured);
+  EXPECT_TRUE(t.memories.empty());
+}
+
+TEST(Restaurant, WordCountsAreThePapers) {
+  // The paper: 56 words with implicit memory against 139 with explicit memory.
+  EXPECT_EQ(count_task_words(compile_task(restaurant_dir() + "/restaurant.spec")), 56);
+  EXPECT_EQ(count_task_words(compile_task(restaurant_dir() + "/restaurant_explicit.spec")), 139);
+}
+
+TEST(Restaurant, NoStayThereLeavesTheStaysOut) {
+  CompiledTask with = compile_task(restaurant_dir() + "/restaurant.spec");
+  CompiledTask without = compile_task(restaurant_dir() + "/restaurant.spec", {std::nullopt, false});
+  EXPECT_EQ(with.spec[Part::SysTrans].size(), without.spec[Part::SysTrans].size() + 3);
+}
+
+TEST(Grammar, CommandLineOverridesTheFile) {
+  TaskDir d;
+  std::string spec = d.write("g.spec", {"Visit kitchen."}, "structured");
+  EXPECT_TRUE(compile_task(spec).memories.empty());  // LTLMoP: visit = infinitely often
+  EXPECT_EQ(compile_task(spec, {Grammar::Memory, true}).memories.size(), 1u);  // at least once
+  std::string none = d.write("n.spec", {"Visit kitchen."}, "");
+  EXPECT_EQ(compile_task(none).grammar, Grammar::Structured);  // LTLMoP's default
+}
+
+// ---- corpus ----
+
+std::string corpus(const std::string& rel) { return std::string(MNEMO_SHARED_DIR) + "/corpus/ltlmop/" + rel; }
+
+TEST(Corpus, EverySpecCompilesOrSaysWhyNot) {
+  if (!std::filesystem::exists(corpus(""))) GTEST_SKIP() << "no LTLMoP corpus at " << corpus("");
+  for (const char* rel : {"DeliverMeals/meals.spec", "firefighting/firefighting.spec", "lineFollower/linefollower.spec",
+                          "robotWaiter/robotWaiter.spec", "unsynth/unsynth_simple.spec"}) {
+    SCOPED_TRACE(rel);
+    CompiledTask t = compile_task(corpus(rel));
+    EXPECT_FALSE(t.sentences.empty());
+    EXPECT_EQ(t.grammar, Grammar::Structured);
+  }
+  // grocery speaks of "between r1 and r2": a located "not supported yet"
+  try {
+    compile_task(corpus("grocery/grocery.spec"));
+    ADD_FAILURE() << "grocery compiled";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.diagnostic().message.find("locatives are not supported yet"), std::string::npos);
+    EXPECT_EQ(e.diagnostic().where.line, 58);
+    EXPECT_EQ(e.diagnostic().where.column, 49);
+  }
+  // CleanRooms names a region file that is not in the corpus (iRobotCreate.regions)
+  try {
+    compile_task(corpus("CleanRooms/iRobotCreatewithpickup.spec"));
+    ADD_FAILURE() << "CleanRooms compiled";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.diagnostic().message.find("iRobotCreate.regions"), std::string::npos);
+    EXPECT_EQ(e.diagnostic().where.line, 31);
+  }
+}
+
+// ---- errors a user will make ----
+
+Diagnostic error_of(const std::string& spec) {
+  try {
+    compile_task(spec);
+  } catch (const InputError& e) {
+    return e.diagnostic();
+  }
+  ADD_FAILURE() << "compiled without error";
+  return {};
+}
+
+bool has_note(const Diagnostic& d, const std::string& piece) {
+  for (const auto& n : d.notes)
+    if (n.find(piece) != std::string::npos) return true;
+  return false;
+}
+
+TEST(Errors, UnknownRegionSaysWhichWhereAndTheClosestName) {
+  TaskDir d;
+  Diagnostic e = error_of(d.write("e.spec", {"Go to check_in_desk.", "Visit kichen."}));
+  EXPECT_EQ(e.where.line, TaskDir::spec_line() + 1);
+  EXPECT_EQ(e.where.column, 7);
+  EXPECT_EQ(e.where.length, 6);
+  EXPECT_EQ(e.where.text, "Visit kichen.");
+  EXPECT_NE(e.message.find("'kichen'"), std::string::npos);
+  EXPECT_TRUE(has_note(e, "did you mean 'kitchen'?"));
+  // and a proposition in a condition, several sentences on one line
+  e = error_of(d.write("e2.spec", {"Go to kitchen. If you are sensing trcuk then do wear_tux."}));
+  EXPECT_EQ(e.where.column, 35);
+  EXPECT_TRUE(has_note(e, "did you mean 'truck'?"));
+}
+
+TEST(Errors, DisabledPropositionIsNamedAsSuch) {
+  TaskDir d;
+  Diagnostic e = error_of(d.write("e.spec", {"Always smile."}));
+  EXPECT_NE(e.message.find("disabled"), std::string::npos);
+}
+
+TEST(Errors, SentenceOutsideTheGrammarSaysWhichFormsComeClosest) {
+  TaskDir d;
+  Diagnostic e = error_of(d.write("e.spec", {"Please fetch the coffee."}));
+  EXPECT_EQ(e.where.line, TaskDir::spec_line());
+  EXPECT_EQ(e.where.column, 1);
+  EXPECT_TRUE(has_note(e, "a sentence can be: if <condition> then <requirement>"));
+  e = error_of(d.write("e2.spec", {"Visti kitchen."}));
+  EXPECT_TRUE(has_note(e, "closest form: visit <region>"));
+  e = error_of(d.write("e3.spec", {"If you are sensing order go to kitchen."}));
+  EXPECT_NE(e.message.find("expected 'then'"), std::string::npos);
+  EXPECT_EQ(e.where.column, 26);
+}
+
+TEST(Errors, SensorWhereOnlyRobotPropositionsMayStand) {
+  TaskDir d;
+  for (const std::string& sentence : {std::string("truck is set on customer and reset on order."),
+                                      std::string("If you are activating truck then do wear_tux."),
+                                      std::string("Robot starts with truck.")}) {
+    SCOPED_TRACE(sentence);
+    Diagnostic e = error_of(d.write("e.spec", {sentence}));
+    EXPECT_NE(e.message.find("sensor 'truck' where only robot propositions may stand"), std::string::npos) << e.message;
+    EXPECT_EQ(e.where.line, TaskDir::spec_line());
+    EXPECT_EQ(e.where.text.substr(static_cast<std::size_t>(e.where.column - 1), 5), "truck");
+  }
+  Diagnostic e = error_of(d.write("e.spec", {"Env starts with wear_tux."}));
+  EXPECT_NE(e.message.find("robot proposition 'wear_tux' where only sensors may stand"), std::string::npos);
+}
+
+TEST(Errors, GroupUsedBeforeItIsDefined) {
+  TaskDir d;
+  Diagnostic e = error_of(d.write("e.spec", {"Visit all rooms.", "Group rooms is room1, room2."}));
+  EXPECT_NE(e.message.find("group 'rooms' is used before it is defined"), std::string::npos);
+  EXPECT_EQ(e.where.line, TaskDir::spec_line());
+  EXPECT_EQ(e.where.column, 11);
+  EXPECT_TRUE(has_note(e, "line " + std::to_string(TaskDir::spec_line() + 1)));
+}
+
+TEST(Errors, MissingRegionFileIsLocatedAtItsHeader) {
+  TaskDir d;
+  Diagnostic e = error_of(d.write("e.spec", {"Visit kitchen."}, "memory", "nowhere.regions"));
+  EXPECT_NE(e.message.find("'nowhere.regions' does not exist"), std::string::npos);
+  EXPECT_EQ(e.where.line, 16);
+  EXPECT_EQ(e.where.text, "nowhere.regions");
+}
+
+TEST(Errors, MemoryFormsInAStructuredFileSayWhichOptionEnablesThem) {
+  TaskDir d;
+  Diagnostic e = error_of(d.write("e.spec", {"After each time you have sensed order, go to kitchen."}, "structured"));
+  EXPECT_EQ(e.where.column, 1);
+  EXPECT_TRUE(has_note(e, "parser: memory"));
+}
+
+TEST(Errors, PastTenseInAMemoryConditionIsRejected) {
+  TaskDir d;
+  Diagnostic e = error_of(d.write("e.spec", {"Once you were in kitchen then do wear_tux from now on."}));
+  EXPECT_NE(e.message.find("past tense"), std::string::npos);
+  EXPECT_EQ(e.where.column, 6);
+}
+
+TEST(Errors, UnexpectedCharacterAndUnbalancedParentheses) {
+  TaskDir d;
+  Diagnostic e = error_of(d.write("e.spec", {"Always (wear_tux & busy)."}));
+  EXPECT_EQ(e.where.column, 18);
+  e = error_of(d.write("e2.spec", {"Always (wear_tux and busy."}));
+  EXPECT_NE(e.message.find("')'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mnemo::english

@@ -1,6 +1,7 @@
 // mnemo-bench: GR(1) realizability (and optionally controller extraction) of one slugsin file,
 // for bench/run-slugsin.sh. Prints one line of key=value fields:
-//   RESULT: realizable seconds=1.23 peak_mib=25.1 [extraction_seconds=... states=...]
+//   RESULT: realizable seconds=1.23 peak_mib=25.1 [extraction_seconds=... with_extraction_seconds=... states=...]
+// (with --extract, a second run keeps the strategy and extracts; extraction_seconds is that phase).
 // then, with --stats, the engine's figures one a line. Exit 0 realizable, 1 unrealizable, 2 bad input.
 #include <sys/resource.h>
 
@@ -15,6 +16,12 @@
 #include "synth/synthesis.hpp"
 
 namespace {
+
+double cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec) + static_cast<double>(usage.ru_utime.tv_usec) * 1e-6;
+}
 
 double peak_mib() {
   rusage usage{};
@@ -47,15 +54,18 @@ int main(int argc, char** argv) {
     auto start = std::chrono::steady_clock::now();
     mnemo::SynthesisResult r = mnemo::synthesize(spec, options);
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("RESULT: %s seconds=%.3f peak_mib=%.1f", r.realizable ? "realizable" : "unrealizable", seconds,
-                peak_mib());
+    std::printf("RESULT: %s seconds=%.3f peak_mib=%.1f cpu=%.3f", r.realizable ? "realizable" : "unrealizable",
+                seconds, peak_mib(), cpu_seconds());
     if (extract && r.realizable) {
       options.extract_controller = true;
       start = std::chrono::steady_clock::now();
       mnemo::SynthesisResult full = mnemo::synthesize(spec, options);
       double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::printf(" with_extraction_seconds=%.3f states=%zu peak_mib=%.1f", total, full.controller->states.size(),
-                  peak_mib());
+      double extraction = 0;
+      for (const mnemo::SynthesisStat& s : full.stats)
+        if (s.name == "time.extraction") extraction = s.value;
+      std::printf(" extraction_seconds=%.3f with_extraction_seconds=%.3f states=%zu peak_mib=%.1f", extraction, total,
+                  full.controller->states.size(), peak_mib());
       if (stats) r = std::move(full);
     }
     std::printf("\n");

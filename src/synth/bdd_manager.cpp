@@ -1,6 +1,7 @@
 #include "synth/bdd_manager.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <string>
 
 namespace mnemo {
@@ -23,9 +24,16 @@ void on_resize(int /*old_size*/, int new_size) { g_peak_table = std::max(g_peak_
 // The default handler prints and calls exit(); a library must not.
 void on_error(int code) { throw BddError(std::string("BuDDy: ") + bdd_errstring(code)); }
 
-constexpr int kInitialNodes = 20000;
-constexpr int kCacheSize = 10000;
-constexpr int kMaxIncrease = 1 << 20;
+int knob(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  return v ? std::atoi(v) : fallback;
+}
+const int kInitialNodes = knob("MNEMO_NODES", 20000);
+const int kCacheSize = knob("MNEMO_CACHE", 50000);
+const int kMaxIncrease = knob("MNEMO_MAXINC", 1 << 20);
+const int kMinFree = knob("MNEMO_MINFREE", 50);
+const int kCacheRatio = knob("MNEMO_CACHERATIO", 0);
+const int kBlockFixed = knob("MNEMO_FIXED", 1);
 
 }  // namespace
 
@@ -41,9 +49,11 @@ BddManager::BddManager(int num_props) {
   bdd_reorder_hook(on_reorder);
   bdd_resize_hook(on_resize);
   bdd_setmaxincrease(kMaxIncrease);
+  bdd_setminfreenodes(kMinFree);
+  if (kCacheRatio) bdd_setcacheratio(kCacheRatio);
   // BuDDy needs at least one variable; unused ones are harmless.
   bdd_setvarnum(std::max(2, 2 * num_props));
-  for (int k = 0; k < num_props; ++k) bdd_intaddvarblock(unprimed(k), primed(k), BDD_REORDER_FIXED);
+  for (int k = 0; k < num_props; ++k) bdd_intaddvarblock(unprimed(k), primed(k), kBlockFixed ? BDD_REORDER_FIXED : BDD_REORDER_FREE);
   bdd_autoreorder(BDD_REORDER_SIFT);
 }
 

@@ -1,5 +1,8 @@
 #include "synth/gr1_fixpoint.hpp"
 
+#include <algorithm>
+#include <cstdlib>
+
 namespace mnemo {
 
 WinningRegion winning_region(const SymbolicGame& game, const FixpointOptions& options) {
@@ -11,39 +14,49 @@ WinningRegion winning_region(const SymbolicGame& game, const FixpointOptions& op
 
   w.z = bddtrue;
   std::vector<GoalStrategy> round(goals);
+  // The X of the previous round at the same (j, r, i): an upper bound for this round's (recycling).
+  std::vector<std::vector<std::vector<bdd>>> previous_x(goals);
   for (;;) {
     ++w.z_iterations;
     bool changed = false;
     for (std::size_t j = 0; j < goals; ++j) {
       GoalStrategy& memory = round[j];
       memory = {};
-      if (options.keep_strategy) memory.y.push_back(bddfalse);
-      // Reaching goal j on the way into Z.
-      const bdd goal_then_z = game.sys_liveness[j] & game.prime(w.z);
+      memory.y.push_back(bddfalse);
+      std::vector<std::vector<bdd>> this_x;
+      std::size_t r = 0;
+      // cpre's target is (J^s_j & Z') | Y' | (!J^e_i & X'); its first half distributes over |, so the
+      // parts fixed during an iteration are computed once.
+      const bdd can_reach_goal = game.system_can(game.sys_liveness[j] & game.prime(w.z));
       bdd y = bddfalse;
       for (;;) {
         ++w.y_iterations;
-        const bdd progress = goal_then_z | game.prime(y);
+        const bdd can_progress = can_reach_goal | game.system_can(game.prime(y));
         bdd next_y = bddfalse;
         std::vector<bdd> layer;
         for (std::size_t i = 0; i < assumptions; ++i) {
           bdd x = bddtrue;
+          if (options.recycle && !previous_x[j].empty())
+            x = previous_x[j][std::min(r, previous_x[j].size() - 1)][i];
           for (;;) {
             ++w.x_iterations;
-            bdd next_x = game.cpre(progress | (not_assumption[i] & game.prime(x)));
+            bdd next_x = game.force(can_progress | game.system_can(not_assumption[i] & game.prime(x)));
             if (next_x == x) break;
             x = next_x;
           }
           next_y |= x;
-          if (options.keep_strategy) layer.push_back(x);
+          if (options.keep_strategy || options.recycle) layer.push_back(x);
         }
+        if (options.recycle) this_x.push_back(layer);
         if (next_y == y) break;
         y = next_y;
+        ++r;
         if (options.keep_strategy) {
           memory.x.push_back(std::move(layer));
           memory.y.push_back(y);
         }
       }
+      if (options.recycle) previous_x[j] = std::move(this_x);
       const bdd next_z = w.z & y;
       if (next_z != w.z) {
         changed = true;

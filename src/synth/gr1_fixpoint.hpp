@@ -12,6 +12,7 @@
 // Y_j^0 = false, Y_j^{r+1} = \/_i X_{j,r,i}, and the X_{j,r,i}: what strategy extraction needs.
 #pragma once
 
+#include <cstdlib>
 #include <functional>
 #include <vector>
 
@@ -35,6 +36,9 @@ struct WinningRegion {
 
 struct FixpointOptions {
   bool keep_strategy = false;
+  // Start each nu X from its value at the same (j, r, i) in the previous round (Maoz and Ringert,
+  // SYNT 2015).
+  bool recycle = std::getenv("MNEMO_NO_RECYCLE") == nullptr;
   // Called with each new Z iterate; returning false stops (the initial states are already lost).
   std::function<bool(const bdd&)> still_winnable;
 };

@@ -82,9 +82,10 @@ bdd SymbolicGame::encode(const Formula& root, EncodeMemo& done) {
 bdd SymbolicGame::prime(const bdd& current) const { return bdd_replace(current, to_next_); }
 bdd SymbolicGame::unprime(const bdd& next) const { return bdd_replace(next, to_current_); }
 
-bdd SymbolicGame::cpre(const bdd& target) const {
-  bdd system_can = bdd_appex(sys_trans, target, bddop_and, next_outputs);
-  return bdd_appall(env_trans, system_can, bddop_imp, next_inputs);
+bdd SymbolicGame::system_can(const bdd& target) const {
+  return bdd_appex(sys_trans, target, bddop_and, next_outputs);
 }
+
+bdd SymbolicGame::force(const bdd& can) const { return bdd_appall(env_trans, can, bddop_imp, next_inputs); }
 
 }  // namespace mnemo

@@ -38,7 +38,12 @@ class SymbolicGame {
   bdd unprime(const bdd& next) const;
 
   // `target` may read current and next variables (transition-based livenesses do).
-  bdd cpre(const bdd& target) const;
+  bdd cpre(const bdd& target) const { return force(system_can(target)); }
+  // The two halves of cpre: exists y'. rho_s & target, then forall x'. rho_e -> that. Since the
+  // first distributes over |, the fixpoint computes it once for the parts of a target that stay
+  // fixed while X iterates.
+  bdd system_can(const bdd& target) const;
+  bdd force(const bdd& system_can) const;
 
   const Gr1Spec& spec;
   bdd env_init, sys_init, env_trans, sys_trans;

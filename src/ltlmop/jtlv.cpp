@@ -30,8 +30,8 @@ class InfixWriter {
         break;
       }
       case Op::Not: out = "!" + text(f->lhs); break;
-      case Op::And: out = binary(f, " & "); break;
-      case Op::Or: out = binary(f, " | "); break;
+      case Op::And: out = chain(f, " & "); break;
+      case Op::Or: out = chain(f, " | "); break;
       case Op::Implies: out = binary(f, " -> "); break;
       case Op::Iff: out = binary(f, " <-> "); break;
       case Op::Xor: out = "!" + binary(f, " <-> "); break;
@@ -45,6 +45,30 @@ class InfixWriter {
     out += text(f->lhs);
     out += op;
     out += text(f->rhs);
+    out += ")";
+    return out;
+  }
+
+  // A run of the same associative operator is written as one parenthesized list, so that the
+  // nesting (and the reader's recursion) stays as deep as the formula's alternation of operators,
+  // not as long as its conjunctions.
+  std::string chain(const Formula& f, const char* op) {
+    std::vector<const Formula*> operands, stack{&f->rhs, &f->lhs};
+    while (!stack.empty()) {
+      const Formula* g = stack.back();
+      stack.pop_back();
+      if ((*g)->op == f->op) {
+        stack.push_back(&(*g)->rhs);
+        stack.push_back(&(*g)->lhs);
+      } else {
+        operands.push_back(g);
+      }
+    }
+    std::string out = "(";
+    for (std::size_t i = 0; i < operands.size(); ++i) {
+      if (i > 0) out += op;
+      out += text(*operands[i]);
+    }
     out += ")";
     return out;
   }
@@ -84,6 +108,10 @@ std::string formula_block(const Gr1Spec& spec, Part init, Part trans, Part liven
 // ---- reading ----------------------------------------------------------------------------------
 
 enum class Temporal { None, Always, AlwaysEventually };
+
+// Deeper nesting is refused rather than risking the stack: the writer never nests deeper than a
+// formula's alternation of operators, and LTLMoP's formulas nest a few levels.
+constexpr int kMaxDepth = 300;
 
 struct Token {
   std::string text;  // "(", ")", "!", "&", "|", "->", "<->", "[]", "[]<>", ";", or a word
@@ -202,7 +230,7 @@ class LtlReader {
 
   // Precedence climbing over <-> (lowest), ->, |, & ; temporal operators only as whole conjuncts.
   Node expression(int depth) {
-    if (depth > 2000) throw error(peek(), "formula nested too deeply", {});
+    check_depth(depth);
     Node lhs = implication(depth);
     while (peek().text == "<->") {
       Token op = tokens_[pos_++];
@@ -212,13 +240,19 @@ class LtlReader {
     return lhs;
   }
   Node implication(int depth) {
-    Node lhs = disjunction(depth);
-    if (peek().text == "->") {
-      Token op = tokens_[pos_++];
-      Node rhs = implication(depth);  // right associative
-      lhs = leaf(f_implies(boolean(lhs, op), boolean(rhs, op)), lhs.value.offset);
+    // Right associative, folded from the right without recursion.
+    std::vector<Node> operands{disjunction(depth)};
+    std::vector<Token> ops;
+    while (peek().text == "->") {
+      ops.push_back(tokens_[pos_++]);
+      operands.push_back(disjunction(depth));
     }
-    return lhs;
+    Node rhs = std::move(operands.back());
+    for (std::size_t i = ops.size(); i-- > 0;) {
+      const Node& lhs = operands[i];
+      rhs = leaf(f_implies(boolean(lhs, ops[i]), boolean(rhs, ops[i])), lhs.value.offset);
+    }
+    return rhs;
   }
   Node disjunction(int depth) {
     Node lhs = conjunction(depth);
@@ -243,6 +277,7 @@ class LtlReader {
     return all;
   }
   Node unary(int depth) {
+    check_depth(depth);
     Token t = peek();
     if (t.text == "!") {
       ++pos_;
@@ -294,6 +329,13 @@ class LtlReader {
     }
     throw error(t, t.text == "<end>" ? "unexpected end of the formula" : "unexpected '" + t.text + "'",
                 {"expected a proposition (e.x or s.x), TRUE, FALSE, '!', '(' or next(...)"});
+  }
+
+  void check_depth(int depth) const {
+    if (depth > kMaxDepth) {
+      throw error(peek(), "formula nested too deeply",
+                  {"more than " + std::to_string(kMaxDepth) + " levels of parentheses, '!' or next"});
+    }
   }
 
   static bool has_temporal(const Node& n) {

@@ -175,11 +175,29 @@ TEST(Jtlv, BadInputIsLocated) {
   EXPECT_EQ(w.column, 15);
   w = error_of(smv, "LTLSPEC (TRUE);\nLTLSPEC (" + std::string(5000, '(') + "s.b" + std::string(5000, ')') + ");\n");
   EXPECT_EQ(w.line, 2);
+  w = error_of(smv, "LTLSPEC (TRUE);\nLTLSPEC (" + std::string(5000, '!') + ");\n");
+  EXPECT_EQ(w.line, 2);
   w = error_of("MODULE env\n VAR\n  a : integer;\n", "LTLSPEC (TRUE);\nLTLSPEC (TRUE);\n");
   EXPECT_EQ(w.file, "b.smv");
   EXPECT_EQ(w.line, 3);
   // Slugs' rules hold: the environment's init may not read outputs.
   EXPECT_THROW(parse_jtlv(smv, "b.smv", "LTLSPEC (s.b);\nLTLSPEC (TRUE);\n", "b.ltl"), InputError);
+}
+
+TEST(Jtlv, LongChainsStayShallow) {
+  // A conjunction of 5000 literals (a left-deep tree) and a chain of 2000 implications.
+  Gr1Spec s = small_spec();
+  std::vector<Formula> literals;
+  for (int i = 0; i < 5000; ++i) literals.push_back(i % 2 ? f_atom(2) : f_not(f_atom(3, true)));
+  s[Part::SysTrans].push_back({f_and(literals), {}, -1});
+  JtlvInput out = write_jtlv(s);
+  Gr1Spec back = parse_jtlv(out.smv, "c.smv", out.ltl, "c.ltl");
+  ASSERT_EQ(back[Part::SysTrans].size(), 1u);
+  EXPECT_TRUE(same_function(back[Part::SysTrans][0].formula, s[Part::SysTrans][0].formula, s.num_vars()));
+  std::string chain = "LTLSPEC (TRUE);\nLTLSPEC ([](s.bit0";
+  for (int i = 0; i < 2000; ++i) chain += " -> s.radio";
+  chain += "));\n";
+  EXPECT_EQ(parse_jtlv(out.smv, "c.smv", chain, "c.ltl")[Part::SysTrans].size(), 1u);
 }
 
 TEST(Jtlv, RefusesNamesJtlvCannotRead) {

@@ -66,7 +66,7 @@ TEST(RestaurantMap, TransitionsAndGeometryGiveTheIntendedGraph) {
   EXPECT_EQ(given.adjacency.size(), computed.adjacency.size());
 }
 
-TEST(RestaurantMap, RegionsAreDisjointAndInsideTheBoundary) {
+TEST(RestaurantMap, RegionsTileTheBoundary) {
   RegionMap m = read_region_map(kPath);
   BgPolygon boundary = polygon(m.regions[m.boundary]);
   auto props = m.proposition_regions();
@@ -76,15 +76,18 @@ TEST(RestaurantMap, RegionsAreDisjointAndInsideTheBoundary) {
     EXPECT_GT(bg::area(p), 0) << m.regions[i].name;
     EXPECT_TRUE(bg::covered_by(p, boundary)) << m.regions[i].name;
   }
-  // No point lies in two regions: sample the centres of a 5-unit grid (every coordinate of the
-  // map is a multiple of 10, so no sample falls on a border).
+  // The regions tile the building: every point of the boundary lies in exactly one region, so no
+  // free space is left over for a decomposition to turn into an "others" region. Sampled at the
+  // centres of a 5-unit grid (every coordinate of the map is a multiple of 10, so no sample falls
+  // on a border).
   std::vector<BgPolygon> polygons;
   for (int i : props) polygons.push_back(polygon(m.regions[i]));
   for (double x = 2.5; x < 600; x += 5) {
     for (double y = 2.5; y < 400; y += 5) {
       int inside = 0;
       for (const auto& p : polygons) inside += bg::within(bg::model::d2::point_xy<double>(x, y), p);
-      ASSERT_LE(inside, 1) << x << "," << y;
+      bool in_building = bg::within(bg::model::d2::point_xy<double>(x, y), boundary);
+      ASSERT_EQ(inside, in_building ? 1 : 0) << x << "," << y;
     }
   }
 }

@@ -4,7 +4,9 @@
 // poly|rect, position, size, points relative to position, holeList}) and the older tab-separated
 // rows. Coordinates are as in the file (y grows downward). The region named `boundary` is the outer
 // limit, never a proposition; regions listed under `Obstacles:` may not be entered and are not
-// propositions either. Adjacency comes from `Transitions:` when present, else from shared edges.
+// propositions either. Adjacency comes from `Transitions:` when present, else from shared edges
+// (ltlmop/shared_edges.hpp); either way it includes pairs with the boundary and with obstacles
+// (LTLMoP's files list them), which RegionEncoding ignores since those are not propositions.
 #pragma once
 
 #include <array>

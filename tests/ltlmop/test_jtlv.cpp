@@ -1,3 +1,4 @@
+#include <cstdint>
 #include <filesystem>
 #include <random>
 
@@ -198,6 +199,20 @@ TEST(Jtlv, LongChainsStayShallow) {
   for (int i = 0; i < 2000; ++i) chain += " -> s.radio";
   chain += "));\n";
   EXPECT_EQ(parse_jtlv(out.smv, "c.smv", chain, "c.ltl")[Part::SysTrans].size(), 1u);
+}
+
+TEST(Jtlv, WritesAndReadsFiles) {
+  Gr1Spec s = small_spec();
+  s[Part::SysLiveness].push_back({f_atom(3), {}, -1});
+  auto base = std::filesystem::temp_directory_path() / ("mnemo_jtlv_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" + std::to_string(reinterpret_cast<std::uintptr_t>(&s)));
+  write_jtlv_files(s, base.string());
+  EXPECT_TRUE(std::filesystem::exists(base.string() + ".smv"));
+  Gr1Spec back = read_jtlv_files(base.string());
+  EXPECT_EQ(back.names(), s.names());
+  EXPECT_EQ(back[Part::SysLiveness].size(), 1u);
+  std::filesystem::remove(base.string() + ".smv");
+  std::filesystem::remove(base.string() + ".ltl");
+  EXPECT_THROW(read_jtlv_files(base.string()), InputError);
 }
 
 TEST(Jtlv, RefusesNamesJtlvCannotRead) {

@@ -127,6 +127,28 @@ TEST(RegionEncoding, RefusesClashesAndEmptyMaps) {
   EXPECT_THROW(RegionEncoding(only_boundary, empty), InputError);
 }
 
+// On every map of the corpus: the encoding's moves are exactly the map's adjacency between
+// proposition regions (plus staying), and the requirements obey slugs' rules for sys parts.
+TEST(RegionEncoding, CorpusMapsAllowExactlyNeighbourMoves) {
+  auto files = test::corpus_files(".regions");
+  if (files.empty()) GTEST_SKIP() << "no LTLMoP corpus at " << corpus_dir();
+  for (const auto& f : files) {
+    SCOPED_TRACE(f);
+    RegionMap map = read_region_map(f);
+    Gr1Spec spec;
+    spec.add_variable("sensor", Owner::Env);
+    RegionEncoding enc(map, spec);
+    enc.add_topology(spec);
+    EXPECT_NO_THROW(check_parts(spec));
+    auto moves = allowed_moves(spec, enc);
+    const int k = static_cast<int>(enc.region_names().size());
+    auto props = map.proposition_regions();
+    for (int c = 0; c < k; ++c)
+      for (int d = 0; d < k; ++d)
+        EXPECT_EQ(moves[c][d], c == d || map.adjacent(props[c], props[d])) << enc.region_names()[c] << "->" << enc.region_names()[d];
+  }
+}
+
 // The moves allowed between the first `k` codes by the first `k` SYS_TRANS lines of LTLMoP's own
 // slugsin for the firefighting example (its topology).
 TEST(RegionEncoding, FirefightingTopologyMatchesLtlmop) {

@@ -12,6 +12,9 @@ wear_tux, 1
 CompileOptions:
 parser: structured
 use_region_bit_encoding: True
+# The map's regions are the only places: the area between the loading dock and the entrance is a
+# wall, not free space to cross (LTLMoP would otherwise decompose it into regions "others").
+decompose: False
 
 Customs: # List of custom propositions
 memo_check_in

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "english/free_space.hpp"
 #include "english/lexer.hpp"
 #include "english/meaning.hpp"
 #include "english/parser.hpp"
@@ -64,6 +65,11 @@ CompiledTask compile_task(const std::string& spec_path, const CompileOptions& op
     throw InputError(file.region_file_where, "region file '" + file.region_file + "' does not exist",
                      {"looked for " + region_path, "RegionFile: is relative to the .spec file's folder"});
   ltlmop::RegionMap map = ltlmop::read_region_map(region_path);
+  // LTLMoP decomposes the map unless told not to (its default compile options say decompose: True).
+  auto decompose = file.compile_options.find("decompose");
+  bool off = decompose != file.compile_options.end() &&
+             (decompose->second == "False" || decompose->second == "false" || decompose->second == "0");
+  if (!off) add_free_space(map);
   return compile_spec(file, map, options);
 }
 

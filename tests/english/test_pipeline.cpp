@@ -52,7 +52,12 @@ TEST(Restaurant, ExplainNamesEveryMemoryInEnglish) {
             std::string::npos)
       << text;
   EXPECT_NE(text.find("system liveness: GF (m_order_kitchen -> kitchen)"), std::string::npos);
-  EXPECT_NE(text.find("restaurant.spec:37:1: After each time you have sensed order, go to kitchen"), std::string::npos);
+  int line = 0;
+  for (const auto& s : t.sentences)
+    if (s.text == "After each time you have sensed order, go to kitchen") line = s.where.line;
+  ASSERT_GT(line, 0);
+  EXPECT_NE(text.find("restaurant.spec:" + std::to_string(line) + ":1: After each time you have sensed order, go to kitchen"),
+            std::string::npos);
 }
 
 TEST(Restaurant, ExplicitListing3Compiles) {

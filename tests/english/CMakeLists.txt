@@ -6,3 +6,8 @@ mnemo_test(test_english_base_grammar SOURCES test_base_grammar.cpp DEPS mnemo_en
 mnemo_test(test_english_cli SOURCES test_compile_cli.cpp ${CMAKE_SOURCE_DIR}/src/cli/cmd_compile.cpp
   DEPS mnemo_english mnemo_io CLI11::CLI11)
 mnemo_test(test_english_synthesis SOURCES test_synthesis.cpp DEPS mnemo_english mnemo_synth)
+
+# Not a test: `bench_compile` times the compiler on the corpus and the restaurant (Google Benchmark).
+add_executable(bench_compile bench/bench_compile.cpp)
+target_link_libraries(bench_compile PRIVATE mnemo_english benchmark::benchmark)
+target_compile_definitions(bench_compile PRIVATE MNEMO_SHARED_DIR="${MNEMO_SHARED_DIR}" MNEMO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -119,8 +119,19 @@ MotionPlan MotionPlanner::plan(Pose start, int from, int to) const {
         }
       }
     if (!found) continue;
-    // Dijkstra over start (0), inner (1) and the pulled-in vertices.
-    std::vector<Pose> all = {start, inner};
+    // Approach the face head-on from a point a little way in (when there is room), so that paths
+    // from one face to the next do not run along the border between them.
+    Pose goal = inner;
+    for (double back = std::min(0.3 * len, 0.05 * geo_.scale()); back > 4 * std::hypot(inner.x - m.x, inner.y - m.y); back /= 2) {
+      Pose a{m.x + (inner.x - m.x) / std::hypot(inner.x - m.x, inner.y - m.y) * back,
+             m.y + (inner.y - m.y) / std::hypot(inner.x - m.x, inner.y - m.y) * back};
+      if (geo_.strictly_inside(a, from) && visible(a, inner, from)) {
+        goal = a;
+        break;
+      }
+    }
+    // Dijkstra over start (0), the goal (1) and the pulled-in vertices.
+    std::vector<Pose> all = {start, goal};
     all.insert(all.end(), nodes.begin(), nodes.end());
     const std::size_t n = all.size();
     std::vector<double> best(n, std::numeric_limits<double>::infinity());
@@ -155,6 +166,7 @@ MotionPlan MotionPlanner::plan(Pose start, int from, int to) const {
       if (v == 0) break;
     }
     std::reverse(path.begin(), path.end());
+    if (goal.x != inner.x || goal.y != inner.y) path.push_back(inner);
     path.push_back(entry);
     return {from, to, path};
   }

@@ -7,8 +7,9 @@
 // space so that the path never runs along a border; every edge of the graph is checked with
 // Boost.Geometry to stay strictly inside the region (it meets no border ring and no obstacle). This
 // works in non-convex regions and regions with holes, and is complete up to the pull-in distance.
-// The face itself is crossed on a short segment through its midpoint, from a point `inner` just
-// inside the region to a point `entry` just inside the target.
+// The face is approached head-on, from a point a short way in front of its midpoint when there is
+// room, and crossed on a short segment through the midpoint, from a point `inner` just inside the
+// region to a point `entry` just inside the target.
 #pragma once
 
 #include <vector>

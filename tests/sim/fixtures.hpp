@@ -95,3 +95,67 @@ inline ExecutionModel order_model() {
 }
 
 }  // namespace mnemo::test
+
+#include <map>
+#include <tuple>
+
+namespace mnemo::test {
+
+// A hand-written controller on l_map() (regions hall, A, B on bits bit0 bit1: hall 00, A 01, B 10)
+// for "patrol A, B, hall; after each time you have sensed order, go to A": the memory m_order is
+// set by the sensor and reset on arrival in A (type *4). With `stay_there` a newly sensed order
+// keeps the robot where it is for the step that sets the memory (the paper's cure); without it the
+// robot moves on and the memory is set only on arrival, so it can be forgotten.
+inline Controller memory_patrol_controller(bool stay_there) {
+  const int hall = 1, a = 2, b = 3;                // RegionMap indices
+  const int patrol[3] = {a, b, hall};
+  auto code = [&](int region) { return region - 1; };  // hall 0, A 1, B 2
+  using Key = std::tuple<bool, bool, int, int>;        // order, m_order, region, patrol goal
+  Controller c;
+  c.variables = {"order", "m_order", "bit0", "bit1"};
+  c.num_inputs = 1;
+  std::map<Key, int> index;
+  std::vector<Key> keys;
+  auto id = [&](const Key& k) {
+    auto [it, fresh] = index.emplace(k, static_cast<int>(keys.size()));
+    if (fresh) keys.push_back(k);
+    return it->second;
+  };
+  c.initial = {id({false, false, hall, 0}), id({true, false, hall, 0})};
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    auto [order, m, region, goal] = keys[i];
+    std::vector<int> succ;
+    for (bool order2 : {false, true}) {
+      int g = region == patrol[goal] ? (goal + 1) % 3 : goal;
+      bool m2;
+      int region2;
+      if (m) {
+        region2 = a;
+        m2 = region2 != a;  // reset on arrival in A
+      } else if (order2 && stay_there) {
+        region2 = region;
+        m2 = region2 != a;  // an order read in A is already served
+      } else {
+        region2 = region == patrol[g] ? patrol[(g + 1) % 3] : patrol[g];
+        m2 = order2 && region2 != a;
+      }
+      succ.push_back(id({order2, m2, region2, g}));
+    }
+    const Key k = keys[i];
+    int r = std::get<2>(k);
+    c.states.push_back({{std::get<0>(k), std::get<1>(k), (code(r) & 2) != 0, (code(r) & 1) != 0},
+                        std::to_string(std::get<3>(k)), succ});
+  }
+  return c;
+}
+
+inline ExecutionModel memory_patrol_model() {
+  ExecutionModel m;
+  m.sensors = {"order"};
+  m.memory = {"m_order"};
+  m.region_bits = {"bit0", "bit1"};
+  m.region_of_code = {1, 2, 3};
+  return m;
+}
+
+}  // namespace mnemo::test

@@ -1,0 +1,159 @@
+#include "draw/map_svg.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "draw/events.hpp"
+#include "draw/svg.hpp"
+#include "sim/geometry.hpp"
+
+namespace mnemo::draw {
+
+namespace {
+
+constexpr double kMargin = 24, kSize = 760, kLegendLine = 17;
+constexpr std::size_t kLettered = 26;  // a longer legend would hide the map it explains
+const char* const kPalette[] = {"#1b1b1b", "#c0392b", "#1f5fbf", "#1e8449", "#8e44ad", "#d35400", "#117a8b"};
+
+struct View {
+  double x0 = 0, y0 = 0, s = 1;
+  double X(double x) const { return kMargin + (x - x0) * s; }
+  double Y(double y) const { return kMargin + (y - y0) * s; }
+};
+
+std::string ring_path(const View& v, const std::vector<ltlmop::Point>& ring) {
+  std::string d;
+  for (std::size_t i = 0; i < ring.size(); ++i) d += fmt::format("{}{} {} ", i == 0 ? "M" : "L", num(v.X(ring[i].x)), num(v.Y(ring[i].y)));
+  return d + "Z ";
+}
+
+// Consecutive poses along one direction carry no information for the picture.
+std::vector<Pose> simplify(const std::vector<Pose>& in) {
+  std::vector<Pose> out;
+  for (const auto& p : in) {
+    if (!out.empty() && std::hypot(p.x - out.back().x, p.y - out.back().y) < 1e-9) continue;
+    if (out.size() >= 2) {
+      const Pose& a = out[out.size() - 2];
+      const Pose& b = out.back();
+      double cross = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+      double dot = (b.x - a.x) * (p.x - b.x) + (b.y - a.y) * (p.y - b.y);
+      if (std::abs(cross) < 1e-9 * (1 + std::hypot(p.x - a.x, p.y - a.y)) && dot > 0) out.back() = p;
+      else out.push_back(p);
+    } else {
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string map_svg(const ltlmop::RegionMap& map, const sim::SimulationResult& result) {
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (const auto& r : map.regions)
+    for (const auto& p : r.outline) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  for (const auto& row : result.trace)
+    x0 = std::min(x0, row.pose.x), y0 = std::min(y0, row.pose.y), x1 = std::max(x1, row.pose.x), y1 = std::max(y1, row.pose.y);
+  if (!(x1 > x0)) x0 = 0, x1 = 1;
+  if (!(y1 > y0)) y0 = 0, y1 = 1;
+  View v{x0, y0, kSize / std::max(x1 - x0, y1 - y0)};
+  const double map_w = (x1 - x0) * v.s + 2 * kMargin, map_h = (y1 - y0) * v.s + 2 * kMargin;
+  const auto events = memory_events(result);
+  const std::size_t listed = std::min(events.size(), kLettered);
+  const double height = map_h + kLegendLine * (static_cast<double>(listed) + 3);
+  Svg svg(std::max(map_w, 520.0), height);
+  svg.raw(
+      "<defs><pattern id=\"hatch\" width=\"8\" height=\"8\" patternUnits=\"userSpaceOnUse\" "
+      "patternTransform=\"rotate(45)\"><rect width=\"8\" height=\"8\" fill=\"#777\"/>"
+      "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"8\" stroke=\"#333\" stroke-width=\"3\"/></pattern></defs>");
+
+  sim::MapGeometry geo(map);
+  for (std::size_t i = 0; i < map.regions.size(); ++i) {
+    const auto& r = map.regions[i];
+    std::string d = ring_path(v, r.outline);
+    for (const auto& h : r.holes) d += ring_path(v, h);
+    if (static_cast<int>(i) == map.boundary)
+      svg.raw(fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"#222\" stroke-width=\"3\"/>", d));
+    else if (r.obstacle)
+      svg.raw(fmt::format("<path d=\"{}\" fill=\"url(#hatch)\" fill-rule=\"evenodd\" stroke=\"#222\" stroke-width=\"1.5\"/>", d));
+    else
+      svg.raw(fmt::format("<path d=\"{}\" fill=\"{}\" fill-opacity=\"0.55\" fill-rule=\"evenodd\" stroke=\"#444\" stroke-width=\"1.2\"/>",
+                          d, rgb(r.color[0], r.color[1], r.color[2])));
+  }
+  for (int r : geo.places()) {
+    Pose c = geo.interior_point(r);
+    svg.text(v.X(c.x), v.Y(c.y) - 12, map.regions[static_cast<std::size_t>(r)].name,
+             "font-size=\"13\" text-anchor=\"middle\" fill=\"#222\" fill-opacity=\"0.8\"");
+  }
+
+  // The trajectory, one piece per interval between memory events.
+  std::vector<std::vector<Pose>> pieces(1);
+  std::size_t next_event = 0;
+  for (const auto& row : result.trace) {
+    while (next_event < events.size() && events[next_event].time <= row.time) {
+      Pose at = events[next_event].pose;
+      pieces.back().push_back(at);
+      pieces.push_back({at});
+      ++next_event;
+    }
+    pieces.back().push_back(row.pose);
+  }
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    auto pts = simplify(pieces[i]);
+    if (pts.size() < 2) continue;
+    std::string d;
+    for (std::size_t k = 0; k < pts.size(); ++k) d += fmt::format("{}{} {} ", k == 0 ? "M" : "L", num(v.X(pts[k].x)), num(v.Y(pts[k].y)));
+    svg.raw(fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2.4\" stroke-linejoin=\"round\"{}/>", d,
+                        kPalette[i % std::size(kPalette)], i % 2 == 1 ? " stroke-dasharray=\"7 5\"" : ""));
+  }
+  if (!result.trace.empty()) {
+    Pose s = result.trace.front().pose, e = result.trace.back().pose;
+    svg.raw(fmt::format("<rect x=\"{}\" y=\"{}\" width=\"10\" height=\"10\" fill=\"#1b1b1b\"/>", num(v.X(s.x) - 5), num(v.Y(s.y) - 5)));
+    svg.text(v.X(s.x) + 8, v.Y(s.y) + 16, "start", "font-size=\"11\" fill=\"#1b1b1b\"");
+    svg.raw(fmt::format("<path d=\"M{} {} l7 12 l-14 0 Z\" fill=\"#1b1b1b\"/>", num(v.X(e.x)), num(v.Y(e.y) - 7)));
+    svg.text(v.X(e.x) + 8, v.Y(e.y) + 16, "end", "font-size=\"11\" fill=\"#1b1b1b\"");
+  }
+  // Letters for the first kLettered events (beyond, markers only), moved aside from earlier ones.
+  std::vector<std::pair<double, double>> placed;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    double X = v.X(events[i].pose.x), Y = v.Y(events[i].pose.y);
+    const bool lettered = i < kLettered;
+    svg.raw(fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"white\" stroke=\"#000\" stroke-width=\"{}\"/>", num(X),
+                        num(Y), lettered ? 5 : 2.5, lettered ? 2 : 1));
+    if (!lettered) continue;
+    // The first free spot of a few around the marker; when all are taken, the first.
+    const double w = 9.5 * static_cast<double>(events[i].letter.size());
+    const std::pair<double, double> spots[] = {{7, -7}, {7, 17}, {-7 - w, -7}, {-7 - w, 17}, {-w / 2, -12}, {-w / 2, 23}};
+    double lx = X + spots[0].first, ly = Y + spots[0].second;
+    for (auto [dx, dy] : spots) {
+      bool free = std::none_of(placed.begin(), placed.end(), [&](auto p) {
+        return std::abs(p.first - (X + dx)) < w + 2 && std::abs(p.second - (Y + dy)) < 13;
+      });
+      if (free) {
+        lx = X + dx, ly = Y + dy;
+        break;
+      }
+    }
+    placed.emplace_back(lx, ly);
+    svg.text(lx, ly, events[i].letter, "font-size=\"14\" font-weight=\"bold\" fill=\"#000\" stroke=\"white\" stroke-width=\"0.6\"");
+  }
+
+  double y = map_h + kLegendLine * 0.5;
+  svg.text(kMargin, y, "Trajectory split at each memory event: pieces alternate solid / dashed (and colour).",
+           "font-size=\"12\" fill=\"#333\"");
+  for (std::size_t i = 0; i < listed; ++i) {
+    y += kLegendLine;
+    svg.text(kMargin, y, fmt::format("{}   t = {:.2f} s   {}", events[i].letter, events[i].time, events[i].caption()),
+             "font-size=\"12\" fill=\"#000\"");
+  }
+  if (events.size() > listed)
+    svg.text(kMargin, y + kLegendLine, fmt::format("... and {} more memory events (small dots; see summary.json)", events.size() - listed),
+             "font-size=\"12\" fill=\"#555\"");
+  if (events.empty()) svg.text(kMargin, y + kLegendLine, "(no memory proposition changed)", "font-size=\"12\" fill=\"#555\"");
+  return svg.str();
+}
+
+}  // namespace mnemo::draw

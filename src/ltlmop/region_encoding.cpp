@@ -49,6 +49,12 @@ Formula RegionEncoding::in_region(int region, bool primed) const {
   return f_and(literals);
 }
 
+int RegionEncoding::decode(const std::vector<bool>& values) const {
+  int code = 0;
+  for (int v : bits_) code = code * 2 + (values.at(v) ? 1 : 0);
+  return code < static_cast<int>(names_.size()) ? code : -1;
+}
+
 Formula RegionEncoding::stay() const {
   std::vector<Formula> same;
   for (int v : bits_) same.push_back(f_iff(f_atom(v, true), f_atom(v, false)));

@@ -31,6 +31,11 @@ class RegionEncoding {
   int find(const std::string& region) const;                                // index in region_names, or -1
   const std::vector<int>& bit_vars() const { return bits_; }                // variable indices in spec
   const std::vector<int>& neighbours(int region) const { return neighbours_.at(region); }
+  int map_index(int region) const { return map_index_.at(region); }        // index in RegionMap::regions
+
+  // The region whose code the bit variables hold in `values` (indexed like the spec's variables),
+  // or -1 for a code that names no region. Reads a controller's state back as a place.
+  int decode(const std::vector<bool>& values) const;
 
   // "the robot is in region i", read now or (primed) in the next state.
   Formula in_region(int region, bool primed = false) const;

@@ -61,6 +61,7 @@ TEST(RegionEncoding, CodesAreDistinctAndInvalidCodesForbidden) {
     EXPECT_EQ(spec.variables[enc.bit_vars()[0]].owner, Owner::Sys);
     ASSERT_EQ(static_cast<int>(enc.region_names().size()), k);
     EXPECT_EQ(enc.find("r0"), 0);
+    EXPECT_EQ(enc.map_index(0), 1);  // the boundary is the file's first region
     EXPECT_EQ(enc.find("boundary"), -1);
     enc.add_topology(spec);
     EXPECT_NO_THROW(check_parts(spec));
@@ -75,6 +76,7 @@ TEST(RegionEncoding, CodesAreDistinctAndInvalidCodesForbidden) {
         EXPECT_EQ(evaluate(enc.in_region(i, true), now, next), i == code);
       }
       EXPECT_EQ(evaluate(init, now, next), code < k) << code;
+      EXPECT_EQ(enc.decode(now), code < k ? code : -1);
       EXPECT_TRUE(evaluate(enc.stay(), now, next));
     }
     // Topology: from a valid code exactly the region itself and its neighbours; never into an

@@ -4,6 +4,7 @@
 // anything else is a bug in mnemo, reported in one line, exit 3.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <new>
@@ -40,6 +41,20 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<mnemo::cli::Command> commands = {mnemo::cli::add_synth_command(app),
                                                mnemo::cli::add_verify_command(app)};
+  // CLI11 would call an unknown command a missing one; say what was meant instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const auto& command : commands) names.push_back(command.app->get_name());
+    std::string given = argv[1];
+    if (std::find(names.begin(), names.end(), given) == names.end()) {
+      std::string near = mnemo::closest_name(given, names);
+      std::string known;
+      for (const std::string& n : names) known += (known.empty() ? "'" : ", '") + n + "'";
+      std::cerr << "mnemo: error: unknown command '" << given << "'\nnote: "
+                << (near.empty() ? "the commands are " + known : "did you mean '" + near + "'?") << "\n";
+      return static_cast<int>(mnemo::ExitCode::BadInput);
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -1,7 +1,5 @@
 // Bad input and bad usage: every case is one located message on stderr (file:line[:column], or the
 // file alone where the whole file is at fault), exit 2, nothing on stdout, and no output file.
-#include <regex>
-
 #include "cli_runner.hpp"
 
 using mnemo::testing::CliTest;
@@ -96,4 +94,8 @@ TEST_F(CliTest, BadUsageExitsTwo) {
     EXPECT_EQ(r.err.rfind("mnemo: error: ", 0), 0u) << args << ":\n" << r.err;
   }
   EXPECT_EQ(file_count(), 0u);
+  CliRun r = mnemo("synht " + spec);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown command 'synht'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("did you mean 'synth'?"), std::string::npos) << r.err;
 }

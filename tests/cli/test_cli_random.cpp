@@ -10,10 +10,22 @@
 using mnemo::testing::CliRun;
 using mnemo::testing::CliTest;
 
+namespace {
+
+// Each run starts the binary afresh, which AddressSanitizer makes ~15 times slower: fewer rounds
+// there keep `make sanitize` quick while the plain build runs the full count.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kRounds = 10;
+#else
+constexpr int kRounds = 40;
+#endif
+
+}  // namespace
+
 TEST_F(CliTest, AgreesWithTheOracleAndItsControllersVerify) {
   std::mt19937_64 rng(2026);
   int realizable = 0, unrealizable = 0;
-  for (int round = 0; round < 40; ++round) {
+  for (int round = 0; round < kRounds; ++round) {
     mnemo::RandomSpecShape shape;
     shape.inputs = 1 + static_cast<int>(rng() % 2);
     shape.outputs = 1 + static_cast<int>(rng() % 3);
@@ -36,15 +48,15 @@ TEST_F(CliTest, AgreesWithTheOracleAndItsControllersVerify) {
     }
   }
   // The generator is meant to give both verdicts often; a test seeing only one would prove little.
-  EXPECT_GT(realizable, 10);
-  EXPECT_GT(unrealizable, 10);
+  EXPECT_GT(realizable, kRounds / 4);
+  EXPECT_GT(unrealizable, kRounds / 4);
 }
 
 TEST_F(CliTest, MangledSpecificationsNeverCrash) {
   const std::string good = mnemo::testing::slurp(std::string(MNEMO_SOURCE_DIR) + "/examples/alarm_memory.slugsin");
   std::mt19937_64 rng(11);
   const std::string alphabet = "[]!&|^$?01' \nabkhI_NPUTOSYLVE#";
-  for (int round = 0; round < 60; ++round) {
+  for (int round = 0; round < kRounds * 3 / 2; ++round) {
     std::string t = good;
     int edits = 1 + static_cast<int>(rng() % 5);
     for (int e = 0; e < edits; ++e) {

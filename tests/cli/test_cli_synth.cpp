@@ -2,8 +2,6 @@
 // written, and that a controller mnemo writes is one mnemo verifies.
 #include <nlohmann/json.hpp>
 
-#include <regex>
-
 #include "cli_runner.hpp"
 #include "io/aut.hpp"
 
@@ -110,8 +108,12 @@ TEST_F(CliTest, StatsGoToStandardError) {
   for (const char* name : {"stat time.parse ", "stat time.synthesis "})
     EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
   std::istringstream lines(r.err);
-  for (std::string line; std::getline(lines, line);)
-    EXPECT_TRUE(std::regex_match(line, std::regex(R"(stat [A-Za-z0-9_.]+ \S+)"))) << line;
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string stat, name, value, more;
+    words >> stat >> name >> value;
+    EXPECT_TRUE(stat == "stat" && !name.empty() && !value.empty() && !(words >> more)) << line;
+  }
   r = mnemo("synth " + example("two_rooms.slugsin") + " --stats --aut c.aut");
   EXPECT_NE(r.err.find("stat time.write "), std::string::npos) << r.err;
 }

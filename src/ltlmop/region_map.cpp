@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <map>
 #include <optional>
 
@@ -42,9 +43,11 @@ std::optional<double> parse_number(const std::string& field) {
   std::string t = trim(field);
   double value = 0;
   auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-  if (t.empty() || ec != std::errc() || ptr != t.data() + t.size()) return std::nullopt;
+  if (t.empty() || ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(value)) return std::nullopt;
   return value;
 }
+
+bool color_component(double v) { return v >= 0 && v <= 255; }
 
 std::vector<Point> rectangle(double x, double y, double w, double h) {
   return {{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}};
@@ -132,6 +135,7 @@ class RegionReader {
     Region r;
     r.name = trim(fields[0]);
     r.where = field_at(0);
+    if (r.name.empty()) throw InputError(r.where, "region without a name", {"each row starts with the region's name"});
     if (fields.size() < 9) {
       throw InputError(field_at(fields.size()), "region row has " + std::to_string(fields.size()) + " fields",
                        {"expected name, poly|rect, x, y, width, height, R, G, B, then the vertices x1, y1, ... "
@@ -148,7 +152,12 @@ class RegionReader {
       numbers.push_back(*n);
     }
     double x = numbers[0], y = numbers[1];
-    for (int c = 0; c < 3; ++c) r.color[c] = static_cast<int>(numbers[4 + c]);
+    for (int c = 0; c < 3; ++c) {
+      if (!color_component(numbers[4 + c])) {
+        throw InputError(field_at(6 + c), "colour component out of range", {"R, G and B are 0 ... 255"});
+      }
+      r.color[c] = static_cast<int>(numbers[4 + c]);
+    }
     if (type == "rect") {
       r.outline = rectangle(x, y, numbers[2], numbers[3]);
     } else {
@@ -190,9 +199,14 @@ class RegionReader {
       std::size_t name_at = text.find("\"name\"", search_from);
       SourceLocation where = location_of(name_at == std::string::npos ? search_from : name_at, 6);
       if (name_at != std::string::npos) search_from = name_at + 6;
-      add_region(json_region(entry, where), entry.is_object() && entry.contains("type") && entry["type"].is_string()
-                                                ? entry["type"].get<std::string>()
-                                                : "poly");
+      std::string type = entry.is_object() && entry.contains("type") && entry["type"].is_string()
+                             ? entry["type"].get<std::string>()
+                             : "poly";
+      try {
+        add_region(json_region(entry, where), type);
+      } catch (const json::exception& e) {  // a value of an unexpected kind the checks above missed
+        throw InputError(where, "malformed region", {e.what()});
+      }
     }
   }
 
@@ -202,13 +216,14 @@ class RegionReader {
     };
     if (!entry.is_object()) throw fail("expected a region object", "each region is {\"name\": ..., \"type\": ...}");
     auto number_pair = [&](const json& j, const std::string& what) {
-      if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
+      if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number() ||
+          !std::isfinite(j[0].get<double>()) || !std::isfinite(j[1].get<double>()))
         throw fail("expected " + what + " as [x, y]", "found " + j.dump());
       return Point{j[0].get<double>(), j[1].get<double>()};
     };
     Region r;
     r.where = where;
-    if (!entry.contains("name") || !entry["name"].is_string())
+    if (!entry.contains("name") || !entry["name"].is_string() || entry["name"].get<std::string>().empty())
       throw fail("region without a name", "every region has \"name\": \"...\"");
     r.name = entry["name"].get<std::string>();
     std::string type = entry.contains("type") && entry["type"].is_string() ? entry["type"].get<std::string>() : "";
@@ -218,9 +233,10 @@ class RegionReader {
     Point pos = number_pair(entry["position"], "position");
     if (entry.contains("color")) {
       const json& c = entry["color"];
-      if (!c.is_array() || c.size() != 3 || !c[0].is_number() || !c[1].is_number() || !c[2].is_number())
-        throw fail("region '" + r.name + "' has a malformed color", "expected \"color\": [R, G, B]");
-      for (int i = 0; i < 3; ++i) r.color[i] = c[i].get<int>();
+      bool ok = c.is_array() && c.size() == 3;
+      for (std::size_t i = 0; ok && i < 3; ++i) ok = c[i].is_number() && color_component(c[i].get<double>());
+      if (!ok) throw fail("region '" + r.name + "' has a malformed color", "expected \"color\": [R, G, B], each 0 ... 255");
+      for (int i = 0; i < 3; ++i) r.color[i] = static_cast<int>(c[i].get<double>());
     }
     auto points = [&](const json& list, const std::string& what) {
       if (!list.is_array()) throw fail("expected " + what + " as a list of [x, y]", "found " + list.dump());

@@ -86,6 +86,9 @@ class Parser {
   Parser(const SentenceSource& s, Grammar g) : s_(s), g_(g) {}
 
   Sentence sentence(int index) {
+    // Long chains of and/or become deep formulas; no task sentence comes near this.
+    if (n() > 2000) fail_at(s_.where(), "the sentence is too long (" + std::to_string(n()) + " words)",
+                             {"split it into several sentences"});
     Sentence out;
     out.index = index;
     out.source = s_;
@@ -98,6 +101,18 @@ class Parser {
   const SentenceSource& s_;
   Grammar g_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
+
+  // Bad input must not exhaust the stack: nesting (parentheses, "not not ...") is bounded.
+  struct Nest {
+    Parser& p;
+    explicit Nest(Parser& parser) : p(parser) {
+      if (++p.depth_ > 200) p.fail("the sentence nests too deeply", {"at most 200 levels of parentheses and 'not'"});
+    }
+    ~Nest() { --p.depth_; }
+    Nest(const Nest&) = delete;
+    Nest& operator=(const Nest&) = delete;
+  };
 
   std::size_t n() const { return s_.tokens.size(); }
   const Token& tok(std::size_t i) const { return s_.tokens[i]; }
@@ -199,11 +214,13 @@ class Parser {
     return e;
   }
   ExprPtr unary() {
+    Nest nest(*this);
     std::size_t start = pos_;
     if (accept("not")) return node(Expr::Not, start, unary());
     return primary();
   }
   ExprPtr primary() {
+    Nest nest(*this);
     std::size_t start = pos_;
     if (pos_ >= n()) fail("expected a proposition here", {"the sentence ends too early"});
     const Token& t = tok(pos_);
@@ -277,6 +294,7 @@ class Parser {
     return e;
   }
   ExprPtr cond_unary() {
+    Nest nest(*this);
     std::size_t start = pos_;
     if (accept("not")) return node(Expr::Not, start, cond_unary());
     if (is_kind(0, TokenKind::LParen)) {

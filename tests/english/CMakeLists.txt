@@ -11,3 +11,4 @@ mnemo_test(test_english_synthesis SOURCES test_synthesis.cpp DEPS mnemo_english 
 add_executable(bench_compile bench/bench_compile.cpp)
 target_link_libraries(bench_compile PRIVATE mnemo_english benchmark::benchmark)
 target_compile_definitions(bench_compile PRIVATE MNEMO_SHARED_DIR="${MNEMO_SHARED_DIR}" MNEMO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+mnemo_test(test_english_robustness SOURCES test_robustness.cpp DEPS mnemo_english)

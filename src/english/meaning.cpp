@@ -82,7 +82,7 @@ int Translator::resolve(const Sentence& s, const Expr& e, const Reading& r) {
     fail(s, e.column, e.length, "unknown proposition or region '" + e.name + "'", notes);
   }
   PropKind kind = v_[var].kind;
-  std::string where = *r.what ? std::string(" in ") + r.what : std::string();
+  std::string where = *r.what ? std::string(" (in ") + r.what + ")" : std::string();
   if (r.robot_only && kind == PropKind::Sensor)
     fail(s, e.column, e.length, "sensor '" + e.name + "' where only robot propositions may stand" + where,
          {"the robot cannot choose a sensor's value; use an action, a custom proposition or a region"});
@@ -93,7 +93,8 @@ int Translator::resolve(const Sentence& s, const Expr& e, const Reading& r) {
     fail(s, e.column, e.length, "'" + e.name + "' is not a region" + where, {"expected a region of the map"});
   if (r.no_regions && kind == PropKind::Region)
     fail(s, e.column, e.length, "region '" + e.name + "' where only actions and customs may stand" + where,
-         {"write the initial region as 'robot starts in <region>'"});
+         {r.mode == Mode::Event ? "a region is where the robot is: only actions and customs are set, reset or toggled"
+                                : "write the initial region as 'robot starts in <region>'"});
   return var;
 }
 

@@ -34,13 +34,13 @@ void set_code(std::vector<bool>& state, const RegionEncoding& enc, int code) {
 std::vector<std::vector<bool>> allowed_moves(const Gr1Spec& spec, const RegionEncoding& enc) {
   const int codes = 1 << enc.bit_vars().size();
   std::vector<std::vector<bool>> out(codes, std::vector<bool>(codes));
-  Formula trans = spec.conjunction(Part::SysTrans);
+  CompiledFormula trans(spec.conjunction(Part::SysTrans));
   for (int c = 0; c < codes; ++c) {
     for (int d = 0; d < codes; ++d) {
       std::vector<bool> now(spec.num_vars()), next(spec.num_vars());
       set_code(now, enc, c);
       set_code(next, enc, d);
-      out[c][d] = evaluate(trans, now, next);
+      out[c][d] = trans(now, next);
     }
   }
   return out;

@@ -28,7 +28,7 @@ int knob(const char* name, int fallback) {
   const char* v = std::getenv(name);
   return v ? std::atoi(v) : fallback;
 }
-const int kInitialNodes = knob("MNEMO_NODES", 20000);
+const int kInitialNodes = knob("MNEMO_NODES", 5000);
 const int kCacheSize = knob("MNEMO_CACHE", 50000);
 const int kMaxIncrease = knob("MNEMO_MAXINC", 1 << 20);
 const int kMinFree = knob("MNEMO_MINFREE", 50);

@@ -1,6 +1,6 @@
 #include "synth/strategy_extraction.hpp"
 
-#include <deque>
+#include <algorithm>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -10,50 +10,58 @@ namespace mnemo {
 
 namespace {
 
-// Truth of a BDD over current-state variables at a full valuation: one walk down the diagram.
-bool holds(const bdd& f, const std::vector<bool>& v) {
+// A valuation of the specification's propositions, one byte (0 or 1) each, in declaration order:
+// inputs come first, so comparing two such strings orders them by inputs first, lexicographically.
+using Valuation = std::string;
+
+// Truth of a BDD at a valuation, read in the current state (primed = false) or the next one.
+bool holds(const bdd& f, const Valuation& v, bool primed) {
   BDD node = f.id();
   while (node > 1) {
     int var = bdd_var(node);
-    node = v[static_cast<std::size_t>(var / 2)] ? bdd_high(node) : bdd_low(node);
+    bool on_next = var % 2 == 1;
+    // A variable of the other state is free: any branch would do, take the low one.
+    bool value = on_next == primed && v[static_cast<std::size_t>(var / 2)];
+    node = value ? bdd_high(node) : bdd_low(node);
   }
   return node == 1;
 }
 
+bdd literal(int var, bool value) { return value ? bdd_ithvar(var) : bdd_nithvar(var); }
+
 // Calls visit(bits) for every assignment of `vars` (BuDDy variables, in this order) satisfying f, in
 // lexicographic order with 0 before 1. Variables of f not in `vars` are existentially free.
-void for_each_assignment(const bdd& f, const std::vector<int>& vars,
-                         const std::function<void(const std::vector<bool>&)>& visit) {
-  std::vector<bool> bits(vars.size());
+void for_each_assignment(const bdd& f, const std::vector<int>& vars, const std::function<void(const Valuation&)>& visit) {
+  Valuation bits(vars.size(), 0);
   std::function<void(const bdd&, std::size_t)> walk = [&](const bdd& g, std::size_t k) {
     if (g == bddfalse) return;
     if (k == vars.size()) return visit(bits);
-    bits[k] = false;
-    walk(bdd_restrict(g, bdd_nithvar(vars[k])), k + 1);
-    bits[k] = true;
-    walk(bdd_restrict(g, bdd_ithvar(vars[k])), k + 1);
+    for (char bit = 0; bit < 2; ++bit) {
+      bits[k] = bit;
+      walk(bdd_restrict(g, literal(vars[k], bit)), k + 1);
+    }
   };
   walk(f, 0);
 }
 
 // The least assignment of `vars` (in this order, 0 preferred) satisfying f; f must be satisfiable.
-std::vector<bool> least_assignment(bdd f, const std::vector<int>& vars) {
-  std::vector<bool> bits(vars.size());
+Valuation least_assignment(bdd f, const std::vector<int>& vars) {
+  Valuation bits(vars.size(), 0);
   for (std::size_t k = 0; k < vars.size(); ++k) {
     bdd low = bdd_restrict(f, bdd_nithvar(vars[k]));
-    if (low != bddfalse) {
-      f = low;
-    } else {
-      bits[k] = true;
+    if (low == bddfalse) {
+      bits[k] = 1;
       f = bdd_restrict(f, bdd_ithvar(vars[k]));
+    } else {
+      f = low;
     }
   }
   return bits;
 }
 
-bdd cube_of(const std::vector<int>& vars, const std::vector<bool>& bits) {
+bdd cube_of(const std::vector<int>& vars, const Valuation& bits) {
   bdd c = bddtrue;
-  for (std::size_t k = 0; k < vars.size(); ++k) c &= bits[k] ? bdd_ithvar(vars[k]) : bdd_nithvar(vars[k]);
+  for (std::size_t k = 0; k < vars.size(); ++k) c &= literal(vars[k], bits[k]);
   return c;
 }
 
@@ -69,7 +77,10 @@ class Extractor {
       outputs_.push_back(BddManager::unprimed(k));
       next_outputs_.push_back(BddManager::primed(k));
     }
-    for (int k = 0; k < spec.num_vars(); ++k) all_.push_back(BddManager::unprimed(k));
+    for (int k = 0; k < spec.num_vars(); ++k) {
+      all_.push_back(BddManager::unprimed(k));
+      all_next_.push_back(BddManager::primed(k));
+    }
     next_z_ = game.prime(region.z);
     for (const GoalStrategy& g : region.goals) {
       std::vector<bdd> ys;
@@ -83,92 +94,131 @@ class Extractor {
       }
       next_x_.push_back(std::move(xs));
     }
-    controller_.variables = spec.names();
-    controller_.num_inputs = spec.inputs().size();
     by_goal_.resize(region.goals.size());
   }
 
   Controller run(InitSemantics semantics) {
     add_initial_states(semantics);
-    for (std::size_t s = 0; s < controller_.states.size(); ++s) expand(static_cast<int>(s));
-    return std::move(controller_);
+    for (std::size_t s = 0; s < valuations_.size(); ++s) expand(s);
+
+    Controller c;
+    c.variables = game_.spec.names();
+    c.num_inputs = inputs_.size();
+    c.initial = std::move(initial_);
+    c.states.resize(valuations_.size());
+    for (std::size_t s = 0; s < valuations_.size(); ++s) {
+      ControllerState& st = c.states[s];
+      st.valuation.assign(valuations_[s].begin(), valuations_[s].end());
+      st.rank = std::to_string(goal_of_[s]);
+      st.successors = std::move(successors_[s]);
+    }
+    return c;
   }
 
  private:
   void add_initial_states(InitSemantics semantics) {
     if (semantics == InitSemantics::Robotics) {
       for_each_assignment(game_.env_init & game_.sys_init, all_,
-                          [&](const std::vector<bool>& v) { controller_.initial.push_back(state(v, 0)); });
+                          [&](const Valuation& v) { initial_.push_back(state(v, 0)); });
       return;
     }
     const bdd winning_start = game_.sys_init & region_.z;
-    for_each_assignment(game_.env_init, inputs_, [&](const std::vector<bool>& x) {
+    for_each_assignment(game_.env_init, inputs_, [&](const Valuation& x) {
       bdd choices = bdd_restrict(winning_start, cube_of(inputs_, x));
-      std::vector<bool> y = least_assignment(choices, outputs_);
-      controller_.initial.push_back(state(join(x, y), 0));
+      initial_.push_back(state(x + least_assignment(choices, outputs_), 0));
     });
   }
 
-  // Valuation indexed like the specification's variables, from input and output bits.
-  std::vector<bool> join(const std::vector<bool>& x, const std::vector<bool>& y) const {
-    std::vector<bool> v(x);
-    v.insert(v.end(), y.begin(), y.end());
-    return v;
-  }
-
-  int state(const std::vector<bool>& v, std::size_t goal) {
-    auto [it, fresh] = by_goal_[goal].emplace(v, static_cast<int>(controller_.states.size()));
+  int state(const Valuation& v, std::size_t goal) {
+    auto [it, fresh] = by_goal_[goal].emplace(v, static_cast<int>(valuations_.size()));
     if (fresh) {
-      controller_.states.push_back({v, std::to_string(goal), {}});
+      valuations_.push_back(v);
       goal_of_.push_back(goal);
+      successors_.emplace_back();
     }
     return it->second;
   }
 
-  void expand(int id) {
-    const std::vector<bool> v = controller_.states[static_cast<std::size_t>(id)].valuation;
-    const std::size_t j = goal_of_[static_cast<std::size_t>(id)];
+  void expand(std::size_t id) {
+    const Valuation v = valuations_[id];
+    const std::size_t j = goal_of_[id];
     const GoalStrategy& g = region_.goals[j];
     std::size_t r = 0;
-    while (r + 1 < g.y.size() && !holds(g.y[r + 1], v)) ++r;
+    while (r + 1 < g.y.size() && !holds(g.y[r + 1], v, false)) ++r;
     if (r + 1 >= g.y.size()) throw std::logic_error("strategy extraction: state outside Y_j");
     std::size_t i = 0;
-    while (i < g.x[r].size() && !holds(g.x[r][i], v)) ++i;
+    while (i < g.x[r].size() && !holds(g.x[r][i], v, false)) ++i;
     if (i == g.x[r].size()) throw std::logic_error("strategy extraction: state outside every X_{j,r,i}");
 
+    // All next inputs at once: the relation over (x', y') of the first possible option ...
     const bdd here = cube_of(all_, v);
     const bdd moves = bdd_restrict(game_.sys_trans, here);
     const bdd to_goal = moves & bdd_restrict(game_.sys_liveness[j], here) & next_z_;
     const bdd to_lower = moves & next_y_[j][r];
     const bdd to_same = moves & bdd_restrict(!game_.env_liveness[i], here) & next_x_[j][r][i];
+    const bdd goal_possible = bdd_exist(to_goal, game_.next_outputs);
+    const bdd lower_possible = bdd_exist(to_lower, game_.next_outputs);
+    const bdd otherwise_same = bdd_apply(to_same, lower_possible, bddop_diff);
+    const bdd otherwise_lower = bdd_apply(to_lower | otherwise_same, goal_possible, bddop_diff);
+    bdd choice = bdd_restrict(game_.env_trans, here) & (to_goal | otherwise_lower);
+    // ... made a function of x' by taking each output 0 where some completion allows it, in
+    // declared order.
+    for (int y : next_outputs_) {
+      const bdd zero_possible = bdd_appex(choice, bdd_nithvar(y), bddop_and, game_.next_outputs);
+      choice &= bdd_imp(zero_possible, bdd_nithvar(y));
+    }
+    std::vector<Valuation> next = next_states(choice);
+    std::sort(next.begin(), next.end());
     const std::size_t next_goal = (j + 1) % region_.goals.size();
-
     std::vector<int> successors;
-    for_each_assignment(bdd_restrict(game_.env_trans, here), next_inputs_, [&](const std::vector<bool>& x) {
-      const bdd input = cube_of(next_inputs_, x);
-      std::size_t goal = j;
-      bdd options = bdd_restrict(to_goal, input);
-      if (options != bddfalse) {
-        goal = next_goal;
-      } else {
-        options = bdd_restrict(to_lower, input);
-        if (options == bddfalse) options = bdd_restrict(to_same, input);
+    successors.reserve(next.size());
+    for (const Valuation& n : next) successors.push_back(state(n, holds(goal_possible, n, true) ? next_goal : j));
+    successors_[id] = std::move(successors);
+  }
+
+  // The next-state valuations of `f` (over next-state variables, y' a function of x'), x'
+  // variables absent from a path taking both values. Walks the diagram: no BDD operations.
+  std::vector<Valuation> next_states(const bdd& f) const {
+    std::vector<Valuation> found;
+    Valuation v(all_.size(), 0);
+    std::vector<char> fixed(all_.size(), 0);
+    std::function<void(std::size_t)> expand_inputs = [&](std::size_t k) {
+      if (k == inputs_.size()) return found.push_back(v);
+      if (fixed[k]) return expand_inputs(k + 1);
+      for (char bit = 0; bit < 2; ++bit) {
+        v[k] = bit;
+        expand_inputs(k + 1);
       }
-      if (options == bddfalse) throw std::logic_error("strategy extraction: no move for an input");
-      successors.push_back(state(join(x, least_assignment(options, next_outputs_)), goal));
-    });
-    controller_.states[static_cast<std::size_t>(id)].successors = std::move(successors);
+      v[k] = 0;
+    };
+    std::function<void(BDD)> walk = [&](BDD node) {
+      if (node == 0) return;
+      if (node == 1) return expand_inputs(0);
+      auto prop = static_cast<std::size_t>(bdd_var(node) / 2);
+      fixed[prop] = 1;
+      v[prop] = 0;
+      walk(bdd_low(node));
+      v[prop] = 1;
+      walk(bdd_high(node));
+      v[prop] = 0;
+      fixed[prop] = 0;
+    };
+    walk(f.id());
+    return found;
   }
 
   const SymbolicGame& game_;
   const WinningRegion& region_;
-  std::vector<int> inputs_, outputs_, next_inputs_, next_outputs_, all_;
+  std::vector<int> inputs_, outputs_, next_inputs_, next_outputs_, all_, all_next_;
   bdd next_z_;
   std::vector<std::vector<bdd>> next_y_;
   std::vector<std::vector<std::vector<bdd>>> next_x_;
-  Controller controller_;
-  std::vector<std::unordered_map<std::vector<bool>, int>> by_goal_;  // (valuation, goal) -> state
-  std::vector<std::size_t> goal_of_;                                 // per state
+  // The states found so far, in BFS order, and the index from (valuation, goal) to state.
+  std::vector<Valuation> valuations_;
+  std::vector<std::size_t> goal_of_;
+  std::vector<std::vector<int>> successors_;
+  std::vector<int> initial_;
+  std::vector<std::unordered_map<Valuation, int>> by_goal_;
 };
 
 }  // namespace

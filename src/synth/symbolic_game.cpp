@@ -28,10 +28,19 @@ SymbolicGame::SymbolicGame(const Gr1Spec& s) : spec(s) {
   next_outputs = cube(spec.outputs(), true);
 
   EncodeMemo memo;
+  // A balanced tree of conjunctions keeps the intermediate products small; conjoining thousands of
+  // requirements one by one onto a growing relation costs more.
   auto conjoin = [&](Part p) {
-    bdd r = bddtrue;
-    for (const Requirement& q : spec[p]) r &= encode(q.formula, memo);
-    return r;
+    std::vector<bdd> layer;
+    for (const Requirement& q : spec[p]) layer.push_back(encode(q.formula, memo));
+    if (layer.empty()) return bdd(bddtrue);
+    while (layer.size() > 1) {
+      std::vector<bdd> next;
+      for (std::size_t k = 0; k + 1 < layer.size(); k += 2) next.push_back(layer[k] & layer[k + 1]);
+      if (layer.size() % 2) next.push_back(layer.back());
+      layer = std::move(next);
+    }
+    return layer.front();
   };
   env_init = conjoin(Part::EnvInit);
   sys_init = conjoin(Part::SysInit);

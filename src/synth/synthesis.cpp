@@ -59,6 +59,9 @@ SynthesisResult synthesize(const Gr1Spec& spec, const SynthesisOptions& options)
       result.controller = extract_controller(game, region, options.semantics);
       stat("time.extraction", seconds_since(start));
       stat("controller.states", static_cast<double>(result.controller->states.size()));
+      double edges = 0;
+      for (const ControllerState& s : result.controller->states) edges += static_cast<double>(s.successors.size());
+      stat("controller.edges", edges);
     }
   }
   stat("bdd.reorderings", manager.reorderings());

@@ -119,6 +119,17 @@ TEST(Corpus, EverySpecCompilesOrSaysWhyNot) {
   }
 }
 
+TEST(Corpus, FreeSpaceBecomesTheRegionOthersAsLtlmopDecomposes) {
+  if (!std::filesystem::exists(corpus(""))) GTEST_SKIP() << "no LTLMoP corpus at " << corpus("");
+  // meals.regions: kitchen, r1, r2 in open space (LTLMoP's RegionMapping: others = p5, ..., p16)
+  EXPECT_EQ(compile_task(corpus("DeliverMeals/meals.spec")).regions,
+            (std::vector<std::string>{"kitchen", "r2", "r1", "others"}));
+  // floorplan.regions is covered by its rooms and walls (RegionMapping: others = nothing)
+  EXPECT_EQ(compile_task(corpus("firefighting/firefighting.spec")).regions.size(), 6u);
+  // the restaurant says decompose: False
+  EXPECT_EQ(compile_task(restaurant_dir() + "/restaurant.spec").regions.size(), 7u);
+}
+
 // ---- errors a user will make ----
 
 Diagnostic error_of(const std::string& spec) {

@@ -187,8 +187,11 @@ class RegionReader {
       doc = json::parse(text);
     } catch (const json::parse_error& e) {
       std::size_t offset = e.byte == 0 ? 0 : std::min<std::size_t>(e.byte - 1, text.size() - 1);
+      // nlohmann says "[json.exception.parse_error.101] parse error at line L, column C: why";
+      // the place is ours to give (in the file, not in the JSON), the why is worth keeping.
       std::string what = e.what();
-      std::size_t colon = what.rfind(": ");
+      std::size_t column = what.find("column ");
+      std::size_t colon = what.find(": ", column == std::string::npos ? 0 : column);
       throw InputError(location_of(offset, 1), "malformed JSON in 'Regions:'",
                        {colon == std::string::npos ? what : what.substr(colon + 2)});
     }

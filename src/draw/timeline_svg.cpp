@@ -12,7 +12,7 @@ namespace mnemo::draw {
 
 namespace {
 
-constexpr double kLabel = 170, kPlot = 900, kRow = 24, kTop = 40, kBar = 14;
+constexpr double kPlot = 900, kRow = 24, kTop = 40, kBar = 14;
 
 struct Row {
   std::string label;
@@ -55,6 +55,9 @@ std::string timeline_svg(const sim::SimulationResult& result, const ltlmop::Regi
     if (ever) rows.push_back(std::move(row));
   }
 
+  std::size_t longest = 0;
+  for (const auto& row : rows) longest = std::max(longest, row.label.size());
+  const double kLabel = 24 + 7.2 * static_cast<double>(longest);  // DejaVu Sans at 12 px: about 7 px a letter
   const double t0 = result.trace.empty() ? 0 : result.trace.front().time;
   const double t1 = result.trace.empty() ? 1 : std::max(result.trace.back().time, t0 + 1e-3);
   const double dt = result.trace.size() >= 2 ? result.trace[1].time - result.trace[0].time : 0.05;

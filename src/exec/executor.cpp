@@ -1,13 +1,24 @@
 #include "exec/executor.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 namespace mnemo {
 
 Executor::Executor(const Controller& controller, const ExecutionModel& model, RobotHandlers handlers)
     : controller_(controller), model_(model, controller), handlers_(handlers),
-      readings_(controller.variables.size(), false) {}
+      readings_(controller.variables.size(), false) {
+  // A malformed controller (from a hand-edited .aut, say) must fail here, not index out of range later.
+  const int n = static_cast<int>(controller.states.size());
+  for (const auto& st : controller.states) {
+    if (st.valuation.size() != controller.variables.size())
+      throw std::invalid_argument("a controller state has " + std::to_string(st.valuation.size()) + " values for " +
+                                  std::to_string(controller.variables.size()) + " columns");
+    for (int succ : st.successors)
+      if (succ < 0 || succ >= n) throw std::invalid_argument("a controller state has a successor out of range");
+  }
+}
 
 int Executor::current_region() const {
   return current_ < 0 ? -1 : model_.region(controller_.states[static_cast<std::size_t>(current_)].valuation);
@@ -75,6 +86,7 @@ std::vector<int> Executor::candidates() const {
 }
 
 TickReport Executor::tick() {
+  if (current_ < 0) throw std::logic_error("Executor::tick before start");
   TickReport report;
   read_sensors();
   std::vector<int> cands = candidates();

@@ -131,7 +131,8 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
   sc.start_where = SourceLocation::whole_file(path);
   if (top.contains("duration")) sc.duration = rd.number("/duration", top["duration"], 0, true);
   if (top.contains("rate")) sc.rate = rd.number("/rate", top["rate"], 0, true);
-  if (sc.duration * sc.rate > 1e8) rd.fail("/duration", "too many ticks", {"expected duration * rate at most 1e8"});
+  if (sc.duration * sc.rate > kMaxTicks)
+    rd.fail("/duration", "too many ticks for one run", {"expected duration * rate at most " + std::to_string(kMaxTicks)});
   if (top.contains("speed")) sc.speed = rd.number("/speed", top["speed"], 0, true);
   if (top.contains("seed")) {
     const json& s = top["seed"];

@@ -40,6 +40,9 @@ struct SensorEvent {
   double mean_gap = 0;          // Random: mean time between pulses
 };
 
+// The trace keeps every tick; a run longer than this (about 14 hours at 20 Hz) is refused.
+inline constexpr long long kMaxTicks = 1'000'000;
+
 struct Scenario {
   std::string path;
   double duration = 60;               // simulated seconds

@@ -99,6 +99,17 @@ TEST(Executor, ReadingsNoSuccessorAcceptsAreReportedAndWaitedOut) {
   EXPECT_EQ(r.trace.back().state, 0);
 }
 
+TEST(Executor, AMalformedControllerIsRefusedNotRun) {
+  auto c = test::order_controller({{false, false, false, {5}}});  // successor out of range
+  EXPECT_THROW(simulate(c, test::order_model(), test::two_rooms(), short_order()), std::invalid_argument);
+  c = test::order_controller({{false, false, false, {0}}});
+  c.states[0].valuation.pop_back();
+  EXPECT_THROW(simulate(c, test::order_model(), test::two_rooms(), short_order()), std::invalid_argument);
+  ExecutionModel m = test::order_model();
+  m.memory = {"m_odrer"};
+  EXPECT_THROW(simulate(c, m, test::two_rooms(), short_order()), std::invalid_argument);
+}
+
 Gr1Spec order_spec() {
   Gr1Spec spec;
   spec.variables = {{"order", Owner::Env}, {"m_order", Owner::Sys}, {"bit0", Owner::Sys}};

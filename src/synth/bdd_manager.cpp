@@ -1,7 +1,6 @@
 #include "synth/bdd_manager.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <string>
 
 namespace mnemo {
@@ -24,16 +23,15 @@ void on_resize(int /*old_size*/, int new_size) { g_peak_table = std::max(g_peak_
 // The default handler prints and calls exit(); a library must not.
 void on_error(int code) { throw BddError(std::string("BuDDy: ") + bdd_errstring(code)); }
 
-int knob(const char* name, int fallback) {
-  const char* v = std::getenv(name);
-  return v ? std::atoi(v) : fallback;
-}
-const int kInitialNodes = knob("MNEMO_NODES", 5000);
-const int kCacheSize = knob("MNEMO_CACHE", 50000);
-const int kMaxIncrease = knob("MNEMO_MAXINC", 1 << 20);
-const int kMinFree = knob("MNEMO_MINFREE", 50);
-const int kCacheRatio = knob("MNEMO_CACHERATIO", 0);
-const int kBlockFixed = knob("MNEMO_FIXED", 1);
+// Measured on the slugsin corpus (bench/): a table of 5 000 nodes makes BuDDy's first reordering
+// come early (genbuf_03: rho_e 4 738 -> 39 nodes); an operation cache of 10 000 entries thrashed
+// (50 000 gave 2-8x on amba_03, genbuf_20, cinderella, moving_obstacle); growing the table when less
+// than half of it is free after a collection means fewer collections, each of which clears the
+// caches.
+constexpr int kInitialNodes = 5000;
+constexpr int kCacheSize = 50000;
+constexpr int kMaxIncrease = 1 << 20;
+constexpr int kMinFreePercent = 50;
 
 }  // namespace
 
@@ -41,20 +39,25 @@ BddManager::BddManager(int num_props) {
   if (g_alive) throw std::logic_error("BddManager: BuDDy is already initialized");
   int rc = bdd_init(kInitialNodes, kCacheSize);
   if (rc < 0) throw BddError(std::string("BuDDy: ") + bdd_errstring(rc));
-  g_alive = true;
   g_reorderings = g_collections = 0;
   g_peak_table = bdd_getallocnum();
+  // bdd_init installs BuDDy's default hooks, so ours come after it.
   bdd_error_hook(on_error);
   bdd_gbc_hook(on_collection);
   bdd_reorder_hook(on_reorder);
   bdd_resize_hook(on_resize);
-  bdd_setmaxincrease(kMaxIncrease);
-  bdd_setminfreenodes(kMinFree);
-  if (kCacheRatio) bdd_setcacheratio(kCacheRatio);
-  // BuDDy needs at least one variable; unused ones are harmless.
-  bdd_setvarnum(std::max(2, 2 * num_props));
-  for (int k = 0; k < num_props; ++k) bdd_intaddvarblock(unprimed(k), primed(k), kBlockFixed ? BDD_REORDER_FIXED : BDD_REORDER_FREE);
-  bdd_autoreorder(BDD_REORDER_SIFT);
+  try {
+    bdd_setmaxincrease(kMaxIncrease);
+    bdd_setminfreenodes(kMinFreePercent);
+    // BuDDy needs at least one variable; unused ones are harmless.
+    bdd_setvarnum(std::max(2, 2 * num_props));
+    for (int k = 0; k < num_props; ++k) bdd_intaddvarblock(unprimed(k), primed(k), BDD_REORDER_FIXED);
+    bdd_autoreorder(BDD_REORDER_SIFT);
+  } catch (...) {
+    bdd_done();
+    throw;
+  }
+  g_alive = true;
 }
 
 BddManager::~BddManager() {

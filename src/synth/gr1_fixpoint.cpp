@@ -1,7 +1,6 @@
 #include "synth/gr1_fixpoint.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 
 namespace mnemo {
 
@@ -13,7 +12,7 @@ WinningRegion winning_region(const SymbolicGame& game, const FixpointOptions& op
   for (const bdd& a : game.env_liveness) not_assumption.push_back(!a);
 
   w.z = bddtrue;
-  const bool within_z = std::getenv("MNEMO_NOT_WITHIN_Z") == nullptr;
+  const bool within_z = options.x_within_z;
   std::vector<GoalStrategy> round(goals);
   // The X of the previous round at the same (j, r, i): an upper bound for this round's (recycling).
   std::vector<std::vector<std::vector<bdd>>> previous_x(goals);

@@ -12,7 +12,6 @@
 // Y_j^0 = false, Y_j^{r+1} = \/_i X_{j,r,i}, and the X_{j,r,i}: what strategy extraction needs.
 #pragma once
 
-#include <cstdlib>
 #include <functional>
 #include <vector>
 
@@ -37,8 +36,13 @@ struct WinningRegion {
 struct FixpointOptions {
   bool keep_strategy = false;
   // Start each nu X from its value at the same (j, r, i) in the previous round (Maoz and Ringert,
-  // SYNT 2015).
-  bool recycle = std::getenv("MNEMO_NO_RECYCLE") == nullptr;
+  // SYNT 2015). Sound: the rounds' Z and Y^r only shrink, so that value is a post-fixpoint above
+  // the new greatest fixpoint, and iterating from it reaches exactly that fixpoint.
+  bool recycle = true;
+  // Iterate X := Z & cpre(...) instead of X := cpre(...). At the outer fixpoint every X_{j,r,i}
+  // consists of winning states, so lies inside Z: the same Z, the same strategy, smaller BDDs and
+  // fewer iterations on the way.
+  bool x_within_z = true;
   // Called with each new Z iterate; returning false stops (the initial states are already lost).
   std::function<bool(const bdd&)> still_winnable;
 };

@@ -2,7 +2,6 @@
 #include "synth/synthesis.hpp"
 
 #include <chrono>
-#include <cstdlib>
 
 #include "synth/bdd_manager.hpp"
 #include "synth/gr1_fixpoint.hpp"
@@ -37,7 +36,6 @@ SynthesisResult synthesize(const Gr1Spec& spec, const SynthesisOptions& options)
   {
     auto start = Clock::now();
     SymbolicGame game(spec);
-    if (std::getenv("MNEMO_REORDER_AFTER_ENCODE")) bdd_reorder(BDD_REORDER_SIFT);
     stat("time.encode", seconds_since(start));
     stat("bdd.rho_e.nodes", bdd_nodecount(game.env_trans));
     stat("bdd.rho_s.nodes", bdd_nodecount(game.sys_trans));

@@ -1,0 +1,38 @@
+// BuDDy's global state: one manager at a time, re-initialized cleanly, its errors as exceptions.
+#include <gtest/gtest.h>
+
+#include "synth/bdd_manager.hpp"
+
+using namespace mnemo;
+
+TEST(BddManager, OneAtATimeAndReinitializable) {
+  for (int round = 0; round < 3; ++round) {
+    BddManager m(3);
+    EXPECT_THROW(BddManager second(1), std::logic_error);
+    bdd a = bdd_ithvar(BddManager::unprimed(0)), b = bdd_ithvar(BddManager::primed(2));
+    EXPECT_EQ((a & b) | (a & !b), a);
+  }
+}
+
+TEST(BddManager, ErrorsBecomeExceptions) {
+  BddManager m(2);
+  EXPECT_THROW(bdd_ithvar(99), BddError);
+  // Still usable afterwards.
+  bdd a = bdd_ithvar(0);
+  EXPECT_EQ(a & !a, bddfalse);
+}
+
+TEST(BddManager, ManyNodesGrowTheTableAndReorderQuietly) {
+  testing::internal::CaptureStdout();
+  {
+    BddManager m(40);
+    // A function that is small in one variable order and exponential in the declared one
+    // (x_k <-> x_{k+20}) forces collections and reorderings.
+    bdd f = bddtrue;
+    for (int k = 0; k < 20; ++k)
+      f &= bdd_biimp(bdd_ithvar(BddManager::unprimed(k)), bdd_ithvar(BddManager::unprimed(k + 20)));
+    EXPECT_GT(m.garbage_collections(), 0);
+    EXPECT_GE(m.peak_table_nodes(), 5000);
+  }
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
+}

@@ -2,6 +2,12 @@ mnemo_test(sim_tests
   SOURCES test_motion.cpp test_executor.cpp test_scenario.cpp test_outputs.cpp
   DEPS mnemo_draw)
 
+# Real maps read by the ltlmop stage's reader.
+mnemo_test(sim_map_tests
+  SOURCES test_real_maps.cpp
+  DEPS mnemo_sim mnemo_ltlmop)
+
+# The compiled and synthesized restaurant: needs the compiler and the engine.
 mnemo_test(sim_task_tests
   SOURCES test_task_model.cpp
   DEPS mnemo_exec_task mnemo_ltlmop mnemo_sim mnemo_synth)

@@ -32,37 +32,40 @@ fi
 [ -x "$driver" ] || { echo "run-slugsin.sh: no driver at $driver (build first)" >&2; exit 2; }
 [ -f "$reference" ] || { echo "run-slugsin.sh: no reference at $reference" >&2; exit 2; }
 
-# One run: prints "verdict seconds peak_mib extraction_seconds states" ("-" where not measured).
+# One run: prints "verdict seconds peak_mib extraction_seconds states cpu_seconds" ("-" where not
+# measured). CPU seconds are shown beside wall seconds because the machine may be shared.
 run_one() {
   local spec=$1 out rc verdict seconds mib
   if [ $mode = bench ]; then
     local flags=""
     [ $extract = 1 ] && flags=--extract
     out=$(timeout "$limit" "$driver" "$spec" $flags 2>/dev/null); rc=$?
-    if [ $rc -ge 124 ] || [ -z "$out" ]; then echo "timeout - -"; return; fi
+    if [ $rc -ge 124 ] || [ -z "$out" ]; then echo "timeout - - - - -"; return; fi
     verdict=$(sed -n 's/^RESULT: \([a-z]*\).*/\1/p' <<<"$out")
     seconds=$(grep -o ' seconds=[0-9.]*' <<<"$out" | head -1 | cut -d= -f2)
     mib=$(grep -o 'peak_mib=[0-9.]*' <<<"$out" | tail -1 | cut -d= -f2)
     local with=$(grep -o ' extraction_seconds=[0-9.]*' <<<"$out" | cut -d= -f2)
     local states=$(grep -o 'states=[0-9]*' <<<"$out" | cut -d= -f2)
-    echo "$verdict $seconds $mib ${with:--} ${states:--}"
+    local cpu=$(grep -o 'cpu=[0-9.]*' <<<"$out" | head -1 | cut -d= -f2)
+    echo "$verdict $seconds $mib ${with:--} ${states:--} ${cpu:--}"
   else
     local tmp; tmp=$(mktemp)
     out=$(/usr/bin/time -f '%e %M' -o "$tmp" timeout "$limit" "$driver" synth "$spec" --realizability-only 2>/dev/null); rc=$?
     read -r seconds kib < "$tmp"; rm -f "$tmp"
     verdict=$(sed -n 's/^RESULT: \([a-z]*\).*/\1/p' <<<"$out")
-    if [ $rc -ge 124 ] || [ -z "$verdict" ]; then echo "timeout - -"; return; fi
-    echo "$verdict $seconds $(awk -v k="$kib" 'BEGIN{printf "%.1f", k/1024}') - -"
+    if [ $rc -ge 124 ] || [ -z "$verdict" ]; then echo "timeout - - - - -"; return; fi
+    echo "$verdict $seconds $(awk -v k="$kib" 'BEGIN{printf "%.1f", k/1024}') - - -"
   fi
 }
 
-printf '%-72s %-12s %8s %-12s %8s %8s %9s %8s\n' spec slugs s mnemo s MiB extract_s states
+printf '%-72s %-12s %8s %-12s %8s %8s %8s %9s %8s\n' spec slugs s mnemo s cpu_s MiB extract_s states
 awk 'NR>1' "$reference" | sort | {
   slugs_total=0 mnemo_total=0 solved=0 hard=0 hard_done=0 mismatches=0 slower=0
-  ext_total=0 real_total=0 ext_count=0 worst_ratio=0 max_mib=0
+  ext_total=0 real_total=0 ext_count=0 worst_ratio=0 max_mib=0 cpu_total=0 cpu_solved=0
   while IFS=$'\t' read -r spec sv ss; do
     [ -n "$only" ] && ! grep -Eq "$only" <<<"$spec" && continue
-    read -r mv ms mib with states <<<"$(run_one "$corpus/$spec")"
+    read -r mv ms mib with states cpu <<<"$(run_one "$corpus/$spec")"
+    if [ "$cpu" != "-" ] && [ -n "$cpu" ]; then cpu_total=$(awk -v a="$cpu_total" -v b="$cpu" 'BEGIN{print a+b}'); fi
     ext="-"
     if [ "$with" != "-" ] && [ -n "$with" ]; then
       ext=$with
@@ -71,7 +74,7 @@ awk 'NR>1' "$reference" | sort | {
       ext_count=$((ext_count + 1))
       worst_ratio=$(awk -v w="$worst_ratio" -v e="$with" -v s="$ms" 'BEGIN{r=(s>0.01?e/s:0); print (r>w?r:w)}')
     fi
-    printf '%-72s %-12s %8s %-12s %8s %8s %9s %8s\n' "$spec" "$sv" "$ss" "$mv" "$ms" "$mib" "$ext" "${states:--}"
+    printf '%-72s %-12s %8s %-12s %8s %8s %8s %9s %8s\n' "$spec" "$sv" "$ss" "$mv" "$ms" "${cpu:--}" "$mib" "$ext" "${states:--}"
     [ "$mib" != "-" ] && max_mib=$(awk -v a="$max_mib" -v b="$mib" 'BEGIN{print (b>a?b:a)}')
     if [ "$ss" = ">60" ]; then
       hard=$((hard + 1))
@@ -83,6 +86,7 @@ awk 'NR>1' "$reference" | sort | {
         mnemo_total=$(awk -v a="$mnemo_total" -v b="$limit" 'BEGIN{print a+b}'); slower=$((slower + 1))
       else
         mnemo_total=$(awk -v a="$mnemo_total" -v b="$ms" 'BEGIN{print a+b}')
+        cpu_solved=$(awk -v a="$cpu_solved" -v b="${cpu/-/0}" 'BEGIN{print a+b}')
         awk -v m="$ms" -v s="$ss" 'BEGIN{exit !(m>s)}' && slower=$((slower + 1))
       fi
     fi
@@ -93,7 +97,9 @@ awk 'NR>1' "$reference" | sort | {
   echo
   echo "slugs-solved specs: $solved; slugs total ${slugs_total} s; mnemo total ${mnemo_total} s" \
        "(ratio $(awk -v m="$mnemo_total" -v s="$slugs_total" 'BEGIN{if (s>0) printf "%.3f", m/s; else print "-"}'); target <= 0.2)"
-  echo "slower than slugs (or timed out): $slower of $solved"
+  echo "slower than slugs (or timed out): $slower of $solved; mnemo CPU seconds on them ${cpu_solved}" \
+       "(CPU ratio $(awk -v m="$cpu_solved" -v s="$slugs_total" 'BEGIN{if (s>0) printf "%.3f", m/s; else print "-"}')), over all answered specs ${cpu_total}"
+  echo "machine load at the end: $(cut -d' ' -f1-3 /proc/loadavg) (slugs' figures were taken on an idle machine)"
   echo "specs slugs did not solve in 60 s: $hard; mnemo verdicts within ${limit} s: $hard_done (target >= 20 of 26)"
   echo "verdict mismatches: $mismatches"
   echo "largest peak memory: ${max_mib} MiB (slugs: 44-152 MiB)"

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <boost/geometry.hpp>
+#include <boost/geometry/geometries/box.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/segment.hpp>
 
@@ -14,6 +15,7 @@ namespace {
 namespace bg = boost::geometry;
 using BgPoint = bg::model::d2::point_xy<double>;
 using BgSegment = bg::model::segment<BgPoint>;
+using BgBox = bg::model::box<BgPoint>;
 
 BgPoint bg_point(const Point& p) { return {p.x, p.y}; }
 
@@ -73,10 +75,25 @@ bool on_face(const Point& p, const Face& f, double tolerance) {
 std::vector<RegionMap::Adjacency> shared_edges(const std::vector<Region>& regions, double tolerance) {
   if (tolerance < 0) tolerance = default_tolerance(regions);
   std::vector<std::vector<Face>> edges;
-  for (const auto& r : regions) edges.push_back(edges_of(r));
+  std::vector<BgBox> boxes;  // regions whose boxes are apart cannot share an edge
+  for (const auto& r : regions) {
+    edges.push_back(edges_of(r));
+    BgBox box = bg::make_inverse<BgBox>();
+    for (const Face& e : edges.back()) {
+      bg::expand(box, bg_point(e.a));
+      bg::expand(box, bg_point(e.b));
+    }
+    boxes.push_back(box);
+  }
+  auto apart = [&](std::size_t a, std::size_t b) {
+    const BgBox &p = boxes[a], &q = boxes[b];
+    return p.min_corner().x() > q.max_corner().x() + tolerance || q.min_corner().x() > p.max_corner().x() + tolerance ||
+           p.min_corner().y() > q.max_corner().y() + tolerance || q.min_corner().y() > p.max_corner().y() + tolerance;
+  };
   std::vector<RegionMap::Adjacency> out;
   for (std::size_t a = 0; a < regions.size(); ++a) {
     for (std::size_t b = a + 1; b < regions.size(); ++b) {
+      if (edges[a].empty() || edges[b].empty() || apart(a, b)) continue;
       RegionMap::Adjacency adj{static_cast<int>(a), static_cast<int>(b), {}};
       for (const Face& e : edges[a]) {
         for (const Face& f : edges[b]) {

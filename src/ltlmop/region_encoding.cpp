@@ -1,5 +1,6 @@
 #include "ltlmop/region_encoding.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace mnemo::ltlmop {
@@ -25,10 +26,21 @@ RegionEncoding::RegionEncoding(const RegionMap& map, Gr1Spec& spec) : map_path_(
     }
     bits_.push_back(spec.add_variable(name, Owner::Sys));
   }
+  // Straight from the adjacency list (pairs with the boundary or an obstacle drop out), so large
+  // decomposed maps cost their number of faces, not the square of their regions.
+  std::vector<int> proposition_of(map.regions.size(), -1);
+  for (int i = 0; i < k; ++i) proposition_of[map_index_[i]] = i;
   neighbours_.resize(k);
-  for (int i = 0; i < k; ++i)
-    for (int j = 0; j < k; ++j)
-      if (i != j && map.adjacent(map_index_[i], map_index_[j])) neighbours_[i].push_back(j);
+  for (const auto& adj : map.adjacency) {
+    int a = proposition_of.at(adj.first), b = proposition_of.at(adj.second);
+    if (a < 0 || b < 0 || a == b) continue;
+    neighbours_[a].push_back(b);
+    neighbours_[b].push_back(a);
+  }
+  for (auto& n : neighbours_) {
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
 }
 
 int RegionEncoding::find(const std::string& region) const {

@@ -17,12 +17,12 @@ struct Search {
 
   // Free variables [k, end) are Unknown; `agreeing` are the candidates matching those before k.
   std::optional<std::vector<bool>> run(std::size_t k, const std::vector<const std::vector<bool>*>& agreeing) {
-    const Truth t = (*q.formula)(q.current, q.next);
+    // While some candidate agrees, the branch is covered down to its leaves whatever the formula
+    // says; the formula only matters (and is only evaluated) off the candidates.
+    if (k == q.free.size() && !agreeing.empty()) return std::nullopt;
+    const Truth t = agreeing.empty() ? (*q.formula)(q.current, q.next) : Truth::Unknown;
     if (t == Truth::False) return std::nullopt;
-    if (k == q.free.size()) {
-      if (!agreeing.empty()) return std::nullopt;
-      return assignment();
-    }
+    if (k == q.free.size()) return assignment();
     if (agreeing.empty() && t == Truth::True) {
       // Every completion is allowed and uncovered: complete with false.
       for (std::size_t i = k; i < q.free.size(); ++i) side(q.free[i])[static_cast<std::size_t>(q.free[i].var)] = Truth::False;

@@ -50,6 +50,37 @@ TernaryFormula::TernaryFormula(const Formula& f) {
   value_.resize(steps_.size());
 }
 
+Formula fix_current(const Formula& f, const std::vector<bool>& current) {
+  std::unordered_map<const FormulaNode*, Formula> image;
+  std::vector<std::pair<const FormulaNode*, bool>> stack{{f.get(), false}};
+  auto of = [&](const Formula& child) { return image.at(child.get()); };
+  while (!stack.empty()) {
+    auto [n, expanded] = stack.back();
+    stack.pop_back();
+    if (image.count(n)) continue;
+    if (!expanded) {
+      stack.push_back({n, true});
+      if (n->rhs) stack.push_back({n->rhs.get(), false});
+      if (n->lhs) stack.push_back({n->lhs.get(), false});
+      continue;
+    }
+    Formula r;
+    switch (n->op) {
+      case Op::False: r = f_false(); break;
+      case Op::True: r = f_true(); break;
+      case Op::Atom: r = n->primed ? f_atom(n->var, true) : f_const(current[static_cast<std::size_t>(n->var)]); break;
+      case Op::Not: r = f_not(of(n->lhs)); break;
+      case Op::And: r = f_and(of(n->lhs), of(n->rhs)); break;
+      case Op::Or: r = f_or(of(n->lhs), of(n->rhs)); break;
+      case Op::Xor: r = f_xor(of(n->lhs), of(n->rhs)); break;
+      case Op::Implies: r = f_implies(of(n->lhs), of(n->rhs)); break;
+      case Op::Iff: r = f_iff(of(n->lhs), of(n->rhs)); break;
+    }
+    image[n] = r;
+  }
+  return image.at(f.get());
+}
+
 Truth TernaryFormula::operator()(const PartialValuation& current, const PartialValuation& next) const {
   auto v = [&](int k) { return value_[static_cast<std::size_t>(k)]; };
   for (std::size_t i = 0; i < steps_.size(); ++i) {

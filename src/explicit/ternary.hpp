@@ -34,4 +34,8 @@ class TernaryFormula {
   mutable std::vector<Truth> value_;
 };
 
+// f with every unprimed atom replaced by its value in `current`, constants folded: what is left of a
+// transition formula once the present state is known (usually far smaller).
+Formula fix_current(const Formula& f, const std::vector<bool>& current);
+
 }  // namespace mnemo

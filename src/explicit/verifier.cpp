@@ -141,42 +141,71 @@ std::optional<std::string> check_initial_states(const Model& m, InitSemantics se
   return std::nullopt;
 }
 
-// The states reachable from the roots along edges that keep the environment's safety.
-std::vector<char> reachable(const Model& m, const CompiledFormula& env_safe) {
-  std::vector<char> seen(static_cast<std::size_t>(m.size()), 0);
-  std::vector<int> todo;
-  for (int s : m.roots)
-    if (!seen[static_cast<std::size_t>(s)]) seen[static_cast<std::size_t>(s)] = 1, todo.push_back(s);
-  while (!todo.empty()) {
-    int v = todo.back();
-    todo.pop_back();
-    for (int w : m.successors(v))
-      if (!seen[static_cast<std::size_t>(w)] && env_safe(m.at(v), m.at(w)))
-        seen[static_cast<std::size_t>(w)] = 1, todo.push_back(w);
+// f on every edge out of v, in successor order. With many successors it pays to fold v's values
+// into f first (transition formulas shrink a lot once the present state is known).
+std::vector<char> on_edges(const Model& m, int v, const Formula& f, const CompiledFormula& whole) {
+  const std::vector<int>& next = m.successors(v);
+  std::vector<char> r(next.size());
+  if (next.size() > 16) {
+    const CompiledFormula residual(fix_current(f, m.at(v)));
+    for (std::size_t k = 0; k < next.size(); ++k) r[k] = residual(m.at(v), m.at(next[k])) ? 1 : 0;
+  } else {
+    for (std::size_t k = 0; k < next.size(); ++k) r[k] = whole(m.at(v), m.at(next[k])) ? 1 : 0;
   }
-  return seen;
+  return r;
 }
 
-std::optional<std::string> check_safety(const Model& m, const std::vector<char>& live, const CompiledFormula& env_safe) {
-  CompiledFormula sys_safe(m.spec.conjunction(Part::SysTrans));
+// The states reachable from the roots along edges that keep the environment's safety, and for each
+// of them which of its edges do (env_allows[v][k]: the edge to its k-th successor).
+struct Reachable {
+  std::vector<char> live;
+  std::vector<std::vector<char>> env_allows;
+};
+
+Reachable reachable(const Model& m) {
+  const Formula env_safe = m.spec.conjunction(Part::EnvTrans);
+  const CompiledFormula whole(env_safe);
+  Reachable r{std::vector<char>(static_cast<std::size_t>(m.size()), 0), std::vector<std::vector<char>>(static_cast<std::size_t>(m.size()))};
+  std::vector<int> todo;
+  for (int s : m.roots)
+    if (!r.live[static_cast<std::size_t>(s)]) r.live[static_cast<std::size_t>(s)] = 1, todo.push_back(s);
+  while (!todo.empty()) {
+    const int v = todo.back();
+    todo.pop_back();
+    std::vector<char>& allows = r.env_allows[static_cast<std::size_t>(v)];
+    allows = on_edges(m, v, env_safe, whole);
+    for (std::size_t k = 0; k < allows.size(); ++k) {
+      const auto w = static_cast<std::size_t>(m.successors(v)[k]);
+      if (allows[k] && !r.live[w]) r.live[w] = 1, todo.push_back(static_cast<int>(w));
+    }
+  }
+  return r;
+}
+
+std::optional<std::string> check_safety(const Model& m, const Reachable& r) {
+  const Formula sys_safe = m.spec.conjunction(Part::SysTrans);
+  const CompiledFormula whole(sys_safe);
   for (int v = 0; v < m.size(); ++v) {
-    if (!live[static_cast<std::size_t>(v)]) continue;
-    for (int w : m.successors(v)) {
-      if (!env_safe(m.at(v), m.at(w)) || sys_safe(m.at(v), m.at(w))) continue;
-      const Requirement* r = first_false(m.spec, Part::SysTrans, m.at(v), m.at(w));
+    if (!r.live[static_cast<std::size_t>(v)]) continue;
+    const std::vector<char> keeps = on_edges(m, v, sys_safe, whole);
+    for (std::size_t k = 0; k < keeps.size(); ++k) {
+      if (!r.env_allows[static_cast<std::size_t>(v)][k] || keeps[k]) continue;
+      const int w = m.successors(v)[k];
+      const Requirement* q = first_false(m.spec, Part::SysTrans, m.at(v), m.at(w));
       return "the edge from " + m.state(v) + " to " + m.state(w) + " keeps [ENV_TRANS] but violates " +
-             (r ? requirement(m.spec, Part::SysTrans, *r) : std::string("[SYS_TRANS]"));
+             (q ? requirement(m.spec, Part::SysTrans, *q) : std::string("[SYS_TRANS]"));
     }
   }
   return std::nullopt;
 }
 
 std::optional<std::string> check_successors(const Model& m, const std::vector<char>& live) {
-  TernaryFormula env_safe(m.spec.conjunction(Part::EnvTrans));
+  const Formula env_safe = m.spec.conjunction(Part::EnvTrans);
   for (int v = 0; v < m.size(); ++v) {
     if (!live[static_cast<std::size_t>(v)]) continue;
+    const TernaryFormula allowed(fix_current(env_safe, m.at(v)));
     CoverQuery q;
-    q.formula = &env_safe;
+    q.formula = &allowed;
     q.current = known(m.at(v));
     q.next = PartialValuation(static_cast<std::size_t>(m.spec.num_vars()), Truth::Unknown);
     for (int k : m.spec.inputs()) q.free.push_back({k, true});
@@ -188,7 +217,7 @@ std::optional<std::string> check_successors(const Model& m, const std::vector<ch
   return std::nullopt;
 }
 
-std::optional<std::string> check_livenesses(const Model& m, const std::vector<char>& live, const CompiledFormula& env_safe) {
+std::optional<std::string> check_livenesses(const Model& m, const Reachable& r) {
   const Gr1Spec& spec = m.spec;
   std::vector<CompiledFormula> assumptions;
   for (const Formula& f : spec.livenesses(Part::EnvLiveness)) assumptions.emplace_back(f);
@@ -198,9 +227,10 @@ std::optional<std::string> check_livenesses(const Model& m, const std::vector<ch
     std::vector<GraphEdge> edges;
     std::vector<std::vector<char>> fair(assumptions.size());
     for (int v = 0; v < m.size(); ++v) {
-      if (!live[static_cast<std::size_t>(v)]) continue;
-      for (int w : m.successors(v)) {
-        if (!env_safe(m.at(v), m.at(w)) || goal(m.at(v), m.at(w))) continue;
+      if (!r.live[static_cast<std::size_t>(v)]) continue;
+      for (std::size_t k = 0; k < m.successors(v).size(); ++k) {
+        const int w = m.successors(v)[k];
+        if (!r.env_allows[static_cast<std::size_t>(v)][k] || goal(m.at(v), m.at(w))) continue;
         edges.push_back({v, w});
         for (std::size_t i = 0; i < assumptions.size(); ++i) fair[i].push_back(assumptions[i](m.at(v), m.at(w)) ? 1 : 0);
       }
@@ -226,13 +256,12 @@ std::optional<std::string> check_livenesses(const Model& m, const std::vector<ch
 
 VerifyResult verify_controller(const Gr1Spec& spec, const Controller& controller, InitSemantics semantics) {
   const Model m = project(spec, controller);
-  const CompiledFormula env_safe(spec.conjunction(Part::EnvTrans));
   std::optional<std::string> violation = check_initial_states(m, semantics);
   if (!violation) {
-    const std::vector<char> live = reachable(m, env_safe);
-    violation = check_safety(m, live, env_safe);
-    if (!violation) violation = check_successors(m, live);
-    if (!violation) violation = check_livenesses(m, live, env_safe);
+    const Reachable r = reachable(m);
+    violation = check_safety(m, r);
+    if (!violation) violation = check_successors(m, r.live);
+    if (!violation) violation = check_livenesses(m, r);
   }
   if (!violation) return {};
   return {false, *violation};

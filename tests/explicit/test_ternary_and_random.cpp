@@ -54,6 +54,26 @@ TEST(Ternary, DecidedOnlyWhenEveryCompletionAgrees) {
   EXPECT_GT(decided, checked / 4);
 }
 
+TEST(Ternary, FixingThePresentStateKeepsTheValueOnEveryPair) {
+  std::mt19937_64 rng(8);
+  for (int round = 0; round < 200; ++round) {
+    Gr1Spec spec = random_spec(rng, {2, 2, 3, 4});
+    const Formula f = spec.conjunction(Part::SysTrans);
+    for (unsigned v = 0; v < 16; ++v) {
+      std::vector<bool> cur(4);
+      for (int k = 0; k < 4; ++k) cur[static_cast<std::size_t>(k)] = ((v >> k) & 1) != 0;
+      const Formula residual = fix_current(f, cur);
+      EXPECT_FALSE(has_unprimed(residual));
+      for (unsigned w = 0; w < 16; ++w) {
+        std::vector<bool> nxt(4);
+        for (int k = 0; k < 4; ++k) nxt[static_cast<std::size_t>(k)] = ((w >> k) & 1) != 0;
+        // The residual reads no present state: any valuation stands in for it.
+        EXPECT_EQ(evaluate(residual, std::vector<bool>(4, false), nxt), evaluate(f, cur, nxt));
+      }
+    }
+  }
+}
+
 TEST(RandomSpec, ObeysSlugsRulesAndNamesItsVariables) {
   std::mt19937_64 rng(11);
   for (int round = 0; round < 200; ++round) {

@@ -180,3 +180,19 @@ TEST(Verifier, ManyInputsVerifyWithoutEnumeratingThem) {
   EXPECT_NE(r.violation.find("has no successor for the next input"), std::string::npos) << r.violation;
   EXPECT_NE(r.violation.find(" x39"), std::string::npos) << r.violation;
 }
+
+TEST(Verifier, StatesWithManySuccessors) {
+  // Five inputs, y' = x0' ^ x4': 32 states, each followed by all 32.
+  Gr1Spec spec = parse_slugsin(
+      "[INPUT]\nx0\nx1\nx2\nx3\nx4\n[OUTPUT]\ny\n[SYS_TRANS]\n! ^ y' ^ x0' x4'\n", "t");
+  std::vector<std::pair<unsigned, std::vector<int>>> states;
+  std::vector<int> all;
+  for (int x = 0; x < 32; ++x) all.push_back(x);
+  for (unsigned x = 0; x < 32; ++x) states.push_back({x | ((((x >> 0) ^ (x >> 4)) & 1u) << 5), all});
+  VerifyResult r = verify_controller(spec, make(spec, states), InitSemantics::Standard);
+  EXPECT_TRUE(r.ok) << r.violation;
+  states[17].first ^= 1u << 5;
+  r = verify_controller(spec, make(spec, states), InitSemantics::Standard);
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.violation.find("to state 17 "), std::string::npos) << r.violation;
+}

@@ -55,4 +55,9 @@ struct RegionMap {
 RegionMap read_region_map(const std::string& path);
 RegionMap parse_region_map(const std::string& text, const std::string& path);
 
+// The map in LTLMoP's JSON layout, every region a polygon (points relative to its bounding box's
+// corner), with its Obstacles and a Transitions section listing `adjacency`: reading the text back
+// gives the same regions, obstacles and adjacency.
+std::string write_region_map(const RegionMap& map);
+
 }  // namespace mnemo::ltlmop

@@ -302,5 +302,33 @@ TEST(RegionMap, ComputedAdjacencyEqualsLtlmopTransitions) {
   EXPECT_GT(compared, 0);
 }
 
+// Writing a map and reading it back gives the same regions, obstacles and adjacency.
+TEST(RegionMap, WrittenMapsReadBack) {
+  auto files = corpus_files(".regions");
+  files.push_back(std::string(MNEMO_SOURCE_DIR) + "/examples/restaurant/restaurant.regions");
+  for (const auto& f : files) {
+    SCOPED_TRACE(f);
+    RegionMap m = read_region_map(f);
+    RegionMap back = parse_region_map(write_region_map(m), "back.regions");
+    ASSERT_EQ(back.regions.size(), m.regions.size());
+    EXPECT_EQ(back.boundary, m.boundary);
+    for (std::size_t i = 0; i < m.regions.size(); ++i) {
+      const Region &a = m.regions[i], &b = back.regions[i];
+      EXPECT_EQ(a.name, b.name);
+      EXPECT_EQ(a.color, b.color);
+      EXPECT_EQ(a.obstacle, b.obstacle);
+      ASSERT_EQ(a.outline.size(), b.outline.size());
+      for (std::size_t k = 0; k < a.outline.size(); ++k) {
+        EXPECT_NEAR(a.outline[k].x, b.outline[k].x, 1e-9);
+        EXPECT_NEAR(a.outline[k].y, b.outline[k].y, 1e-9);
+      }
+      EXPECT_EQ(a.holes.size(), b.holes.size());
+    }
+    EXPECT_EQ(pairs(m, m.adjacency), pairs(back, back.adjacency));
+    ASSERT_EQ(back.adjacency.size(), m.adjacency.size());
+    for (std::size_t i = 0; i < m.adjacency.size(); ++i) EXPECT_EQ(back.adjacency[i].faces.size(), m.adjacency[i].faces.size());
+  }
+}
+
 }  // namespace
 }  // namespace mnemo::ltlmop

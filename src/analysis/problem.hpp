@@ -1,0 +1,49 @@
+// A specification as the user wrote it: its GR(1) requirements and the sentences they came from.
+//
+// Every diagnosis of an unsynthesizable task speaks of the user's sentences, not of formulas. A
+// Problem holds the GR(1) specification whose requirements point at a sentence (Requirement::origin;
+// -1 marks background the user did not write: the region topology, valid region codes) and the
+// sentences themselves. For a `.slugsin` file each formula line is a sentence; for a `.spec` task
+// the English compiler's sentences are, and a memory proposition's formulas carry the sentence that
+// made them, so they come and go with it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "diag/diagnostic.hpp"
+#include "gr1/spec.hpp"
+
+namespace mnemo::analysis {
+
+struct UserSentence {
+  SourceLocation where;  // file:line:column of the sentence
+  std::string text;      // as written
+};
+
+struct Problem {
+  Gr1Spec spec;
+  std::vector<UserSentence> sentences;
+  InitSemantics semantics = InitSemantics::Standard;
+  // For LTLMoP tasks: the region names in code order and the bit variables (bit0 the most
+  // significant), so that a play is told in places rather than bits. Empty for .slugsin.
+  std::vector<std::string> regions;
+  std::vector<int> region_bits;
+
+  int num_sentences() const { return static_cast<int>(sentences.size()); }
+  // The region a valuation is in, "" when the task has no regions or the code names none.
+  std::string region_of(const std::vector<bool>& valuation) const;
+};
+
+// Each formula line of a .slugsin specification becomes one sentence (its origin is overwritten).
+Problem problem_from_slugsin(Gr1Spec spec, InitSemantics semantics = InitSemantics::Standard);
+
+// Reads a .slugsin file (standard semantics) or an LTLMoP .spec task (robotics semantics, compiled
+// with the English compiler). Throws InputError for an unreadable file or an unknown format.
+Problem load_problem(const std::string& path);
+
+// The specification with only the background and the requirements of the kept sentences
+// (keep[s] for sentence s). Variables stay the same, so BDDs and valuations stay comparable.
+Gr1Spec restrict_to(const Problem& problem, const std::vector<bool>& keep);
+
+}  // namespace mnemo::analysis

@@ -1,0 +1,75 @@
+// Random specifications from the explicit generator, judged by the explicit oracle (no BDDs):
+//   - unrealizable: the core alone is unrealizable and removing any one of its sentences makes it
+//     realizable; the counterstrategy is checked explicitly (counterstrategy_check.hpp): every play
+//     keeps the environment's assumptions and breaks a system safety or keeps a liveness false;
+//   - realizable: never reported unrealizable, and no counterstrategy (LTLMoP #11 printed both
+//     "realizable" and "goal unrealizable"); at most an environment-side warning.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "analysis/counterstrategy_check.hpp"
+#include "analysis/explain.hpp"
+#include "explicit/explicit.hpp"
+
+namespace mnemo::analysis {
+namespace {
+
+bool oracle(const Problem& p, const std::vector<bool>& keep) {
+  return explicit_realizable(restrict_to(p, keep), p.semantics);
+}
+
+void run(InitSemantics semantics, std::uint64_t seed, int count, int& unrealizable_seen) {
+  std::mt19937_64 rng(seed);
+  RandomSpecShape shape;
+  shape.inputs = 2;
+  shape.outputs = 2;
+  shape.max_requirements = 3;
+  shape.max_depth = 3;
+  for (int n = 0; n < count; ++n) {
+    Problem p = problem_from_slugsin(random_spec(rng, shape), semantics);
+    SCOPED_TRACE("spec " + std::to_string(n));
+    const std::vector<bool> all(p.sentences.size(), true);
+    const bool realizable = oracle(p, all);
+    Explanation e = explain(p);
+    ASSERT_EQ(e.classification.realizable, realizable) << cause_id(e.classification.cause);
+    if (realizable) {
+      EXPECT_FALSE(e.counterstrategy);
+      EXPECT_TRUE(e.classification.cause == Cause::None || is_environment_side(e.classification.cause))
+          << cause_id(e.classification.cause);
+      EXPECT_EQ(explanation_text(p, e).find("unrealizable"), std::string::npos);
+      continue;
+    }
+    ++unrealizable_seen;
+    ASSERT_FALSE(is_environment_side(e.classification.cause));
+    ASSERT_TRUE(e.core);
+    std::vector<bool> keep(p.sentences.size(), false);
+    for (int s : e.core->sentences) keep[static_cast<std::size_t>(s)] = true;
+    EXPECT_FALSE(oracle(p, keep)) << "the core alone is realizable";
+    for (int s : e.core->sentences) {
+      keep[static_cast<std::size_t>(s)] = false;
+      EXPECT_TRUE(oracle(p, keep)) << "the core without sentence " << s << " is still unrealizable";
+      keep[static_cast<std::size_t>(s)] = true;
+    }
+    ASSERT_TRUE(e.counterstrategy);
+    EXPECT_FALSE(e.counterstrategy->truncated);
+    CounterstrategyCheck check = check_counterstrategy(p.spec, e.counterstrategy->automaton, semantics);
+    EXPECT_TRUE(check.ok) << check.problem;
+    EXPECT_FALSE(e.play.empty());
+  }
+}
+
+TEST(AnalysisRandom, StandardSemantics) {
+  int unrealizable = 0;
+  run(InitSemantics::Standard, 20261213, 250, unrealizable);
+  EXPECT_GT(unrealizable, 25);  // the generator does give unrealizable specifications
+}
+
+TEST(AnalysisRandom, RoboticsSemantics) {
+  int unrealizable = 0;
+  run(InitSemantics::Robotics, 5, 250, unrealizable);
+  EXPECT_GT(unrealizable, 25);
+}
+
+}  // namespace
+}  // namespace mnemo::analysis

@@ -1,3 +1,8 @@
 # tests of src/analysis (see tests/CMakeLists.txt for mnemo_test)
 mnemo_test(test_analysis_unsynth SOURCES test_unsynth_cases.cpp DEPS mnemo_analysis)
 mnemo_test(test_analysis_random SOURCES test_random.cpp DEPS mnemo_analysis mnemo_explicit)
+
+# Not a test: `bench_core` times the core against realizability on the slugsin corpus.
+add_executable(bench_core bench/bench_core.cpp)
+target_link_libraries(bench_core PRIVATE mnemo_analysis)
+target_compile_definitions(bench_core PRIVATE MNEMO_SHARED_DIR="${MNEMO_SHARED_DIR}")

@@ -1,7 +1,10 @@
 // Explicit-state GR(1): the oracle the BDD engine is tested against, and the controller verifier.
 //
 // Both enumerate valuations one by one and evaluate formulas directly (no BDDs), so they share no
-// code with synth/ and can check it.
+// code with synth/ and can check it. The oracle computes the fixpoint of Piterman, Pnueli and Sa'ar
+// (VMCAI 2006) with slugs' transition-based livenesses, exactly as synth/synthesis.hpp states it;
+// the verifier decides whether a finite controller implements the specification (a complete check:
+// it accepts exactly the controllers all of whose environment-fair plays satisfy the guarantees).
 #pragma once
 
 #include <random>
@@ -13,7 +16,8 @@
 namespace mnemo {
 
 // Realizability by the GR(1) fixpoint over explicitly enumerated states (all 2^n valuations).
-// Meant for small specifications (n up to about 10).
+// Meant for small specifications (n up to about 10); throws std::invalid_argument above 12
+// variables, and InputError (check_parts) when a part reads what slugs forbids.
 bool explicit_realizable(const Gr1Spec& spec, InitSemantics semantics);
 
 // Both verdicts from one solve (the winning region does not depend on the semantics).
@@ -32,7 +36,9 @@ struct VerifyResult {
 // must be a column): the initial states the semantics demands are present; every edge whose target
 // keeps the environment's safety keeps the system's; every next input the environment may choose has
 // a successor; no cycle on which every environment liveness holds infinitely often misses a system
-// liveness.
+// liveness. Only states reachable from the initial ones (all states when `initial` is empty, as for
+// a read .aut) along edges that keep rho_e are checked. A spec proposition without a column, a
+// valuation of the wrong length or a successor out of range is an InputError.
 VerifyResult verify_controller(const Gr1Spec& spec, const Controller& controller, InitSemantics semantics);
 
 struct RandomSpecShape {

@@ -11,11 +11,25 @@
 
 namespace mnemo {
 
+namespace {
+
+void append_number(std::string& out, std::size_t n) {
+  char buffer[24];
+  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, n);
+  out.append(buffer, end);
+}
+
+}  // namespace
+
 std::string write_aut(const Controller& controller) {
   std::string out;
   for (std::size_t s = 0; s < controller.states.size(); ++s) {
     const ControllerState& state = controller.states[s];
-    out += "State " + std::to_string(s) + " with rank " + (state.rank.empty() ? "0" : state.rank) + " -> <";
+    out += "State ";
+    append_number(out, s);
+    out += " with rank ";
+    out += state.rank.empty() ? "0" : state.rank;
+    out += " -> <";
     for (std::size_t v = 0; v < controller.variables.size(); ++v) {
       if (v > 0) out += ", ";
       out += controller.variables[v];
@@ -29,7 +43,7 @@ std::string write_aut(const Controller& controller) {
     out += "With successors : ";
     for (std::size_t i = 0; i < state.successors.size(); ++i) {
       if (i > 0) out += ", ";
-      out += std::to_string(state.successors[i]);
+      append_number(out, static_cast<std::size_t>(state.successors[i]));
     }
     out += "\n";
   }
@@ -57,6 +71,7 @@ class LineCursor {
     return pos_ >= line_.size();
   }
   std::size_t pos() const { return pos_; }
+  int line_no() const { return line_no_; }
   bool peek(char c) {
     skip_blanks();
     return pos_ < line_.size() && line_[pos_] == c;
@@ -67,24 +82,24 @@ class LineCursor {
     pos_ += word.size();
     return true;
   }
-  void expect(std::string_view word, const std::string& note) {
+  void expect(std::string_view word, const char* note) {
     if (!try_word(word)) fail_here("expected '" + std::string(word) + "'", {note});
   }
 
   // A non-negative decimal number.
-  int number(const std::string& what, const std::string& note) {
+  int number(const char* what, const char* note) {
     skip_blanks();
     std::size_t start = pos_;
     while (pos_ < line_.size() && std::isdigit(static_cast<unsigned char>(line_[pos_]))) ++pos_;
     int value = 0;
     auto [ptr, ec] = std::from_chars(line_.data() + start, line_.data() + pos_, value);
-    if (start == pos_) fail_here("expected " + what, {note});
-    if (ec != std::errc() || ptr != line_.data() + pos_) fail(start, pos_ - start, what + " is too large");
+    if (start == pos_) fail_here(std::string("expected ") + what, {note});
+    if (ec != std::errc() || ptr != line_.data() + pos_) fail(start, pos_ - start, std::string(what) + " is too large");
     return value;
   }
 
   // The text up to (not including) `stop`, trimmed; the cursor is left on `stop`.
-  std::string until(std::string_view stop, const std::string& what, const std::string& note) {
+  std::string until(std::string_view stop, const char* what, const char* note) {
     std::size_t found = line_.find(stop, pos_);
     if (found == std::string::npos) fail_here("expected '" + std::string(stop) + "' after " + what, {note});
     std::size_t b = pos_, e = found;
@@ -110,7 +125,7 @@ class LineCursor {
     fail_here("expected the value 0 or 1", {kStateShape});
   }
 
-  void expect_end(const std::string& after) {
+  void expect_end(const char* after) {
     if (!at_end()) {
       std::size_t e = pos_;
       while (e < line_.size() && !blank(line_[e])) ++e;
@@ -140,9 +155,13 @@ class LineCursor {
   std::size_t pos_ = 0;
 };
 
+// Controllers run to millions of transitions: a successor keeps only where it is, and its line's
+// text is looked up again for a diagnostic.
 struct Successor {
   int number;
-  SourceLocation where;
+  int line;
+  int column;  // 1-based
+  int length;
 };
 
 struct ParsedState {
@@ -157,6 +176,7 @@ class AutParser {
   explicit AutParser(const std::string& file) : file_(file) {}
 
   Controller parse(const std::string& text) {
+    text_ = &text;
     int line_no = 0;
     std::size_t pos = 0;
     std::string line;
@@ -166,6 +186,7 @@ class AutParser {
       line = text.substr(pos, end - pos);
       if (!line.empty() && line.back() == '\r') line.pop_back();
       ++line_no;
+      line_starts_.push_back(pos);
       parse_line(line, line_no);
       pos = end + 1;
     }
@@ -256,7 +277,7 @@ class AutParser {
       cur.skip_blanks();
       std::size_t at = cur.pos();
       int n = cur.number("a state number", kSuccessorShape);
-      s.successors.push_back({n, cur.at(at, cur.pos() - at)});
+      s.successors.push_back({n, cur.line_no(), static_cast<int>(at) + 1, static_cast<int>(cur.pos() - at)});
       if (cur.at_end()) break;
       cur.expect(",", kSuccessorShape);
     }
@@ -289,7 +310,7 @@ class AutParser {
       for (const Successor& succ : s.successors) {
         auto it = index.find(succ.number);
         if (it == index.end())
-          throw InputError(succ.where, "successor " + std::to_string(succ.number) + " is not a state of this file",
+          throw InputError(SourceLocation{file_, succ.line, succ.column, succ.length, line_text(succ.line)}, "successor " + std::to_string(succ.number) + " is not a state of this file",
                            {"every successor must be defined by a 'State " + std::to_string(succ.number) + " ...' line"});
         s.state.successors.push_back(it->second);
       }
@@ -298,7 +319,17 @@ class AutParser {
     return c;
   }
 
+  std::string line_text(int line) const {
+    std::size_t start = line_starts_[static_cast<std::size_t>(line - 1)];
+    std::size_t end = text_->find('\n', start);
+    std::string t = text_->substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (!t.empty() && t.back() == '\r') t.pop_back();
+    return t;
+  }
+
   const std::string& file_;
+  const std::string* text_ = nullptr;
+  std::vector<std::size_t> line_starts_;  // offset of each line in text_
   std::vector<std::string> variables_;
   std::vector<ParsedState> states_;
   bool awaiting_successors_ = false;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <optional>
 
@@ -205,23 +206,32 @@ class RegionReader {
       std::string type = entry.is_object() && entry.contains("type") && entry["type"].is_string()
                              ? entry["type"].get<std::string>()
                              : "poly";
+      // A field's own place, for errors about it: its key between this "name" and the next.
+      std::size_t span_end = name_at == std::string::npos ? text.size() : text.find("\"name\"", name_at + 6);
+      if (span_end == std::string::npos) span_end = text.size();
+      auto at_key = [&, span_begin = name_at](const std::string& key) {
+        std::string quoted = "\"" + key + "\"";
+        std::size_t k = span_begin == std::string::npos ? std::string::npos : text.find(quoted, span_begin);
+        return k == std::string::npos || k >= span_end ? where : location_of(k, quoted.size());
+      };
       try {
-        add_region(json_region(entry, where), type);
+        add_region(json_region(entry, where, at_key), type);
       } catch (const json::exception& e) {  // a value of an unexpected kind the checks above missed
         throw InputError(where, "malformed region", {e.what()});
       }
     }
   }
 
-  Region json_region(const json& entry, const SourceLocation& where) {
-    auto fail = [&](const std::string& message, const std::string& note) -> InputError {
-      return InputError(where, message, {note});
+  Region json_region(const json& entry, const SourceLocation& where,
+                     const std::function<SourceLocation(const std::string&)>& at_key) {
+    auto fail = [&](const std::string& message, const std::string& note, const std::string& key = "") -> InputError {
+      return InputError(key.empty() ? where : at_key(key), message, {note});
     };
     if (!entry.is_object()) throw fail("expected a region object", "each region is {\"name\": ..., \"type\": ...}");
-    auto number_pair = [&](const json& j, const std::string& what) {
+    auto number_pair = [&](const json& j, const std::string& what, const std::string& key) {
       if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number() ||
           !std::isfinite(j[0].get<double>()) || !std::isfinite(j[1].get<double>()))
-        throw fail("expected " + what + " as [x, y]", "found " + j.dump());
+        throw fail("expected " + what + " as [x, y]", "found " + j.dump(), key);
       return Point{j[0].get<double>(), j[1].get<double>()};
     };
     Region r;
@@ -231,36 +241,37 @@ class RegionReader {
     r.name = entry["name"].get<std::string>();
     std::string type = entry.contains("type") && entry["type"].is_string() ? entry["type"].get<std::string>() : "";
     if (type != "poly" && type != "rect")
-      throw fail("region '" + r.name + "' has unknown type '" + type + "'", "expected \"type\": \"poly\" or \"rect\"");
+      throw fail("region '" + r.name + "' has unknown type '" + type + "'", "expected \"type\": \"poly\" or \"rect\"", "type");
     if (!entry.contains("position")) throw fail("region '" + r.name + "' has no position", "expected \"position\": [x, y]");
-    Point pos = number_pair(entry["position"], "position");
+    Point pos = number_pair(entry["position"], "position", "position");
     if (entry.contains("color")) {
       const json& c = entry["color"];
       bool ok = c.is_array() && c.size() == 3;
       for (std::size_t i = 0; ok && i < 3; ++i) ok = c[i].is_number() && color_component(c[i].get<double>());
-      if (!ok) throw fail("region '" + r.name + "' has a malformed color", "expected \"color\": [R, G, B], each 0 ... 255");
+      if (!ok) throw fail("region '" + r.name + "' has a malformed color", "expected \"color\": [R, G, B], each 0 ... 255", "color");
       for (int i = 0; i < 3; ++i) r.color[i] = static_cast<int>(c[i].get<double>());
     }
-    auto points = [&](const json& list, const std::string& what) {
-      if (!list.is_array()) throw fail("expected " + what + " as a list of [x, y]", "found " + list.dump());
+    auto points = [&](const json& list, const std::string& what, const std::string& key) {
+      if (!list.is_array()) throw fail("expected " + what + " as a list of [x, y]", "found " + list.dump(), key);
       std::vector<Point> out;
       for (const json& p : list) {
-        Point q = number_pair(p, "a point of " + what);
+        Point q = number_pair(p, "a point of " + what, key);
         out.push_back({pos.x + q.x, pos.y + q.y});  // LTLMoP stores points relative to the position
       }
       return out;
     };
     if (type == "rect") {
       if (!entry.contains("size")) throw fail("rectangle '" + r.name + "' has no size", "expected \"size\": [w, h]");
-      Point size = number_pair(entry["size"], "size");
+      Point size = number_pair(entry["size"], "size", "size");
       r.outline = rectangle(pos.x, pos.y, size.x, size.y);
     } else {
       if (!entry.contains("points")) throw fail("polygon '" + r.name + "' has no points", "expected \"points\": [[x, y], ...]");
-      r.outline = points(entry["points"], "points");
+      r.outline = points(entry["points"], "points", "points");
     }
     if (entry.contains("holeList")) {
-      if (!entry["holeList"].is_array()) throw fail("expected holeList as a list of point lists", "found " + entry["holeList"].dump());
-      for (const json& hole : entry["holeList"]) r.holes.push_back(points(hole, "a hole"));
+      if (!entry["holeList"].is_array())
+        throw fail("expected holeList as a list of point lists", "found " + entry["holeList"].dump(), "holeList");
+      for (const json& hole : entry["holeList"]) r.holes.push_back(points(hole, "a hole", "holeList"));
     }
     return r;
   }

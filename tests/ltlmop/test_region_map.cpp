@@ -149,6 +149,10 @@ TEST(RegionMap, BadInputIsLocated) {
   EXPECT_EQ(w.column, 37);  // the second comma
   w = error_of(with_line(kJson, 14, "  {\"name\": \"middle\", \"type\": \"circle\", \"position\": [10, 5], \"size\": [10, 5]}"));
   EXPECT_EQ(w.line, 14);
+  EXPECT_EQ(w.column, 22);  // at "type"
+  w = error_of(with_line(kJson, 13, "   \"points\": [[0, 0], [10, 0], [10, \"x\"], [0, 10]], \"holeList\": []},"));
+  EXPECT_EQ(w.line, 13);  // at "points", a line below the region's name
+  EXPECT_EQ(w.column, 4);
   w = error_of(with_line(kJson, 14, "  {\"name\": \"left\", \"type\": \"rect\", \"position\": [10, 5], \"size\": [10, 5]}"));
   EXPECT_EQ(w.line, 14);  // duplicate name
   w = error_of(with_line(kJson, 10, "   \"points\": [[0, 0], [10, 0]]},"));

@@ -100,6 +100,12 @@ int run_synth(const SynthArgs& args) {
     if (write_time >= 0) std::cerr << fmt::format("stat time.write {:.6f}\n", write_time);
     std::cerr << fmt::format("stat spec.inputs {}\nstat spec.outputs {}\n", loaded.spec.inputs().size(),
                              loaded.spec.outputs().size());
+    if (result.controller) {
+      std::size_t transitions = 0;
+      for (const ControllerState& s : result.controller->states) transitions += s.successors.size();
+      std::cerr << fmt::format("stat controller.states {}\nstat controller.transitions {}\n",
+                               result.controller->states.size(), transitions);
+    }
     for (const SynthesisStat& s : result.stats) std::cerr << fmt::format("stat {} {}\n", s.name, s.value);
   };
 

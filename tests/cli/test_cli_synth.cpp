@@ -116,6 +116,8 @@ TEST_F(CliTest, StatsGoToStandardError) {
   }
   r = mnemo("synth " + example("two_rooms.slugsin") + " --stats --aut c.aut");
   EXPECT_NE(r.err.find("stat time.write "), std::string::npos) << r.err;
+  std::size_t states = mnemo::parse_aut(read("c.aut"), "c.aut").states.size();
+  EXPECT_NE(r.err.find("stat controller.states " + std::to_string(states) + "\n"), std::string::npos) << r.err;
 }
 
 TEST_F(CliTest, VersionAndHelp) {

@@ -12,7 +12,6 @@ WinningRegion winning_region(const SymbolicGame& game, const FixpointOptions& op
   for (const bdd& a : game.env_liveness) not_assumption.push_back(!a);
 
   w.z = bddtrue;
-  const bool within_z = options.x_within_z;
   std::vector<GoalStrategy> round(goals);
   // The X of the previous round at the same (j, r, i): an upper bound for this round's (recycling).
   std::vector<std::vector<std::vector<bdd>>> previous_x(goals);
@@ -35,13 +34,13 @@ WinningRegion winning_region(const SymbolicGame& game, const FixpointOptions& op
         bdd next_y = bddfalse;
         std::vector<bdd> layer;
         for (std::size_t i = 0; i < assumptions; ++i) {
-          bdd x = within_z ? w.z : bddtrue;
+          bdd x = options.x_within_z ? w.z : bddtrue;
           if (options.recycle && !previous_x[j].empty())
             x = previous_x[j][std::min(r, previous_x[j].size() - 1)][i];
           for (;;) {
             ++w.x_iterations;
             bdd next_x = game.force(can_progress | game.system_can(not_assumption[i] & game.prime(x)));
-            if (within_z) next_x &= w.z;
+            if (options.x_within_z) next_x &= w.z;
             if (next_x == x) break;
             x = next_x;
           }

@@ -69,18 +69,12 @@ class Extractor {
  public:
   Extractor(const SymbolicGame& game, const WinningRegion& region) : game_(game), region_(region) {
     const Gr1Spec& spec = game.spec;
-    for (int k : spec.inputs()) {
-      inputs_.push_back(BddManager::unprimed(k));
-      next_inputs_.push_back(BddManager::primed(k));
-    }
+    for (int k : spec.inputs()) inputs_.push_back(BddManager::unprimed(k));
     for (int k : spec.outputs()) {
       outputs_.push_back(BddManager::unprimed(k));
       next_outputs_.push_back(BddManager::primed(k));
     }
-    for (int k = 0; k < spec.num_vars(); ++k) {
-      all_.push_back(BddManager::unprimed(k));
-      all_next_.push_back(BddManager::primed(k));
-    }
+    for (int k = 0; k < spec.num_vars(); ++k) all_.push_back(BddManager::unprimed(k));
     next_z_ = game.prime(region.z);
     for (const GoalStrategy& g : region.goals) {
       std::vector<bdd> ys;
@@ -209,7 +203,7 @@ class Extractor {
 
   const SymbolicGame& game_;
   const WinningRegion& region_;
-  std::vector<int> inputs_, outputs_, next_inputs_, next_outputs_, all_, all_next_;
+  std::vector<int> inputs_, outputs_, next_outputs_, all_;  // BuDDy variables, in declared order
   bdd next_z_;
   std::vector<std::vector<bdd>> next_y_;
   std::vector<std::vector<std::vector<bdd>>> next_x_;

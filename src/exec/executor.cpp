@@ -95,10 +95,11 @@ TickReport Executor::tick() {
     return report;
   }
   if (cands != last_candidates_) {
-    report.rechose = next_ >= 0 && next_ != current_ && !arrived_;
+    const int pending = next_ >= 0 && next_ != current_ && !arrived_ ? next_ : -1;
     last_candidates_ = cands;
     if (cands.size() > 1) std::erase(cands, current_);
     next_ = cands.front();
+    report.rechose = pending >= 0 && next_ != pending;
     next_region_ = model_.region(controller_.states[static_cast<std::size_t>(next_)].valuation);
     arrived_ = false;
     report.chose = true;

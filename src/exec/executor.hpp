@@ -38,7 +38,7 @@ struct RobotHandlers {
 struct TickReport {
   bool stuck = false;      // no successor accepts the readings (the environment broke its assumptions)
   bool chose = false;      // a (new) successor was chosen this tick
-  bool rechose = false;    // ... replacing an earlier choice whose motion had not arrived
+  bool rechose = false;    // ... replacing a different earlier choice whose motion had not arrived
   bool committed = false;  // the chosen state became current this tick
   int from = -1, to = -1;  // the committed transition (states), when committed
 };

@@ -17,6 +17,14 @@
 //   *4  after each time C, R             D(m_cr -> phi_R)         m_cr: set X phi_C, reset X phi_R
 //   *5  after the first time C, R        D(m_c -> m_cr)           m_c: set X phi_C;
 //                                                                 m_cr: set X phi_R & X m_c
+//
+// Readings decided where the paper leaves room (memory-grammar.md agrees with the paper's Table I):
+// - "After C then R" with neither "repeatedly" nor "until" is type 1; "If C then visit r" keeps the
+//   base grammar's GF(C -> r) in both grammars (Table I's conditional forms are "only once" ones).
+// - Type *5 needs two memories; Listing 2's list of five omits the requirement's (m_truck_loading_dock).
+// - Memories are named after the full proposition names (m_check_in_desk where the paper says
+//   m_check_in, m_loading_dock for m_dock).
+// - Conditions are state formulas: the past tense ("you were in") has no place in them.
 #include <set>
 
 #include "english/translator.hpp"

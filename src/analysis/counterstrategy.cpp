@@ -209,6 +209,7 @@ Counterstrategy extract_counterstrategy(SentenceGame& sg, std::size_t max_states
       }
       successors.push_back(s);
     }
+    if (successors.empty()) result.dead_end_moves[id] = next;
     a.states[static_cast<std::size_t>(id)].successors = std::move(successors);
   }
   return result;

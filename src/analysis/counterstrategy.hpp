@@ -20,6 +20,8 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
+#include <vector>
 
 #include "analysis/sentence_game.hpp"
 #include "automaton/controller.hpp"
@@ -29,6 +31,9 @@ namespace mnemo::analysis {
 struct Counterstrategy {
   Controller automaton;     // rank "(i,j)": working towards env liveness i, blocking system goal j
   bool truncated = false;   // stopped at max_states: the automaton is only a prefix
+  // For each dead end: the environment's move that leaves the robot no answer (the inputs of the
+  // valuation are the next inputs; its outputs are the state's own).
+  std::map<int, std::vector<bool>> dead_end_moves;
 };
 
 // Precondition: the game's current selection is unrealizable (system side).

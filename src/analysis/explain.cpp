@@ -54,7 +54,7 @@ Explanation explain(const Problem& problem, const ExplainOptions& options) {
       int s = goal_sentence(problem, Part::SysLiveness, q);
       goal_texts.push_back(s >= 0 ? problem.sentences[static_cast<std::size_t>(s)].text : "");
     }
-    e.play = tell_play(problem, e.counterstrategy->automaton, goal_texts);
+    e.play = tell_play(problem, e.counterstrategy->automaton, goal_texts, e.counterstrategy->dead_end_moves);
     e.counterstrategy_seconds = seconds_since(start);
   }
   return e;

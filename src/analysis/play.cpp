@@ -55,7 +55,7 @@ class Teller {
     std::string where = is_task() ? "in " + (p_.region_of(v).empty() ? "no region" : p_.region_of(v)) : "";
     std::string doing;
     if (is_task()) doing = on.empty() ? "" : " with " + join(on, "and") + " on";
-    else doing = on.empty() ? "with every output false" : "with " + join(on, "and") + " true";
+    else doing = on.empty() ? "every output false" : join(on, "and") + " true";
     return where.empty() ? doing : where + doing;
   }
 
@@ -68,7 +68,8 @@ class Teller {
 }  // namespace
 
 std::vector<std::string> tell_play(const Problem& problem, const Controller& cs,
-                                   const std::vector<std::string>& goal_texts, std::size_t max_steps) {
+                                   const std::vector<std::string>& goal_texts,
+                                   const std::map<int, std::vector<bool>>& dead_end_moves, std::size_t max_steps) {
   std::vector<std::string> story;
   Teller t(problem, cs);
   const std::string robot = t.is_task() ? "the robot" : "the system";
@@ -86,12 +87,13 @@ std::vector<std::string> tell_play(const Problem& problem, const Controller& cs,
       story.push_back(robot + " may start " + join(std::vector<std::string>(starts.begin(), starts.end()), "or") +
                       "; it starts " + t.place(v));
     else
-      story.push_back(robot + " starts " + t.place(v));
+      story.push_back(robot + (t.is_task() ? " starts " : " starts with ") + t.place(v));
   }
   std::set<int> seen{state};
   for (std::size_t step = 0; step < max_steps; ++step) {
     const auto& succ = cs.states[static_cast<std::size_t>(state)].successors;
     if (succ.empty()) {
+      if (auto move = dead_end_moves.find(state); move != dead_end_moves.end()) story.push_back(t.senses(move->second));
       story.push_back("now " + robot + " has no move that keeps its safety: it has lost");
       return story;
     }
@@ -111,9 +113,9 @@ std::vector<std::string> tell_play(const Problem& problem, const Controller& cs,
     const std::string what = t.place(next);
     if (options.size() > 1)
       story.push_back(robot + (t.is_task() ? " may only go to " : " may only answer ") + join(options, "or") +
-                      "; say it is " + what);
+                      (t.is_task() ? "; say it is " : "; say it answers ") + what);
     else
-      story.push_back(robot + " can only be " + what + " next");
+      story.push_back(robot + (t.is_task() ? " can only be " : " can only answer ") + what);
     state = succ.front();
     if (!seen.insert(state).second) {
       const std::string& rank = cs.states[static_cast<std::size_t>(state)].rank;

@@ -8,6 +8,7 @@
 // names, decoded from the bits, for LTLMoP tasks.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,11 @@
 
 namespace mnemo::analysis {
 
-// goal_texts[j]: the words of system goal j (the `j` of a state's rank "(i,j)").
+// goal_texts[j]: the words of system goal j (the `j` of a state's rank "(i,j)"); dead_end_moves:
+// the environment's move at a dead end (Counterstrategy::dead_end_moves), to tell it too.
 std::vector<std::string> tell_play(const Problem& problem, const Controller& counterstrategy,
-                                   const std::vector<std::string>& goal_texts, std::size_t max_steps = 10);
+                                   const std::vector<std::string>& goal_texts,
+                                   const std::map<int, std::vector<bool>>& dead_end_moves = {},
+                                   std::size_t max_steps = 10);
 
 }  // namespace mnemo::analysis

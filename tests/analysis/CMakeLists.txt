@@ -6,3 +6,6 @@ mnemo_test(test_analysis_random SOURCES test_random.cpp DEPS mnemo_analysis mnem
 add_executable(bench_core bench/bench_core.cpp)
 target_link_libraries(bench_core PRIVATE mnemo_analysis)
 target_compile_definitions(bench_core PRIVATE MNEMO_SHARED_DIR="${MNEMO_SHARED_DIR}")
+# The explain subcommand's own file, driven through CLI11 without the rest of the command line.
+mnemo_test(test_analysis_cli SOURCES test_explain_cli.cpp ${CMAKE_SOURCE_DIR}/src/cli/cmd_explain.cpp
+  DEPS mnemo_analysis CLI11::CLI11)

@@ -1,0 +1,61 @@
+// `mnemo explain SPEC [--counterstrategy FILE] [--json] [--semantics ...]`: why a specification
+// cannot be synthesized, in the user's own sentences (src/analysis/explain.hpp): the cause, the
+// core of sentences to blame, and the environment's winning strategy with a play of it.
+//
+// Exit code as `mnemo synth`: 0 realizable (a warning when only because the assumptions cannot
+// hold), 1 unrealizable, 2 bad input. The counterstrategy file is written only when unrealizable:
+// `.json` in the controller JSON shape, anything else as `.aut` with JTLV's `(i,j)` ranks.
+#include <filesystem>
+#include <iostream>
+
+#include "analysis/explain.hpp"
+#include "cli/commands.hpp"
+#include "io/aut.hpp"
+#include "io/controller_json.hpp"
+#include "io/text_file.hpp"
+
+namespace mnemo::cli {
+
+namespace {
+
+struct ExplainArgs {
+  std::string spec;
+  std::string counterstrategy;
+  std::string semantics;
+  bool json = false;
+  bool no_core = false;
+};
+
+int run_explain(const ExplainArgs& args) {
+  analysis::Problem problem = analysis::load_problem(args.spec);
+  problem.semantics = chosen_semantics(args.semantics, problem.semantics);
+  analysis::ExplainOptions options;
+  options.find_core = !args.no_core;
+  analysis::Explanation e = analysis::explain(problem, options);
+  if (!args.counterstrategy.empty() && e.counterstrategy) {
+    const Controller& c = e.counterstrategy->automaton;
+    bool json = std::filesystem::path(args.counterstrategy).extension() == ".json";
+    write_text_file(args.counterstrategy, json ? write_controller_json(c) : write_aut(c));
+    std::cerr << "wrote " << args.counterstrategy << " (" << c.states.size() << " states)\n";
+  }
+  std::cout << (args.json ? analysis::explanation_json(problem, e) : analysis::explanation_text(problem, e));
+  return static_cast<int>(e.classification.realizable ? ExitCode::Ok : ExitCode::Unrealizable);
+}
+
+}  // namespace
+
+Command add_explain_command(CLI::App& parent) {
+  auto args = std::make_shared<ExplainArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "explain", "say why a specification cannot be synthesized: the cause, the sentences to blame (a core), "
+                 "and how the environment wins (a counterstrategy)");
+  app->add_option("SPEC", args->spec, "the specification (.slugsin, or an LTLMoP .spec task)")->required();
+  app->add_option("--counterstrategy", args->counterstrategy,
+                  "write the environment's winning strategy here when unrealizable (.aut, or .json)");
+  app->add_flag("--json", args->json, "print the explanation as JSON, for tools");
+  app->add_flag("--no-core", args->no_core, "skip the search for the core (classification and play only)");
+  add_semantics_option(app, args->semantics);
+  return {app, [args] { return run_explain(*args); }};
+}
+
+}  // namespace mnemo::cli

@@ -1,0 +1,135 @@
+// `mnemo explain` (src/cli/cmd_explain.cpp), driven through CLI11 as main() drives it, and
+// unrealizability_report for `mnemo synth`.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/counterstrategy_check.hpp"
+#include "analysis/explain.hpp"
+#include "cli/commands.hpp"
+#include "diag/diagnostic.hpp"
+#include "io/aut.hpp"
+#include "io/slugsin.hpp"
+
+namespace mnemo::cli {
+Command add_explain_command(CLI::App& parent);
+}
+
+namespace mnemo::analysis {
+namespace {
+
+// The environment sets a; the system must answer b' and !b' after a' (lines 10 and 11).
+const char* kUnrealizable =
+    "[INPUT]\na\n[OUTPUT]\nb\n[ENV_INIT]\n! a\n[SYS_INIT]\n! b\n[SYS_TRANS]\n| ! a' b'\n| ! a' ! b'\n";
+const char* kRealizable = "[INPUT]\na\n[OUTPUT]\nb\n[ENV_INIT]\n! a\n[SYS_INIT]\n! b\n[SYS_TRANS]\n| ! a' b'\n";
+
+class ExplainCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("mnemo-explain-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::string p = (dir_ / name).string();
+    std::ofstream(p) << text;
+    return p;
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  // Runs `explain ARGS`, returning the exit code; standard output in out.
+  int run(std::vector<std::string> args, std::string& out) {
+    CLI::App app{"mnemo"};
+    cli::Command c = cli::add_explain_command(app);
+    args.insert(args.begin(), "explain");
+    std::reverse(args.begin(), args.end());
+    app.parse(args);
+    std::ostringstream captured;
+    std::streambuf* old = std::cout.rdbuf(captured.rdbuf());
+    int code = -1;
+    try {
+      code = c.run();
+    } catch (...) {
+      std::cout.rdbuf(old);
+      throw;
+    }
+    std::cout.rdbuf(old);
+    out = captured.str();
+    return code;
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(ExplainCommand, UnrealizableGivesCauseCoreAndCounterstrategy) {
+  std::string spec = write("u.slugsin", kUnrealizable);
+  std::string out;
+  EXPECT_EQ(run({spec, "--counterstrategy", path("c.aut")}, out), 1);
+  EXPECT_NE(out.find("RESULT: unrealizable"), std::string::npos) << out;
+  EXPECT_NE(out.find("[sys-safety-unreal]"), std::string::npos) << out;
+  EXPECT_NE(out.find(spec + ":10: | ! a' b'"), std::string::npos) << out;
+  EXPECT_NE(out.find(spec + ":11: | ! a' ! b'"), std::string::npos) << out;
+  EXPECT_NE(out.find("the environment sets a"), std::string::npos) << out;
+  // The counterstrategy file, read back, defeats the specification.
+  Controller c = read_aut(path("c.aut"));
+  EXPECT_NE(write_aut(c).find("rank (0,0)"), std::string::npos);
+  c.num_inputs = 1;
+  c.initial = {0};
+  CounterstrategyCheck check = check_counterstrategy(read_slugsin(spec), c, InitSemantics::Standard);
+  EXPECT_TRUE(check.ok) << check.problem;
+}
+
+TEST_F(ExplainCommand, JsonForTools) {
+  std::string spec = write("u.slugsin", kUnrealizable);
+  std::string out;
+  EXPECT_EQ(run({spec, "--json", "--counterstrategy", path("c.json")}, out), 1);
+  auto j = nlohmann::json::parse(out);
+  EXPECT_FALSE(j["realizable"].get<bool>());
+  EXPECT_EQ(j["cause"], "sys-safety-unreal");
+  ASSERT_EQ(j["core"].size(), 2u);
+  EXPECT_EQ(j["core"][0]["line"], 10);
+  EXPECT_EQ(j["core"][1]["line"], 11);
+  EXPECT_EQ(j["counterstrategy"]["variables"], nlohmann::json::array({"a", "b"}));
+  std::ifstream in(path("c.json"));
+  auto written = nlohmann::json::parse(in);
+  EXPECT_EQ(written["nodes"]["0"]["rank"], "(0,0)");
+}
+
+TEST_F(ExplainCommand, RealizableReportsNoProblemAndWritesNothing) {
+  std::string spec = write("r.slugsin", kRealizable);
+  std::string out;
+  EXPECT_EQ(run({spec, "--counterstrategy", path("c.aut")}, out), 0);
+  EXPECT_EQ(out, "RESULT: realizable\n");
+  EXPECT_FALSE(std::filesystem::exists(path("c.aut")));
+}
+
+TEST_F(ExplainCommand, BadInputIsLocated) {
+  std::string out;
+  EXPECT_THROW(run({path("missing.slugsin")}, out), InputError);
+  std::string bad = write("b.slugsin", "[INPUT]\na\n[OUTPUT]\nb\n[SYS_TRANS]\n& a c\n");
+  try {
+    run({bad}, out);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostic().where.line, 6);
+  }
+  EXPECT_THROW(run({write("x.txt", "")}, out), InputError);
+}
+
+TEST(UnrealizabilityReport, ForSynth) {
+  Gr1Spec spec = parse_slugsin(kUnrealizable, "u.slugsin");
+  std::string report = unrealizability_report(spec, InitSemantics::Standard);
+  EXPECT_EQ(report.find("RESULT"), std::string::npos) << "synth prints its own RESULT line";
+  EXPECT_NE(report.find("why: the environment can force the robot to violate its safety"), std::string::npos) << report;
+  EXPECT_NE(report.find("u.slugsin:10: | ! a' b'"), std::string::npos) << report;
+  EXPECT_EQ(unrealizability_report(parse_slugsin(kRealizable, "r.slugsin"), InitSemantics::Standard), "");
+}
+
+}  // namespace
+}  // namespace mnemo::analysis

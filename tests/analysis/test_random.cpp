@@ -19,6 +19,8 @@ bool oracle(const Problem& p, const std::vector<bool>& keep) {
   return explicit_realizable(restrict_to(p, keep), p.semantics);
 }
 
+int mutations_checked = 0;
+
 void run(InitSemantics semantics, std::uint64_t seed, int count, int& unrealizable_seen) {
   std::mt19937_64 rng(seed);
   RandomSpecShape shape;
@@ -56,6 +58,15 @@ void run(InitSemantics semantics, std::uint64_t seed, int count, int& unrealizab
     CounterstrategyCheck check = check_counterstrategy(p.spec, e.counterstrategy->automaton, semantics);
     EXPECT_TRUE(check.ok) << check.problem;
     EXPECT_FALSE(e.play.empty());
+    // The checker is not a rubber stamp: dropping one of several answers of the system is caught.
+    Controller mutated = e.counterstrategy->automaton;
+    for (auto& state : mutated.states)
+      if (state.successors.size() >= 2) {
+        state.successors.pop_back();
+        ++mutations_checked;
+        EXPECT_FALSE(check_counterstrategy(p.spec, mutated, semantics).ok);
+        break;
+      }
   }
 }
 
@@ -69,6 +80,7 @@ TEST(AnalysisRandom, RoboticsSemantics) {
   int unrealizable = 0;
   run(InitSemantics::Robotics, 5, 250, unrealizable);
   EXPECT_GT(unrealizable, 25);
+  EXPECT_GT(mutations_checked, 0);
 }
 
 }  // namespace

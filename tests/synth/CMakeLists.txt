@@ -1,5 +1,5 @@
 # tests of src/synth (see tests/CMakeLists.txt for mnemo_test)
-mnemo_test(test_synth_semantics SOURCES test_semantics.cpp DEPS mnemo_synth mnemo_io)
-mnemo_test(test_synth_corpus SOURCES test_corpus_verdicts.cpp DEPS mnemo_synth mnemo_io)
+mnemo_test(test_synth_semantics SOURCES test_semantics.cpp DEPS mnemo_synth mnemo_io mnemo_explicit)
+mnemo_test(test_synth_corpus SOURCES test_corpus_verdicts.cpp DEPS mnemo_synth mnemo_io mnemo_explicit)
 mnemo_test(test_synth_bdd_manager SOURCES test_bdd_manager.cpp DEPS mnemo_synth)
 mnemo_test(test_synth_fixpoint_heuristics SOURCES test_fixpoint_heuristics.cpp DEPS mnemo_synth mnemo_io)

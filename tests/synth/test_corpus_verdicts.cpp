@@ -1,5 +1,5 @@
 // The engine agrees with slugs on every corpus specification slugs decides within 2 s (standard
-// semantics), and the controllers it extracts for them keep the safety parts.
+// semantics), and the controllers it extracts for slugs' examples pass the explicit verifier.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "controller_checks.hpp"
+#include "explicit/explicit.hpp"
 #include "io/slugsin.hpp"
 #include "synth/synthesis.hpp"
 
@@ -56,18 +56,18 @@ TEST(CorpusVerdicts, AgreeWithSlugsOnQuickSpecs) {
   }
 }
 
-TEST(CorpusVerdicts, ControllersOfSmallSpecsKeepSafety) {
+TEST(CorpusVerdicts, ControllersOfTheExamplesVerify) {
   fs::path dir = fs::path(MNEMO_SHARED_DIR) / "bench" / "slugsin" / "examples";
   if (!fs::exists(dir)) GTEST_SKIP() << "shared bench not found at " << dir;
   int checked = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() != ".slugsin" || e.path().filename() == "basicEvasion.slugsin") continue;
     Gr1Spec spec = read_slugsin(e.path().string());
-    if (spec.inputs().size() > 12) continue;  // the check enumerates every input
     SynthesisResult r = synthesize(spec);
     if (!r.realizable) continue;
     ASSERT_TRUE(r.controller) << e.path();
-    expect_safe_controller(spec, *r.controller, InitSemantics::Standard, e.path().filename().string());
+    VerifyResult v = verify_controller(spec, *r.controller, InitSemantics::Standard);
+    EXPECT_TRUE(v.ok) << e.path().filename() << ": " << v.violation;
     ++checked;
   }
   EXPECT_GT(checked, 10);

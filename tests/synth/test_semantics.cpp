@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "controller_checks.hpp"
+#include "explicit/explicit.hpp"
 #include "io/slugsin.hpp"
 #include "synth/synthesis.hpp"
 
@@ -75,7 +75,8 @@ TEST(Semantics, RoboticsControllerStartsEverywhereAllowed) {
   ASSERT_TRUE(r.controller);
   // env_init is empty: both values of `person` with bit0 start the controller.
   EXPECT_EQ(r.controller->initial.size(), 2u);
-  expect_safe_controller(spec, *r.controller, InitSemantics::Robotics, "pick start");
+  VerifyResult v = verify_controller(spec, *r.controller, InitSemantics::Robotics);
+  EXPECT_TRUE(v.ok) << v.violation;
 }
 
 TEST(Extraction, SameInputGivesTheSameController) {

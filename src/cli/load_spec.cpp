@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "diag/diagnostic.hpp"
+#include "english/compile.hpp"
 #include "io/slugsin.hpp"
 
 namespace mnemo {
@@ -10,10 +11,11 @@ namespace mnemo {
 LoadedSpec load_spec(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
   if (extension == ".slugsin") return {read_slugsin(path), InitSemantics::Standard};
+  if (extension == ".spec") return {english::compile_task(path).spec, InitSemantics::Robotics};
   throw InputError(SourceLocation::whole_file(path),
                    extension.empty() ? "cannot tell the format of a file without an extension"
                                      : "unknown specification format '" + extension + "'",
-                   {"expected a .slugsin file (slugs' input format)"});
+                   {"expected a .slugsin file (slugs' input format) or a .spec file (LTLMoP's structured English)"});
 }
 
 }  // namespace mnemo

@@ -1,8 +1,8 @@
 // The one place where a path on the command line becomes a GR(1) specification.
 //
 // Each input format brings the initial-state semantics its tools use by default, which `--semantics`
-// may override: a `.slugsin` file is slugs' (standard semantics). LTLMoP's structured English
-// (`.spec`, robotics semantics) joins here when the English compiler exists.
+// may override: a `.slugsin` file is slugs' (standard semantics); a `.spec` file is LTLMoP's
+// structured English, compiled with its default options (robotics semantics, as LTLMoP).
 #pragma once
 
 #include <string>

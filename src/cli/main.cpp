@@ -35,11 +35,13 @@ int run_reporting_errors(const std::function<int()>& run) {
 
 int main(int argc, char** argv) {
   CLI::App app{"mnemo: provably correct high-level robot control.\n"
-               "Synthesizes GR(1) controllers (slugs' .slugsin format) and checks them (.aut files).\n"
+               "Compiles structured English tasks (LTLMoP's .spec) to GR(1), synthesizes controllers (from .spec\n"
+               "or slugs' .slugsin) and checks them (.aut files).\n"
                "Exit codes: 0 ok/realizable, 1 unrealizable/violation, 2 bad input or usage, 3 internal error."};
   app.set_version_flag("--version", std::string("mnemo ") + MNEMO_VERSION);
   app.require_subcommand(1);
-  std::vector<mnemo::cli::Command> commands = {mnemo::cli::add_synth_command(app),
+  std::vector<mnemo::cli::Command> commands = {mnemo::cli::add_compile_command(app),
+                                               mnemo::cli::add_synth_command(app),
                                                mnemo::cli::add_verify_command(app)};
   // CLI11 would call an unknown command a missing one; say what was meant instead.
   if (argc > 1 && argv[1][0] != '-') {

@@ -116,7 +116,12 @@ void check_one(std::uint64_t seed, Tally& tally) {
 
 TEST(Differential, BddEngineAgreesWithTheExplicitOracle) {
   Tally tally;
-  const std::uint64_t first = 1000, count = 2500;
+#ifdef __SANITIZE_ADDRESS__
+  const std::uint64_t count = 200;  // under ASan+UBSan (about 30x slower) a sample looks for memory errors
+#else
+  const std::uint64_t count = 2500;
+#endif
+  const std::uint64_t first = 1000;
   for (std::uint64_t seed = first; seed < first + count && tally.failures < 5; ++seed) check_one(seed, tally);
   std::printf("%d specs: realizable %d standard, %d robotics; %d controllers verified (%d states); "
               "%d checks against unrealizable specifications, %d rejected; %d failures\n",

@@ -92,6 +92,11 @@ TEST(Oracle, AgreesWithSlugsOnItsSmallExamples) {
   std::ifstream in(tsv);
   std::string line;
   std::getline(in, line);  // header
+#ifdef __SANITIZE_ADDRESS__
+  const int kMaxVariables = 8;  // ASan+UBSan make the 10-variable water reservoir take a minute
+#else
+  const int kMaxVariables = 10;
+#endif
   int checked = 0;
   while (std::getline(in, line)) {
     std::istringstream fields(line);
@@ -99,7 +104,7 @@ TEST(Oracle, AgreesWithSlugsOnItsSmallExamples) {
     fields >> spec >> verdict;
     if (verdict != "realizable" && verdict != "unrealizable") continue;
     Gr1Spec s = read_slugsin((shared / "bench" / "slugsin" / spec).string());
-    if (s.num_vars() > 10) continue;
+    if (s.num_vars() > kMaxVariables) continue;
     EXPECT_EQ(explicit_realizable(s, InitSemantics::Standard), verdict == "realizable") << spec;
     ++checked;
   }

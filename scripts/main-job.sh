@@ -1,16 +1,26 @@
 #!/usr/bin/env bash
-# The main job of `make run`: synthesize the example specification end to end, check the
-# controller, and say where the files are. (Until the restaurant pipeline from structured English
-# exists, the example is examples/alarm_memory.slugsin.)
+# The main job of `make run`: the paper's restaurant end to end. Compile the English task
+# (examples/restaurant/restaurant.spec, Listing 2), synthesize its controller, check it, run it on the
+# simulated robot through the paper's story (examples/restaurant/story.json), and write the trace and
+# both pictures into out/restaurant/. The same task without the stay-there conditions runs next to
+# it, into out/restaurant-forgetful/, with a momentary order the robot forgets.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mnemo="${1:-build/mnemo}"
-spec=examples/alarm_memory.slugsin
-mkdir -p out
+task=examples/restaurant/restaurant.spec
+out=out/restaurant
+mkdir -p "$out"
 
-echo "main job: $mnemo synth $spec"
-"$mnemo" synth "$spec" --aut out/example.aut --json out/example.json --dot out/example.dot --stats 2> out/example.stats
-grep -v '^stat ' out/example.stats || true
-"$mnemo" verify "$spec" out/example.aut
-echo "main job: controller in out/example.aut (also out/example.json, out/example.dot;"
-echo "          'dot -Tsvg out/example.dot > out/example.svg' draws it), figures in out/example.stats"
+echo "== compile: $task"
+"$mnemo" compile "$task" --slugsin "$out/restaurant.slugsin" --explain > "$out/explain.txt"
+echo "== synthesize (robotics semantics, as LTLMoP)"
+"$mnemo" synth "$task" --aut "$out/restaurant.aut" --dot "$out/restaurant.dot"
+"$mnemo" verify "$task" "$out/restaurant.aut"
+echo "== simulate the paper's story (examples/restaurant/story.json)"
+"$mnemo" simulate "$task" --scenario examples/restaurant/story.json --out "$out"
+echo "== the same task without the stay-there conditions, with a momentary order during motion"
+"$mnemo" simulate "$task" --no-stay-there --scenario examples/restaurant/order_pulse.json \
+  --out out/restaurant-forgetful | grep -v '^goal'
+echo
+echo "main job: done. Pictures: $out/map.svg and $out/timeline.svg (the forgetful run: out/restaurant-forgetful/);"
+echo "          trace $out/trace.jsonl, controller $out/restaurant.aut, the compiled task $out/explain.txt"

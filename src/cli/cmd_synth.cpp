@@ -13,6 +13,8 @@
 
 #include <fmt/format.h>
 
+#include "analysis/explain.hpp"
+#include "analysis/problem.hpp"
 #include "cli/commands.hpp"
 #include "cli/load_spec.hpp"
 #include "io/aut.hpp"
@@ -111,6 +113,12 @@ int run_synth(const SynthArgs& args) {
 
   if (!result.realizable) {
     report << "RESULT: unrealizable\n";
+    // Say why, in the user's sentences (the cause and a core); a bare verdict was asked for otherwise.
+    if (!args.realizability_only) {
+      analysis::Problem problem = analysis::load_problem(args.spec);
+      problem.semantics = options.semantics;
+      report << analysis::unrealizability_report(problem);
+    }
     print_stats(-1);
     return static_cast<int>(ExitCode::Unrealizable);
   }

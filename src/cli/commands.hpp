@@ -22,6 +22,8 @@ struct Command {
 Command add_synth_command(CLI::App& parent);
 Command add_verify_command(CLI::App& parent);
 Command add_compile_command(CLI::App& parent);
+Command add_explain_command(CLI::App& parent);
+Command add_simulate_command(CLI::App& parent);
 
 // `--semantics standard|robotics`; the chosen value, or the input format's default when absent.
 inline CLI::Option* add_semantics_option(CLI::App* app, std::string& value) {

@@ -42,7 +42,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<mnemo::cli::Command> commands = {mnemo::cli::add_compile_command(app),
                                                mnemo::cli::add_synth_command(app),
-                                               mnemo::cli::add_verify_command(app)};
+                                               mnemo::cli::add_verify_command(app),
+                                               mnemo::cli::add_explain_command(app),
+                                               mnemo::cli::add_simulate_command(app)};
   // CLI11 would call an unknown command a missing one; say what was meant instead.
   if (argc > 1 && argv[1][0] != '-') {
     std::vector<std::string> names;

@@ -11,3 +11,8 @@ mnemo_test(sim_map_tests
 mnemo_test(sim_task_tests
   SOURCES test_task_model.cpp
   DEPS mnemo_exec_task mnemo_ltlmop mnemo_sim mnemo_synth)
+
+# The paper's demonstration on the synthesized restaurant (issue: hybrid execution and simulation).
+mnemo_test(sim_demonstration_tests
+  SOURCES test_demonstration.cpp
+  DEPS mnemo_exec_task mnemo_ltlmop mnemo_sim mnemo_synth)

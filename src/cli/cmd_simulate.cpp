@@ -1,0 +1,78 @@
+// `mnemo simulate SPEC.spec --scenario FILE [--seed N] [--duration S] [--no-stay-there] [--realtime]
+//  --out DIR`: compile, synthesize (robotics semantics, as LTLMoP) and run the controller as a hybrid
+// controller on the simulated robot, writing the trace, the summary and both pictures into DIR.
+//
+// Exit codes: 0 the run finished without a safety violation, 1 the task is unrealizable or the
+// runtime monitor saw a violation, 2 bad input (spec, map or scenario).
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "draw/outputs.hpp"
+#include "english/compile.hpp"
+#include "exec/task_model.hpp"
+#include "ltlmop/region_map.hpp"
+#include "sim/report.hpp"
+#include "sim/scenario.hpp"
+#include "sim/simulate.hpp"
+#include "synth/synthesis.hpp"
+
+namespace mnemo::cli {
+
+namespace {
+
+struct SimulateArgs {
+  std::string spec, scenario, out;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> duration;
+  bool no_stay_there = false;
+  bool realtime = false;
+};
+
+int run_simulate(const SimulateArgs& args) {
+  english::CompileOptions compile_options;
+  compile_options.stay_there = !args.no_stay_there;
+  english::CompiledTask task = english::compile_task(args.spec, compile_options);
+  // Read the scenario and the map before the (longer) synthesis, so their errors come at once.
+  sim::Scenario scenario = sim::read_scenario(args.scenario);
+  ltlmop::RegionMap map = ltlmop::read_region_map(task.file.region_path());
+
+  SynthesisResult synthesis = synthesize(task.spec, {InitSemantics::Robotics, true});
+  if (!synthesis.realizable) {
+    std::cout << "RESULT: unrealizable\n";
+    std::cerr << "mnemo: the task cannot be done; 'mnemo explain " << args.spec << "' says why\n";
+    return static_cast<int>(ExitCode::Unrealizable);
+  }
+  std::cout << "RESULT: realizable (" << synthesis.controller->states.size() << " controller states)\n";
+
+  sim::SimulationOptions options;
+  options.seed = args.seed;
+  options.duration = args.duration;
+  options.realtime = args.realtime;
+  options.spec = &task.spec;
+  sim::SimulationResult run =
+      sim::simulate(*synthesis.controller, task_execution_model(task, map), map, std::move(scenario), options);
+
+  std::cout << sim::summary_text(run, map);
+  for (const std::string& file : draw::write_simulation_outputs(args.out, run, map)) std::cout << "wrote " << file << "\n";
+  return static_cast<int>(run.violations.empty() ? ExitCode::Ok : ExitCode::Unrealizable);
+}
+
+}  // namespace
+
+Command add_simulate_command(CLI::App& parent) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "simulate", "compile, synthesize and run a task on the simulated robot; write trace, summary and pictures");
+  app->add_option("SPEC", args->spec, "the task (LTLMoP .spec)")->required();
+  app->add_option("--scenario", args->scenario, "the sensors' story (JSON; see docs/scenario.md)")->required();
+  app->add_option("--out", args->out, "folder for trace.jsonl, summary.json, map.svg, timeline.svg")->required();
+  app->add_option("--seed", args->seed, "seed of the scenario's random pulses (default: the scenario's)");
+  app->add_option("--duration", args->duration, "simulated seconds (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  app->add_flag("--no-stay-there", args->no_stay_there,
+                "leave out the stay-there conditions, to show how memory is forgotten during motion");
+  app->add_flag("--realtime", args->realtime, "run at the speed of the wall clock, for watching");
+  return {app, [args] { return run_simulate(*args); }};
+}
+
+}  // namespace mnemo::cli

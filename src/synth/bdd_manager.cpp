@@ -23,13 +23,16 @@ void on_resize(int /*old_size*/, int new_size) { g_peak_table = std::max(g_peak_
 // The default handler prints and calls exit(); a library must not.
 void on_error(int code) { throw BddError(std::string("BuDDy: ") + bdd_errstring(code)); }
 
-// Measured on the slugsin corpus (bench/): a table of 5 000 nodes makes BuDDy's first reordering
-// come early (genbuf_03: rho_e 4 738 -> 39 nodes); an operation cache of 10 000 entries thrashed
-// (50 000 gave 2-8x on amba_03, genbuf_20, cinderella, moving_obstacle); growing the table when less
-// than half of it is free after a collection means fewer collections, each of which clears the
-// caches.
-constexpr int kInitialNodes = 5000;
+// Measured on the slugsin corpus (bench/, CPU seconds): a table of 20 000 nodes beat 5 000 on the
+// cinderella and factory specs (n6c2_13 >30 -> 0.8 s, n6c2_14 2.8 -> 0.6 s, factory 7x3_1_0 2.9 ->
+// 0.4 s, n5c2_7 0.9 -> 0.1 s) at a small cost on amba_04 (1.0 -> 1.3 s). The operation cache follows
+// the table (one entry per 2 nodes after each resize, starting at 50 000): a fixed 50 000 thrashed
+// on the big tables of amba_05/07, moving_obstacle_32x32_12 and factory_5x5_2_1 (no verdict in the
+// time limit before, 5-12 s now); 10 000 fixed thrashed everywhere. Growing the table when less than
+// half of it is free after a collection means fewer collections, each of which clears the caches.
+constexpr int kInitialNodes = 20000;
 constexpr int kCacheSize = 50000;
+constexpr int kCacheRatio = 2;
 constexpr int kMaxIncrease = 1 << 20;
 constexpr int kMinFreePercent = 50;
 
@@ -49,6 +52,7 @@ BddManager::BddManager(int num_props) {
   try {
     bdd_setmaxincrease(kMaxIncrease);
     bdd_setminfreenodes(kMinFreePercent);
+    bdd_setcacheratio(kCacheRatio);
     // BuDDy needs at least one variable; unused ones are harmless.
     bdd_setvarnum(std::max(2, 2 * num_props));
     for (int k = 0; k < num_props; ++k) bdd_intaddvarblock(unprimed(k), primed(k), BDD_REORDER_FIXED);

@@ -5,10 +5,10 @@
 // is re-initialized cleanly by the next manager.
 //
 // The settings follow what was measured on the slugsin corpus (shared/notes/buddy-tuning.md):
-// BuDDy reorders only inside a garbage collection, so the table starts small (5 000 nodes) and
+// BuDDy reorders only inside a garbage collection, so the table starts small (20 000 nodes) and
 // grows; automatic SIFT reordering with a block per (x, x') pair, each primed copy next to its
-// unprimed variable; an operation cache of 50 000 entries, fixed (10 000 thrashed; the numbers are
-// in bdd_manager.cpp). BuDDy's own printing is silenced and its errors become BddError exceptions
+// unprimed variable; an operation cache of 50 000 entries that grows with the table (one entry per
+// two nodes; the numbers are in bdd_manager.cpp). BuDDy's own printing is silenced and its errors become BddError exceptions
 // instead of exit().
 #pragma once
 

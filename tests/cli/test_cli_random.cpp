@@ -38,7 +38,7 @@ TEST_F(CliTest, AgreesWithTheOracleAndItsControllersVerify) {
       std::string opt = std::string(" --semantics ") + semantics;
       CliRun r = mnemo("synth r.slugsin --aut r.aut" + opt);
       ASSERT_EQ(r.exit_code, expected ? 0 : 1) << semantics << "\n" << text << r.err;
-      ASSERT_EQ(r.out, expected ? "RESULT: realizable\n" : "RESULT: unrealizable\n");
+      ASSERT_EQ(r.out.rfind(expected ? "RESULT: realizable\n" : "RESULT: unrealizable\n", 0), 0u) << r.out;
       ASSERT_EQ(exists("r.aut"), expected);
       (expected ? realizable : unrealizable)++;
       if (!expected) continue;

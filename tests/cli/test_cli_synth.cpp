@@ -32,7 +32,7 @@ TEST_F(CliTest, UnrealizableExitsOneAndWritesNoFile) {
   write("u.slugsin", kUnrealizable);
   CliRun r = mnemo("synth u.slugsin --aut u.aut --json u.json --dot u.dot");
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_EQ(r.out, "RESULT: unrealizable\n");
+  EXPECT_EQ(r.out.rfind("RESULT: unrealizable\n", 0), 0u) << r.out;  // an explanation may follow
   EXPECT_EQ(file_count(), 1u);  // only the spec itself
   r = mnemo("synth u.slugsin --realizability-only");
   EXPECT_EQ(r.exit_code, 1);
@@ -44,7 +44,7 @@ TEST_F(CliTest, SemanticsOptionDecidesWhichInitialStatesCount) {
   EXPECT_EQ(mnemo("synth s.slugsin --semantics standard").exit_code, 0);
   CliRun r = mnemo("synth s.slugsin --semantics robotics");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.out, "RESULT: unrealizable\n");
+  EXPECT_EQ(r.out.rfind("RESULT: unrealizable\n", 0), 0u) << r.out;  // an explanation may follow
 }
 
 TEST_F(CliTest, WrittenControllerVerifies) {

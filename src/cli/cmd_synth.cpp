@@ -162,7 +162,7 @@ Command add_synth_command(CLI::App& parent) {
       "synth",
       "Synthesize a controller for a GR(1) specification. Prints 'RESULT: realizable' (exit 0) or "
       "'RESULT: unrealizable' (exit 1); bad input: exit 2. Without an output option only realizability is decided.");
-  app->add_option("SPEC", args->spec, "the specification (.slugsin)")->required();
+  app->add_option("SPEC", args->spec, "the specification (.slugsin, or an LTLMoP .spec task)")->required();
   auto* aut = app->add_option("--aut", args->aut, "write the controller in .aut format ('-': standard output)");
   auto* json = app->add_option("--json", args->json, "write the controller as JSON, slugs' --jsonOutput shape ('-': stdout)");
   auto* dot = app->add_option("--dot", args->dot, "write the controller as a Graphviz graph ('-': stdout)");

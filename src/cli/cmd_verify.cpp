@@ -85,7 +85,7 @@ Command add_verify_command(CLI::App& parent) {
       "verify",
       "Check that a controller (.aut from mnemo, slugs or LTLMoP) implements a specification. Prints "
       "'VERIFIED: ...' (exit 0) or 'VIOLATION: <the first violation>' (exit 1); bad input: exit 2.");
-  app->add_option("SPEC", args->spec, "the specification (.slugsin)")->required();
+  app->add_option("SPEC", args->spec, "the specification (.slugsin, or an LTLMoP .spec task)")->required();
   app->add_option("AUT", args->aut, "the controller (.aut)")->required();
   add_semantics_option(app, args->semantics);
   return {app, [args] { return run_verify(*args); }};

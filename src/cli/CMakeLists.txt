@@ -1,5 +1,5 @@
 # One file per subcommand (cmd_<name>.cpp, registered in main.cpp), so faces grow independently.
-add_executable(mnemo main.cpp load_spec.cpp cmd_compile.cpp cmd_synth.cpp cmd_verify.cpp cmd_explain.cpp
+add_executable(mnemo main.cpp load_spec.cpp outputs.cpp cmd_compile.cpp cmd_synth.cpp cmd_verify.cpp cmd_explain.cpp
   cmd_simulate.cpp)
 target_link_libraries(mnemo PRIVATE mnemo_io mnemo_synth mnemo_explicit mnemo_english
   mnemo_analysis mnemo_exec_task mnemo_sim mnemo_draw CLI11::CLI11 fmt::fmt)

@@ -4,11 +4,11 @@
 // every sentence with the formulas it became and every memory proposition with what it remembers.
 // Every output is rendered before the first is written and written atomically, so bad input (exit 2,
 // located at file:line:column) leaves no output file behind.
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/outputs.hpp"
 #include "diag/diagnostic.hpp"
 #include "english/compile.hpp"
 #include "english/explain.hpp"
@@ -38,9 +38,6 @@ int run_compile(const CompileArgs& args) {
   options.stay_there = !args.no_stay_there;
   english::CompiledTask task = english::compile_task(args.spec, options);
 
-  struct Output {
-    std::string path, content;
-  };
   std::vector<Output> outputs;
   if (!args.slugsin.empty()) outputs.push_back({args.slugsin, write_slugsin(task.spec)});
   if (!args.ltl.empty()) {
@@ -48,18 +45,7 @@ int run_compile(const CompileArgs& args) {
     outputs.push_back({args.smv, jtlv.smv});
     outputs.push_back({args.ltl, jtlv.ltl});
   }
-  std::vector<std::string> created;
-  try {
-    for (const Output& out : outputs) {
-      if (out.path == "-") continue;
-      bool existed = std::filesystem::exists(out.path);
-      write_text_file(out.path, out.content);
-      if (!existed) created.push_back(out.path);
-    }
-  } catch (...) {
-    for (const std::string& path : created) std::filesystem::remove(path);
-    throw;
-  }
+  write_all(outputs);
   for (const Output& out : outputs)
     if (out.path == "-") std::cout << out.content;
   if (args.explain) std::cout << english::explain(task);

@@ -5,11 +5,9 @@
 // rendered in memory before the first is written, and each is written atomically, so that an
 // unrealizable specification, bad input or an error leaves no output file behind.
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
-#include <unistd.h>
 
 #include <fmt/format.h>
 
@@ -17,6 +15,7 @@
 #include "analysis/problem.hpp"
 #include "cli/commands.hpp"
 #include "cli/load_spec.hpp"
+#include "cli/outputs.hpp"
 #include "io/aut.hpp"
 #include "io/controller_json.hpp"
 #include "io/dot.hpp"
@@ -34,42 +33,6 @@ struct SynthArgs {
   bool realizability_only = false;
   bool stats = false;
 };
-
-struct Output {
-  std::string path;  // "-" is stdout
-  std::string content;
-};
-
-// Before synthesis, which may take long, and so that a bad path costs nothing: the file's folder
-// exists and may be written.
-void check_writable(const std::string& path) {
-  if (path.empty() || path == "-") return;
-  namespace fs = std::filesystem;
-  fs::path p(path);
-  fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
-  std::error_code ec;
-  if (fs::is_directory(p, ec)) throw InputError(SourceLocation::whole_file(path), "cannot write file: it is a directory");
-  if (!fs::is_directory(dir, ec))
-    throw InputError(SourceLocation::whole_file(path), "cannot write file: folder '" + dir.string() + "' does not exist");
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw InputError(SourceLocation::whole_file(path), "cannot write file: folder '" + dir.string() + "' is not writable");
-}
-
-// All outputs or none: a failure after some were written removes the ones this run created.
-void write_all(const std::vector<Output>& outputs) {
-  std::vector<std::string> created;
-  try {
-    for (const Output& out : outputs) {
-      if (out.path == "-") continue;
-      bool existed = std::filesystem::exists(out.path);
-      write_text_file(out.path, out.content);
-      if (!existed) created.push_back(out.path);
-    }
-  } catch (...) {
-    for (const std::string& path : created) std::filesystem::remove(path);
-    throw;
-  }
-}
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -7,14 +7,36 @@
 // the case's sentences as the Spec.
 #pragma once
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
 namespace mnemo::testing {
+
+inline bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// "name, 0" -> "name"; anything else -> "".
+inline std::string declared_disabled(const std::string& line) {
+  const std::string suffix = ", 0";
+  if (line.size() <= suffix.size() || line.compare(line.size() - suffix.size(), suffix.size(), suffix) != 0) return "";
+  std::string name = line.substr(0, line.size() - suffix.size());
+  for (char c : name)
+    if (!is_word_char(c)) return "";
+  return name;
+}
+
+// Whether `text` has `word` as a whole word.
+inline bool mentions_word(const std::string& text, const std::string& word) {
+  for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
+    bool starts = at == 0 || !is_word_char(text[at - 1]);
+    bool ends = at + word.size() == text.size() || !is_word_char(text[at + word.size()]);
+    if (starts && ends) return true;
+  }
+  return false;
+}
 
 struct UnsynthCase {
   std::string name;                    // the heading, e.g. "System safety unsatisfiable -- single step"
@@ -60,11 +82,9 @@ inline std::vector<UnsynthCase> cut_unsynth_cases(const std::string& original, c
       }
       if (line.rfind("RegionFile:", 0) == 0) region_next = true;
       // "name, 0": enable the propositions the case speaks of.
-      std::smatch m;
-      static const std::regex declared(R"(^(\w+), 0$)");
-      if (std::regex_match(line, m, declared) &&
-          std::regex_search(words, std::regex("\\b" + m[1].str() + "\\b")))
-        line = m[1].str() + ", 1";
+      // (By hand, not std::regex: GCC 12 warns falsely inside <regex> under ASan, and warnings are errors.)
+      std::string name = declared_disabled(line);
+      if (!name.empty() && mentions_word(words, name)) line = name + ", 1";
       out << line << "\n";
     }
     out << "Spec: # Specification in structured English\n";

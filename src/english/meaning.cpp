@@ -118,6 +118,16 @@ const Group& Translator::group(const Sentence& s, const Expr& e) {
   fail(s, e.column, e.length, "unknown group '" + e.name + "'", notes);
 }
 
+// A group's member read as a name, located where the group was named (for its diagnostics).
+static Expr member_atom(const Expr& group_ref, const std::string& member) {
+  Expr atom;
+  atom.kind = Expr::Name;
+  atom.name = member;
+  atom.column = group_ref.column;
+  atom.length = group_ref.length;
+  return atom;
+}
+
 Formula Translator::read(const Sentence& s, const Expr& e, const Reading& r, bool prime) {
   switch (e.kind) {
     case Expr::True: return f_true();
@@ -135,12 +145,7 @@ Formula Translator::read(const Sentence& s, const Expr& e, const Reading& r, boo
       const Group& g = group(s, e);
       std::vector<Formula> parts;
       for (const auto& m : g.members) {
-        Expr atom;
-        atom.kind = Expr::Name;
-        atom.name = m;
-        atom.column = e.column;
-        atom.length = e.length;
-        parts.push_back(read(s, atom, r, prime));
+        parts.push_back(read(s, member_atom(e, m), r, prime));
       }
       return e.kind == Expr::Any ? f_or(parts) : f_and(parts);
     }
@@ -187,12 +192,7 @@ std::vector<Member> Translator::members(const Sentence& s, const Expr& e, const 
   if (e.kind == Expr::All) {
     const Group& g = group(s, e);
     for (const auto& m : g.members) {
-      Expr atom;
-      atom.kind = Expr::Name;
-      atom.name = m;
-      atom.column = e.column;
-      atom.length = e.length;
-      out.push_back({read(s, atom, r, r.next), m});
+      out.push_back({read(s, member_atom(e, m), r, r.next), m});
     }
   } else {
     out.push_back({read(s, e, r, r.next), text(s, e)});

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "decompose/decomposition.hpp"
 #include "english/ast.hpp"
 #include "gr1/spec.hpp"
 #include "ltlmop/region_map.hpp"
@@ -52,7 +53,10 @@ struct CompiledTask {
   Gr1Spec spec;
   Grammar grammar = Grammar::Structured;
   ltlmop::SpecFile file;
-  std::vector<std::string> regions;     // proposition regions, in code order
+  // The map cut into pieces (decompose/decomposition.hpp): the region bits encode pieces, and
+  // decomposition.pieces is the map the controller runs on (simulation, execution model).
+  decompose::Decomposition decomposition;
+  std::vector<std::string> regions;     // the pieces' labels, in code order
   std::vector<std::string> task_names;  // names of the task-level propositions (see CompiledRequirement)
   std::vector<CompiledSentence> sentences;
   std::vector<CompiledMemory> memories;

@@ -1,7 +1,9 @@
 #include "ltlmop/spec_file.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <set>
+#include <utility>
 
 #include "io/text_file.hpp"
 #include "ltlmop/lines.hpp"
@@ -33,6 +35,10 @@ class SpecReader {
       }
       if (section) {
         current_.clear();
+      } else if (auto inline_value = header_with_value(line.text)) {
+        // `RegionFile: map.regions`: people write the first value on the header's line.
+        current_ = inline_value->first;
+        value(line, inline_value->second);
       } else if (header) {
         current_ = *header;
         in_spec = current_ == "Spec";
@@ -45,15 +51,29 @@ class SpecReader {
   }
 
  private:
-  void value(const TextLine& line) {
+  // `Header: value` for a header whose values are one a line: the header and where its value
+  // starts. Not for Spec (a sentence may contain a colon) nor CompileOptions (its values are
+  // `key: value` themselves).
+  static std::optional<std::pair<std::string, std::size_t>> header_with_value(const std::string& text) {
+    std::size_t colon = text.find(':');
+    if (colon == std::string::npos) return std::nullopt;
+    std::string word = text.substr(0, colon);
+    if (word != "Sensors" && word != "Actions" && word != "Customs" && word != "RegionFile") return std::nullopt;
+    std::size_t from = text.find_first_not_of(" \t", colon + 1);
+    if (from == std::string::npos || text[from] == '#') return std::nullopt;
+    return std::pair{word, from};
+  }
+
+  // The value starts at `from` in line.text; locations point into the whole line.
+  void value(const TextLine& line, std::size_t from = 0) {
     if (current_ == "Sensors") {
-      declared(line, out_.sensors, true);
+      declared(line, from, out_.sensors, true);
     } else if (current_ == "Actions") {
-      declared(line, out_.actions, true);
+      declared(line, from, out_.actions, true);
     } else if (current_ == "Customs") {
-      declared(line, out_.customs, false);
+      declared(line, from, out_.customs, false);
     } else if (current_ == "RegionFile") {
-      region_file(line);
+      region_file(line, from);
     } else if (current_ == "CompileOptions") {
       compile_option(line);
     } else if (current_ == "RegionMapping") {
@@ -63,17 +83,17 @@ class SpecReader {
     // LTLMoP's business, not the specification's.
   }
 
-  void declared(const TextLine& line, std::vector<DeclaredProposition>& into, bool with_flag) {
+  void declared(const TextLine& line, std::size_t from, std::vector<DeclaredProposition>& into, bool with_flag) {
     const std::string& t = line.text;
-    std::size_t comma = t.find(',');
+    std::size_t comma = t.find(',', from);
     if (with_flag && comma == std::string::npos) {
-      std::size_t b = t.find_first_not_of(" \t");
-      throw InputError(at(file_, line, b, trim(t).size()), "expected 'name, 0' or 'name, 1'",
+      std::size_t b = t.find_first_not_of(" \t", from);
+      throw InputError(at(file_, line, b, trim(t.substr(from)).size()), "expected 'name, 0' or 'name, 1'",
                        {"a " + std::string(current_ == "Sensors" ? "sensor" : "action") +
                         " is declared with its state: 1 = enabled, 0 = disabled"});
     }
-    std::string name = trim(with_flag ? t.substr(0, comma) : t);
-    std::size_t name_at = offset_of(t, name);
+    std::string name = trim(with_flag ? t.substr(from, comma - from) : t.substr(from));
+    std::size_t name_at = offset_of(t, name, from);
     if (!is_identifier(name)) {
       throw InputError(at(file_, line, name_at, std::max<std::size_t>(1, name.size())),
                        name.empty() ? "missing proposition name" : "'" + name + "' is not a proposition name",
@@ -97,9 +117,9 @@ class SpecReader {
     into.push_back({name, enabled, where});
   }
 
-  void region_file(const TextLine& line) {
-    std::string name = trim(line.text);
-    std::size_t b = offset_of(line.text, name);
+  void region_file(const TextLine& line, std::size_t from) {
+    std::string name = trim(line.text.substr(from));
+    std::size_t b = offset_of(line.text, name, from);
     if (!out_.region_file.empty()) {
       throw InputError(at(file_, line, b, name.size()), "a second region file",
                        {"RegionFile names one file; it was already '" + out_.region_file + "'"});

@@ -174,6 +174,32 @@ TEST(SpecFile, FirefightingSettings) {
   EXPECT_EQ(sentence->line, 51);
 }
 
+// People write `RegionFile: map.regions` by hand; LTLMoP writes the value on the next line. Both read
+// the same, and errors still point into the header's line.
+TEST(SpecFile, HeaderWithItsValueOnTheSameLine) {
+  SpecFile s = parse_spec_file(
+      "RegionFile: maps/floor.regions\nSensors: person, 1\nfire, 0\n\nCustoms: carrying\n\nSpec:\nvisit living\n",
+      "dir/task.spec");
+  EXPECT_EQ(s.region_file, "maps/floor.regions");
+  EXPECT_EQ(s.region_file_where.line, 1);
+  EXPECT_EQ(s.region_file_where.column, 13);
+  ASSERT_EQ(s.sensors.size(), 2u);
+  EXPECT_EQ(s.sensors[0].name, "person");
+  EXPECT_EQ(s.sensors[0].where.column, 10);
+  EXPECT_EQ(s.sensors[1].name, "fire");
+  ASSERT_EQ(s.customs.size(), 1u);
+  EXPECT_EQ(s.customs[0].name, "carrying");
+  ASSERT_EQ(s.spec.size(), 1u);
+  try {
+    parse_spec_file("Sensors: person\n", "t.spec");
+    FAIL() << "a sensor without its state was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostic().where.line, 1);
+    EXPECT_EQ(e.diagnostic().where.column, 10);
+    EXPECT_EQ(e.diagnostic().where.text, "Sensors: person");
+  }
+}
+
 TEST(SpecFile, MissingFileIsAnInputError) { EXPECT_THROW(read_spec_file("/nonexistent/x.spec"), InputError); }
 
 }  // namespace

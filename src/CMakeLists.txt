@@ -1,6 +1,6 @@
 # One static library per stage of the pipeline, so that each can be built and tested alone.
 # Dependencies point downward only:
-#   diag <- formula <- gr1 <- io, synth, explicit <- ltlmop <- english <- cli
+#   diag <- formula <- gr1 <- io, synth, explicit <- ltlmop <- decompose <- english <- cli
 function(mnemo_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(${name} STATIC ${ARG_SOURCES})
@@ -16,6 +16,7 @@ add_subdirectory(io)
 add_subdirectory(synth)
 add_subdirectory(explicit)
 add_subdirectory(ltlmop)
+add_subdirectory(decompose)
 add_subdirectory(english)
 add_subdirectory(analysis)
 add_subdirectory(cli)

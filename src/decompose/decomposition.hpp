@@ -54,7 +54,8 @@ struct Decomposition {
   int piece_count() const { return static_cast<int>(piece_region.size()); }
   int find(const std::string& name) const;  // index in names, or -1
   // Piece k under LTLMoP's name, p1 .. pN, as in its RegionMapping and _decomposed.regions.
-  static std::string ltlmop_piece_name(int k) { return "p" + std::to_string(k + 1); }
+  // (Appended, not "p" + ...: GCC 12 warns falsely of overlapping memcpy in operator+(const char*, string&&).)
+  static std::string ltlmop_piece_name(int k) { return std::string("p").append(std::to_string(k + 1)); }
 };
 
 struct Options {

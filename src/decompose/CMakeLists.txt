@@ -1,0 +1,9 @@
+# Map decomposition (issue #6): overlapping regions and locatives cut into pieces, with Boost.Geometry.
+mnemo_library(mnemo_decompose
+  SOURCES geometry.cpp locative.cpp decomposition.cpp mapping_text.cpp
+  DEPS mnemo_ltlmop mnemo_diag Boost::headers)
+# Boost 1.74's Geometry includes a deprecated header of its own; its pragma message is noise.
+target_compile_definitions(mnemo_decompose PUBLIC BOOST_ALLOW_DEPRECATED_HEADERS)
+# GCC 12 warns of uninitialised members deep inside Boost.Geometry's overlay (rescale_policy,
+# envelope of multi-polygons) once inlined at -O2: false positives in Boost's code, not ours.
+target_compile_options(mnemo_decompose PRIVATE -Wno-maybe-uninitialized)

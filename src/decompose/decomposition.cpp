@@ -1,0 +1,269 @@
+#include "decompose/decomposition.hpp"
+
+#include <algorithm>
+#include <map>
+#include <tuple>
+
+#include "decompose/geometry.hpp"
+#include "decompose/locative_area.hpp"
+#include "ltlmop/shared_edges.hpp"
+
+namespace mnemo::decompose {
+
+namespace {
+
+constexpr std::array<int, 3> kFreeSpaceColor{220, 220, 220};
+constexpr double kDust = 1e-9;  // of the universe's area: numerical debris of the boolean operations
+
+// A cell of the arrangement under construction: the points covered by exactly `covered`.
+struct Cell {
+  BMulti area;
+  std::vector<int> covered;  // indices into the name areas, ascending
+};
+
+struct Piece {
+  BPolygon polygon;
+  std::vector<int> covered;  // as Cell::covered
+  BPoint corner;             // the outline's smallest vertex (x, then y): a deterministic tie-break
+};
+
+BPoint smallest_vertex(const BPolygon& p) {
+  BPoint best = p.outer().front();
+  for (const auto& q : p.outer())
+    if (std::tie(q.x(), q.y()) < std::tie(best.x(), best.y())) best = q;
+  return best;
+}
+
+// The universe cut by each name area in turn: every cell C becomes C ∩ N and C − N. A side of
+// dust is not split off, so that neighbouring cells keep the same border vertices.
+std::vector<Cell> arrangement(const BMulti& universe, const std::vector<BMulti>& areas, double dust) {
+  std::vector<Cell> cells{{universe, {}}};
+  for (std::size_t n = 0; n < areas.size(); ++n) {
+    const BBox box = bg::return_envelope<BBox>(areas[n]);
+    std::vector<Cell> next;
+    for (Cell& cell : cells) {
+      if (cell.area.empty() || !bg::intersects(bg::return_envelope<BBox>(cell.area), box)) {
+        next.push_back(std::move(cell));
+        continue;
+      }
+      BMulti in, out;
+      bg::intersection(cell.area, areas[n], in);
+      if (bg::area(in) <= dust) {
+        next.push_back(std::move(cell));
+        continue;
+      }
+      bg::difference(cell.area, areas[n], out);
+      std::vector<int> covered = cell.covered;
+      covered.push_back(static_cast<int>(n));
+      if (bg::area(out) <= dust) {
+        next.push_back({std::move(cell.area), std::move(covered)});
+        continue;
+      }
+      next.push_back({std::move(in), std::move(covered)});
+      next.push_back({std::move(out), std::move(cell.covered)});
+    }
+    cells = std::move(next);
+  }
+  return cells;
+}
+
+BMulti union_of(const std::vector<BMulti>& areas) {
+  BMulti out;
+  for (const auto& a : areas) {
+    BMulti next;
+    bg::union_(out, a, next);
+    out = std::move(next);
+  }
+  return out;
+}
+
+// With `decompose: False`: the regions as drawn are the pieces, and nothing may make that wrong.
+Decomposition as_drawn(const ltlmop::RegionMap& map, const std::vector<Locative>& locatives,
+                       const std::vector<BMulti>& areas, double dust) {
+  const std::string forbids = "the .spec's `decompose: False` forbids it (LTLMoP decomposes the map only when "
+                              "`decompose: True`)";
+  if (!locatives.empty()) {
+    throw InputError(locatives.front().where, "'" + locatives.front().text() + "' needs the map decomposed",
+                     {forbids});
+  }
+  const std::vector<int> props = map.proposition_regions();
+  for (std::size_t j = 0; j < props.size(); ++j)
+    for (std::size_t i = 0; i < j; ++i) {
+      BMulti common;
+      bg::intersection(areas[i], areas[j], common);
+      if (bg::area(common) > dust) {
+        const auto& later = map.regions[static_cast<std::size_t>(props[j])];
+        throw InputError(later.where,
+                         "region '" + later.name + "' overlaps region '" +
+                             map.regions[static_cast<std::size_t>(props[i])].name + "'",
+                         {forbids});
+      }
+    }
+  Decomposition d;
+  d.original = map;
+  d.pieces.path = map.path;
+  std::vector<int> index(map.regions.size(), -1);  // original region -> pieces.regions
+  auto add = [&](int r) {
+    index[static_cast<std::size_t>(r)] = static_cast<int>(d.pieces.regions.size());
+    d.pieces.regions.push_back(map.regions[static_cast<std::size_t>(r)]);
+  };
+  if (map.boundary >= 0) d.pieces.boundary = 0, add(map.boundary);
+  for (std::size_t k = 0; k < props.size(); ++k) {
+    d.piece_region.push_back(static_cast<int>(d.pieces.regions.size()));
+    add(props[k]);
+    const auto& r = map.regions[static_cast<std::size_t>(props[k])];
+    d.names.push_back({r.name, r.name, false, r.where, {static_cast<int>(k)}});
+    d.covered_by.push_back({static_cast<int>(k)});
+  }
+  for (std::size_t r = 0; r < map.regions.size(); ++r)
+    if (index[r] < 0 && map.regions[r].obstacle) add(static_cast<int>(r));
+  for (const auto& adj : map.adjacency) {
+    int a = index[static_cast<std::size_t>(adj.first)], b = index[static_cast<std::size_t>(adj.second)];
+    if (a < 0 || b < 0) continue;
+    d.pieces.adjacency.push_back({std::min(a, b), std::max(a, b), adj.faces});
+  }
+  return d;
+}
+
+std::string decomposed_path(const std::string& path) {
+  const std::string ext = ".regions";
+  if (path.size() >= ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0)
+    return path.substr(0, path.size() - ext.size()) + "_decomposed" + ext;
+  return path.empty() ? path : path + "_decomposed";
+}
+
+Decomposition decompose_map(const ltlmop::RegionMap& map, const std::vector<Locative>& given,
+                            const Options& options) {
+  // The names: proposition regions in file order, then each distinct locative once.
+  std::vector<Decomposition::Name> names;
+  std::vector<BMulti> areas;
+  std::vector<std::array<int, 3>> colors;
+  for (int r : map.proposition_regions()) {
+    const auto& region = map.regions[static_cast<std::size_t>(r)];
+    names.push_back({region.name, region.name, false, region.where, {}});
+    areas.push_back(region_area(region));
+    colors.push_back(region.color);
+  }
+  std::vector<Locative> locatives;
+  for (const Locative& l : given) {
+    if (std::any_of(locatives.begin(), locatives.end(), [&](const Locative& m) { return m.name() == l.name(); }))
+      continue;
+    locatives.push_back(l);
+    names.push_back({l.name(), l.text(), true, l.where, {}});
+    areas.push_back(locative_area(map, l));
+    colors.push_back(map.regions[static_cast<std::size_t>(map.find(l.a))].color);
+  }
+
+  std::vector<BMulti> obstacle_areas;
+  for (std::size_t r = 0; r < map.regions.size(); ++r)
+    if (map.regions[r].obstacle && static_cast<int>(r) != map.boundary)
+      obstacle_areas.push_back(region_area(map.regions[r]));
+  const BMulti obstacles = union_of(obstacle_areas);
+  const BMulti outer =
+      map.boundary >= 0 ? region_area(map.regions[static_cast<std::size_t>(map.boundary)]) : union_of(areas);
+  BMulti universe;
+  bg::difference(outer, obstacles, universe);
+  const double dust = kDust * std::max(bg::area(universe), 1e-300);
+
+  if (!options.decompose) return as_drawn(map, locatives, areas, dust);
+
+  // The connected parts of the cells are the pieces; free-space slivers are left out.
+  const double sliver = options.min_free_fraction * bg::area(outer);
+  Decomposition d;
+  d.original = map;
+  std::vector<Piece> pieces;
+  for (Cell& cell : arrangement(universe, areas, dust)) {
+    for (BPolygon& p : cell.area) {
+      const double a = bg::area(p);
+      if (a <= dust || (cell.covered.empty() && a < sliver)) {
+        d.dropped_area += a;
+        continue;
+      }
+      pieces.push_back({std::move(p), cell.covered, {}});
+      pieces.back().corner = smallest_vertex(pieces.back().polygon);
+    }
+  }
+  std::sort(pieces.begin(), pieces.end(), [](const Piece& x, const Piece& y) {
+    return std::make_tuple(x.covered.empty(), std::cref(x.covered), x.corner.x(), x.corner.y()) <
+           std::make_tuple(y.covered.empty(), std::cref(y.covered), y.corner.x(), y.corner.y());
+  });
+
+  const bool free_space = !pieces.empty() && pieces.back().covered.empty();
+  const int others = static_cast<int>(names.size());
+  if (free_space) {
+    SourceLocation where =
+        map.boundary >= 0 ? map.regions[static_cast<std::size_t>(map.boundary)].where : SourceLocation{};
+    names.push_back({"others", "others", false, where, {}});
+  }
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    std::vector<int> covered = pieces[k].covered.empty() ? std::vector<int>{others} : pieces[k].covered;
+    for (int n : covered) names[static_cast<std::size_t>(n)].pieces.push_back(static_cast<int>(k));
+    d.covered_by.push_back(std::move(covered));
+  }
+  for (const auto& n : names) {
+    if (n.pieces.empty()) {
+      throw InputError(n.where, (n.locative ? "'" + n.text + "'" : "region '" + n.name + "'") +
+                                    " has no area inside the boundary outside the obstacles",
+                       {"every name the task may use must be a place the robot can be in"});
+    }
+  }
+
+  // Labels: the covering names, numbered where several pieces share them; a region that is one
+  // piece of its own keeps its name.
+  std::vector<std::string> labels;
+  std::map<std::string, int> label_count;
+  for (const auto& covered : d.covered_by) {
+    std::string label;
+    for (int n : covered) label.append(label.empty() ? "" : " & ").append(names[static_cast<std::size_t>(n)].text);
+    labels.push_back(label);
+    ++label_count[label];
+  }
+  std::map<std::string, int> label_seen;
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    const auto& covered = d.covered_by[k];
+    const auto& first = names[static_cast<std::size_t>(covered.front())];
+    bool own_region = covered.size() == 1 && !first.locative && first.pieces.size() == 1;
+    if (label_count[labels[k]] > 1 && !own_region) labels[k].append(" ").append(std::to_string(++label_seen[labels[k]]));
+  }
+
+  d.pieces.path = decomposed_path(map.path);
+  if (map.boundary >= 0) {
+    d.pieces.boundary = 0;
+    d.pieces.regions.push_back(map.regions[static_cast<std::size_t>(map.boundary)]);
+  }
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    ltlmop::Region r;
+    r.name = labels[k];
+    const int first = d.covered_by[k].front();
+    r.color = first == others && free_space ? kFreeSpaceColor : colors[static_cast<std::size_t>(first)];
+    r.where = names[static_cast<std::size_t>(first)].where;
+    set_outline(r, pieces[k].polygon);
+    d.piece_region.push_back(static_cast<int>(d.pieces.regions.size()));
+    d.pieces.regions.push_back(std::move(r));
+  }
+  for (std::size_t r = 0; r < map.regions.size(); ++r)
+    if (map.regions[r].obstacle && static_cast<int>(r) != map.boundary) d.pieces.regions.push_back(map.regions[r]);
+  d.pieces.adjacency = ltlmop::shared_edges(d.pieces.regions);
+  d.names = std::move(names);
+  return d;
+}
+
+}  // namespace
+
+int Decomposition::find(const std::string& name) const {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+Decomposition decompose(const ltlmop::RegionMap& map, const std::vector<Locative>& locatives,
+                        const Options& options) {
+  try {
+    return decompose_map(map, locatives, options);
+  } catch (const bg::exception& e) {
+    // Boost refuses polygons it cannot make valid (an outline crossing itself badly).
+    throw InputError(SourceLocation::whole_file(map.path), "the map's regions cannot be decomposed", {e.what()});
+  }
+}
+
+}  // namespace mnemo::decompose

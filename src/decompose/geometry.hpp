@@ -1,0 +1,29 @@
+// The map's regions as Boost.Geometry polygons, and pieces back as Regions.
+//
+// Decomposition works on Boost's multi_polygons of doubles in the file's coordinates (y down).
+// Every polygon taken from a Region is corrected (closed, oriented as Boost expects, holes the
+// other way) and cleaned of repeated points and spikes (LTLMoP's region editor leaves both), since
+// Boost's boolean operations assume valid input.
+#pragma once
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/multi_polygon.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+
+#include "ltlmop/region_map.hpp"
+
+namespace mnemo::decompose {
+
+namespace bg = boost::geometry;
+using BPoint = bg::model::d2::point_xy<double>;
+using BPolygon = bg::model::polygon<BPoint>;
+using BMulti = bg::model::multi_polygon<BPolygon>;
+using BBox = bg::model::box<BPoint>;
+
+// The region's area as drawn (outline minus holes), valid for Boost's boolean operations.
+BMulti region_area(const ltlmop::Region& region);
+// A polygon as a Region's outline and holes (absolute coordinates, no repeated closing point).
+void set_outline(ltlmop::Region& region, const BPolygon& polygon);
+
+}  // namespace mnemo::decompose

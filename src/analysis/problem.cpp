@@ -5,17 +5,11 @@
 
 #include "english/compile.hpp"
 #include "io/slugsin.hpp"
+#include "io/text_file.hpp"
 
 namespace mnemo::analysis {
 
 namespace {
-
-std::string trim(const std::string& s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return s.substr(b, e - b);
-}
 
 Problem problem_from_task(english::CompiledTask task) {
   Problem p;

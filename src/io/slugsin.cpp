@@ -32,13 +32,6 @@ std::vector<Token> tokenize(const std::string& line) {
   return out;
 }
 
-std::string trim(const std::string& s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return s.substr(b, e - b);
-}
-
 bool is_operator_token(const std::string& t) {
   return t == "!" || t == "&" || t == "|" || t == "^" || t == "$" || t == "?" || t == "0" || t == "1";
 }

@@ -1,5 +1,6 @@
 #include "io/text_file.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -37,6 +38,17 @@ void write_text_file(const std::string& path, const std::string& content) {
     std::remove(tmp.c_str());
     throw InputError(SourceLocation::whole_file(path), std::string("cannot write file: ") + std::strerror(err));
   }
+}
+
+}  // namespace mnemo
+
+namespace mnemo {
+
+std::string trim(const std::string& s) {
+  std::size_t b = 0, e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  return s.substr(b, e - b);
 }
 
 }  // namespace mnemo

@@ -12,4 +12,7 @@ std::string read_text_file(const std::string& path);
 // failure never leaves a half-written output. Throws InputError when the file cannot be written.
 void write_text_file(const std::string& path, const std::string& content);
 
+// `s` without leading and trailing white space: every line-based reader needs it.
+std::string trim(const std::string& s);
+
 }  // namespace mnemo

@@ -20,13 +20,6 @@ std::vector<TextLine> split_lines(const std::string& text) {
   return out;
 }
 
-std::string trim(const std::string& s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return s.substr(b, e - b);
-}
-
 bool is_blank(const std::string& s) { return trim(s).empty(); }
 
 bool is_comment(const std::string& s) {

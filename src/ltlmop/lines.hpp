@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "diag/diagnostic.hpp"
+#include "io/text_file.hpp"  // trim
 
 namespace mnemo::ltlmop {
 
@@ -16,7 +17,6 @@ struct TextLine {
 };
 
 std::vector<TextLine> split_lines(const std::string& text);
-std::string trim(const std::string& s);
 bool is_blank(const std::string& s);
 bool is_comment(const std::string& s);  // first non-blank character is '#'
 

@@ -14,8 +14,11 @@ namespace mnemo::draw {
 
 namespace {
 
+namespace bg = boost::geometry;
+
 constexpr double kMargin = 24, kSize = 760, kLegendLine = 17;
 constexpr std::size_t kLettered = 26;  // a longer legend would hide the map it explains
+const char* const kLocative = "#6c3483";
 const char* const kPalette[] = {"#1b1b1b", "#c0392b", "#1f5fbf", "#1e8449", "#8e44ad", "#d35400", "#117a8b"};
 
 struct View {
@@ -49,9 +52,80 @@ std::vector<Pose> simplify(const std::vector<Pose>& in) {
   return out;
 }
 
-}  // namespace
+// The outline of a union of pieces: every edge of a piece that does not run along another piece
+// of the same set. (Boost's union_ would do, but GCC 12 warns falsely inside its rescaling.)
+std::string union_outline(const View& v, const sim::MapGeometry& geo, const std::vector<int>& regions) {
+  const double tolerance = 1e-6 * geo.scale();
+  std::string path;
+  for (int r : regions) {
+    const auto& poly = geo.polygon(r);
+    std::vector<const sim::BRing*> rings{&poly.outer()};
+    for (const auto& h : poly.inners()) rings.push_back(&h);
+    for (const sim::BRing* ring : rings)
+      for (std::size_t i = 0; i + 1 < ring->size(); ++i) {
+        const auto& a = (*ring)[i];
+        const auto& b = (*ring)[i + 1];
+        sim::BPoint m((a.x() + b.x()) / 2, (a.y() + b.y()) / 2);
+        bool inner = std::any_of(regions.begin(), regions.end(),
+                                 [&](int o) { return o != r && bg::distance(m, geo.polygon(o)) <= tolerance; });
+        if (!inner)
+          path += fmt::format("M{} {} L{} {} ", num(v.X(a.x())), num(v.Y(a.y())), num(v.X(b.x())), num(v.Y(b.y())));
+      }
+  }
+  return path;
+}
 
-std::string map_svg(const ltlmop::RegionMap& map, const sim::SimulationResult& result) {
+// The pieces the controller runs on, faint and dashed over the regions, labelled (small and
+// faint) only where the label says more than the region's own name and the piece is big enough
+// to hold it; then each locative's area (the union of its pieces) outlined in purple with its text.
+void draw_pieces(Svg& svg, const View& v, const decompose::Decomposition& d) {
+  const auto& pieces = d.pieces;
+  sim::MapGeometry geo(pieces);
+  double view_area = 0;
+  if (d.original.boundary >= 0) view_area = std::abs(bg::area(sim::MapGeometry(d.original).polygon(d.original.boundary)));
+  for (int r : d.piece_region) {
+    const auto& piece = pieces.regions[static_cast<std::size_t>(r)];
+    std::string path = ring_path(v, piece.outline);
+    for (const auto& h : piece.holes) path += ring_path(v, h);
+    svg.raw(fmt::format("<path class=\"piece\" d=\"{}\" fill=\"none\" stroke=\"#333\" stroke-opacity=\"0.45\" "
+                        "stroke-width=\"0.8\" stroke-dasharray=\"3 3\"/>", path));
+  }
+  for (int r : d.piece_region) {
+    const auto& piece = pieces.regions[static_cast<std::size_t>(r)];
+    if (std::any_of(d.original.regions.begin(), d.original.regions.end(), [&](const auto& o) { return o.name == piece.name; }))
+      continue;
+    if (view_area > 0 && std::abs(bg::area(geo.polygon(r))) < 0.01 * view_area) continue;
+    Pose c = geo.interior_point(r);
+    svg.text(v.X(c.x), v.Y(c.y) + 12, piece.name, "class=\"piece-label\" font-size=\"9\" text-anchor=\"middle\" fill=\"#444\" fill-opacity=\"0.6\"");
+  }
+  for (const auto& name : d.names) {
+    if (!name.locative || name.pieces.empty()) continue;
+    std::vector<int> regions;
+    int largest = -1;
+    double largest_area = -1;
+    for (int k : name.pieces) {
+      if (k < 0 || k >= d.piece_count()) continue;
+      int r = d.piece_region[static_cast<std::size_t>(k)];
+      regions.push_back(r);
+      if (double a = std::abs(bg::area(geo.polygon(r))); a > largest_area) largest = r, largest_area = a;
+    }
+    std::string fill;
+    for (int r : regions) {
+      const auto& piece = d.pieces.regions[static_cast<std::size_t>(r)];
+      fill += ring_path(v, piece.outline);
+      for (const auto& h : piece.holes) fill += ring_path(v, h);
+    }
+    const std::string path = union_outline(v, geo, regions);
+    if (path.empty() || largest < 0) continue;
+    svg.raw(fmt::format("<path d=\"{}\" fill=\"{}\" fill-opacity=\"0.08\" fill-rule=\"evenodd\" stroke=\"none\"/>", fill, kLocative));
+    svg.raw(fmt::format("<path class=\"locative\" d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\" "
+                        "stroke-dasharray=\"9 4\"/>", path, kLocative));
+    Pose c = geo.interior_point(largest);
+    svg.text(v.X(c.x), v.Y(c.y), name.text, fmt::format("font-size=\"12\" font-style=\"italic\" text-anchor=\"middle\" fill=\"{}\"", kLocative));
+  }
+}
+
+std::string render(const ltlmop::RegionMap& map, const decompose::Decomposition* dec, const sim::SimulationResult& result) {
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (const auto& r : map.regions)
     for (const auto& p : r.outline) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
@@ -63,7 +137,8 @@ std::string map_svg(const ltlmop::RegionMap& map, const sim::SimulationResult& r
   const double map_w = (x1 - x0) * v.s + 2 * kMargin, map_h = (y1 - y0) * v.s + 2 * kMargin;
   const auto events = memory_events(result);
   const std::size_t listed = std::min(events.size(), kLettered);
-  const double height = map_h + kLegendLine * (static_cast<double>(listed) + 3);
+  const double legend_lines = static_cast<double>(listed) + 3 + (dec ? 1 : 0);
+  const double height = map_h + kLegendLine * legend_lines;
   Svg svg(std::max(map_w, 520.0), height);
   svg.raw(
       "<defs><pattern id=\"hatch\" width=\"8\" height=\"8\" patternUnits=\"userSpaceOnUse\" "
@@ -73,16 +148,17 @@ std::string map_svg(const ltlmop::RegionMap& map, const sim::SimulationResult& r
   sim::MapGeometry geo(map);
   for (std::size_t i = 0; i < map.regions.size(); ++i) {
     const auto& r = map.regions[i];
-    std::string d = ring_path(v, r.outline);
-    for (const auto& h : r.holes) d += ring_path(v, h);
+    std::string path = ring_path(v, r.outline);
+    for (const auto& h : r.holes) path += ring_path(v, h);
     if (static_cast<int>(i) == map.boundary)
-      svg.raw(fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"#222\" stroke-width=\"3\"/>", d));
+      svg.raw(fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"#222\" stroke-width=\"3\"/>", path));
     else if (r.obstacle)
-      svg.raw(fmt::format("<path d=\"{}\" fill=\"url(#hatch)\" fill-rule=\"evenodd\" stroke=\"#222\" stroke-width=\"1.5\"/>", d));
+      svg.raw(fmt::format("<path d=\"{}\" fill=\"url(#hatch)\" fill-rule=\"evenodd\" stroke=\"#222\" stroke-width=\"1.5\"/>", path));
     else
-      svg.raw(fmt::format("<path d=\"{}\" fill=\"{}\" fill-opacity=\"0.55\" fill-rule=\"evenodd\" stroke=\"#444\" stroke-width=\"1.2\"/>",
-                          d, rgb(r.color[0], r.color[1], r.color[2])));
+      svg.raw(fmt::format("<path class=\"region\" d=\"{}\" fill=\"{}\" fill-opacity=\"{}\" fill-rule=\"evenodd\" stroke=\"#444\" stroke-width=\"1.2\"/>",
+                          path, rgb(r.color[0], r.color[1], r.color[2]), dec ? "0.4" : "0.55"));
   }
+  if (dec) draw_pieces(svg, v, *dec);
   for (int r : geo.places()) {
     Pose c = geo.interior_point(r);
     svg.text(v.X(c.x), v.Y(c.y) - 12, map.regions[static_cast<std::size_t>(r)].name,
@@ -144,6 +220,12 @@ std::string map_svg(const ltlmop::RegionMap& map, const sim::SimulationResult& r
   double y = map_h + kLegendLine * 0.5;
   svg.text(kMargin, y, "Trajectory split at each memory event: pieces alternate solid / dashed (and colour).",
            "font-size=\"12\" fill=\"#333\"");
+  if (dec) {
+    y += kLegendLine;
+    svg.text(kMargin, y, fmt::format("Faint dashed lines: the {} pieces the controller runs on; purple: the areas of locative phrases.",
+                                     dec->piece_count()),
+             "font-size=\"12\" fill=\"#333\"");
+  }
   for (std::size_t i = 0; i < listed; ++i) {
     y += kLegendLine;
     svg.text(kMargin, y, fmt::format("{}   t = {:.2f} s   {}", events[i].letter, events[i].time, events[i].caption()),
@@ -154,6 +236,14 @@ std::string map_svg(const ltlmop::RegionMap& map, const sim::SimulationResult& r
              "font-size=\"12\" fill=\"#555\"");
   if (events.empty()) svg.text(kMargin, y + kLegendLine, "(no memory proposition changed)", "font-size=\"12\" fill=\"#555\"");
   return svg.str();
+}
+
+}  // namespace
+
+std::string map_svg(const ltlmop::RegionMap& map, const sim::SimulationResult& result) { return render(map, nullptr, result); }
+
+std::string map_svg(const decompose::Decomposition& d, const sim::SimulationResult& result) {
+  return render(d.original, &d, result);
 }
 
 }  // namespace mnemo::draw

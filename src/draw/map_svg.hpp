@@ -6,11 +6,19 @@
 
 #include <string>
 
+#include "decompose/decomposition.hpp"
 #include "ltlmop/region_map.hpp"
 #include "sim/simulate.hpp"
 
 namespace mnemo::draw {
 
+// A map without pieces (the run's regions are the map's).
 std::string map_svg(const ltlmop::RegionMap& map, const sim::SimulationResult& result);
+// A run over a decomposed map (decompose/decomposition.hpp): the original regions in the file's
+// colours with their names, the pieces the robot ran on faintly on top (thin dashed outlines; a
+// piece is labelled, small and faint, only when its label differs from the regions' names and it
+// is large enough), each locative's area (near / within / between: the union of its pieces)
+// outlined in purple with its text, then the trajectory and the events as above.
+std::string map_svg(const decompose::Decomposition& d, const sim::SimulationResult& result);
 
 }  // namespace mnemo::draw

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "decompose/decomposition.hpp"
 #include "ltlmop/region_map.hpp"
 #include "sim/simulate.hpp"
 
@@ -13,5 +14,9 @@ namespace mnemo::draw {
 // Returns the paths written. Throws InputError when the folder cannot be created or written.
 std::vector<std::string> write_simulation_outputs(const std::string& dir, const sim::SimulationResult& result,
                                                   const ltlmop::RegionMap& map);
+// A run over d.pieces: the reports name the pieces by their labels, the map shows the original
+// regions with the pieces over them (map_svg's decomposition form).
+std::vector<std::string> write_simulation_outputs(const std::string& dir, const sim::SimulationResult& result,
+                                                  const decompose::Decomposition& d);
 
 }  // namespace mnemo::draw

@@ -45,15 +45,22 @@ std::string timeline_svg(const sim::SimulationResult& result, const ltlmop::Regi
   column_rows(result.model.actions, "#1e8449", "action");
   column_rows(result.model.memory, "#1f5fbf", "memory");
   column_rows(result.model.customs, "#8e44ad", "custom");
-  for (std::size_t r = 0; r < map.regions.size(); ++r) {
-    Row row{"in " + map.regions[r].name, "#7f6000", {}};
+  // Where the robot is, in the user's names (each holds in any of its pieces); a result without
+  // places (made by hand) shows the map's regions.
+  auto place_row = [&](const std::string& name, auto in) {
+    Row row{"in " + name, "#7f6000", {}};
     bool ever = false;
     for (const auto& t : result.trace) {
-      row.on.push_back(t.region == static_cast<int>(r));
+      row.on.push_back(in(t.region));
       ever |= row.on.back();
     }
     if (ever) rows.push_back(std::move(row));
-  }
+  };
+  if (!result.places.empty())
+    for (const auto& p : result.places) place_row(p.text, [&](int region) { return p.contains(region); });
+  else
+    for (std::size_t r = 0; r < map.regions.size(); ++r)
+      place_row(map.regions[r].name, [r](int region) { return region == static_cast<int>(r); });
 
   std::size_t longest = 0;
   for (const auto& row : rows) longest = std::max(longest, row.label.size());

@@ -5,7 +5,9 @@
 
 namespace mnemo {
 
-ExecutionModel task_execution_model(const english::CompiledTask& task, const ltlmop::RegionMap& map) {
+namespace {
+
+ExecutionModel propositions(const english::CompiledTask& task) {
   ExecutionModel m;
   const auto& vars = task.spec.variables;
   for (int i : task.spec.inputs()) m.sensors.push_back(vars[static_cast<std::size_t>(i)].name);
@@ -13,6 +15,18 @@ ExecutionModel task_execution_model(const english::CompiledTask& task, const ltl
     if (task.spec.find(a)) m.actions.push_back(a);
   for (const auto& mem : task.memories) m.memory.push_back(mem.name);
   for (int b = 0; task.spec.find("bit" + std::to_string(b)); ++b) m.region_bits.push_back("bit" + std::to_string(b));
+  auto in = [](const std::vector<std::string>& v, const std::string& n) { return std::find(v.begin(), v.end(), n) != v.end(); };
+  for (int o : task.spec.outputs()) {
+    const auto& n = vars[static_cast<std::size_t>(o)].name;
+    if (!in(m.actions, n) && !in(m.memory, n) && !in(m.region_bits, n)) m.customs.push_back(n);
+  }
+  return m;
+}
+
+}  // namespace
+
+ExecutionModel task_execution_model(const english::CompiledTask& task, const ltlmop::RegionMap& map) {
+  ExecutionModel m = propositions(task);
   for (const auto& r : task.regions) {
     int index = -1;
     for (std::size_t k = 0; k < map.regions.size(); ++k)
@@ -20,12 +34,16 @@ ExecutionModel task_execution_model(const english::CompiledTask& task, const ltl
     if (index < 0) throw std::invalid_argument("the task's region '" + r + "' is not in the map " + map.path);
     m.region_of_code.push_back(index);
   }
-  auto in = [](const std::vector<std::string>& v, const std::string& n) { return std::find(v.begin(), v.end(), n) != v.end(); };
-  for (int o : task.spec.outputs()) {
-    const auto& n = vars[static_cast<std::size_t>(o)].name;
-    if (!in(m.actions, n) && !in(m.memory, n) && !in(m.region_bits, n)) m.customs.push_back(n);
-  }
   for (const auto& r : map.regions) m.region_names.push_back(r.name);
+  return m;
+}
+
+ExecutionModel task_execution_model(const english::CompiledTask& task) {
+  const auto& d = task.decomposition;
+  if (d.piece_region.size() != task.regions.size()) return task_execution_model(task, d.pieces);
+  ExecutionModel m = propositions(task);
+  m.region_of_code = d.piece_region;
+  for (const auto& r : d.pieces.regions) m.region_names.push_back(r.name);
   return m;
 }
 

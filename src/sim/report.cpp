@@ -32,6 +32,28 @@ std::vector<Arrival> arrivals(const SimulationResult& result) {
   return out;
 }
 
+// Per place: the times the robot came into it from outside (the start counts) and the seconds it
+// spent in it.
+struct PlaceVisits {
+  std::vector<double> arrivals;
+  double seconds = 0;
+};
+
+std::vector<PlaceVisits> place_visits(const SimulationResult& result) {
+  std::vector<PlaceVisits> out(result.places.size());
+  const double dt = result.trace.size() >= 2 ? result.trace[1].time - result.trace[0].time : 0;
+  for (std::size_t p = 0; p < result.places.size(); ++p) {
+    bool was_in = false;
+    for (const auto& row : result.trace) {
+      bool now_in = result.places[p].contains(row.region);
+      if (now_in && !was_in) out[p].arrivals.push_back(row.time);
+      if (now_in) out[p].seconds += dt;
+      was_in = now_in;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string trace_jsonl(const SimulationResult& result, const ltlmop::RegionMap& map) {
@@ -39,10 +61,14 @@ std::string trace_jsonl(const SimulationResult& result, const ltlmop::RegionMap&
   for (const auto& row : result.trace) {
     json props = json::object();
     for (std::size_t c = 0; c < result.columns.size(); ++c) props[result.columns[c]] = static_cast<bool>(row.values[c]);
+    json in = json::array();
+    for (const auto& p : result.places)
+      if (p.contains(row.region)) in.push_back(p.text);
     json line = {{"t", row.time},
                  {"x", row.pose.x},
                  {"y", row.pose.y},
                  {"region", region_json(map, row.region)},
+                 {"in", in},
                  {"state", row.state},
                  {"chosen", row.chosen},
                  {"target", region_json(map, row.target_region)},
@@ -75,6 +101,13 @@ std::string summary_json(const SimulationResult& result, const ltlmop::RegionMap
   };
   json visits = json::array();
   for (const auto& a : arrivals(result)) visits.push_back({{"t", a.time}, {"region", region_name(map, a.region)}});
+  json places = json::array();
+  const auto per_place = place_visits(result);
+  for (std::size_t p = 0; p < result.places.size(); ++p)
+    places.push_back({{"name", result.places[p].text},
+                      {"pieces", result.places[p].regions.size()},
+                      {"arrivals", per_place[p].arrivals},
+                      {"seconds", per_place[p].seconds}});
   json violations = json::array();
   for (const auto& v : result.violations)
     violations.push_back({{"t", v.time}, {"from", v.from_state}, {"to", v.to_state}, {"requirement", v.requirement},
@@ -90,6 +123,7 @@ std::string summary_json(const SimulationResult& result, const ltlmop::RegionMap
             {"memory", changes(result.model.memory, result.memory_changes, "set", "reset")},
             {"actions", changes(result.model.actions, result.action_changes, "on", "off")},
             {"arrivals", visits},
+            {"places", places},
             {"violations", violations},
             {"warnings", result.warnings}};
   return s.dump(2) + "\n";
@@ -104,6 +138,15 @@ std::string summary_text(const SimulationResult& result, const ltlmop::RegionMap
   for (std::size_t g = 0; g < result.num_goals; ++g) out += fmt::format("goal {} reached {} times\n", g, count[g]);
   for (const auto& m : result.memory_changes)
     out += fmt::format("{:8.2f} s  {} {} in {}\n", m.time, m.name, m.value ? "set" : "reset", region_name(map, m.region));
+  const auto per_place = place_visits(result);
+  std::string visited, never;
+  for (std::size_t p = 0; p < result.places.size(); ++p) {
+    const std::string& name = result.places[p].text;
+    if (per_place[p].arrivals.empty()) never += (never.empty() ? "" : ", ") + name;
+    else visited += fmt::format("{}{} {}x ({:.1f} s)", visited.empty() ? "" : ", ", name, per_place[p].arrivals.size(), per_place[p].seconds);
+  }
+  if (!visited.empty()) out += "visited: " + visited + "\n";
+  if (!never.empty()) out += "never in: " + never + "\n";
   for (const auto& v : result.violations)
     out += fmt::format("{:8.2f} s  VIOLATION of {} ({})\n", v.time, v.requirement, v.states);
   for (const auto& w : result.warnings) out += "warning: " + w + "\n";

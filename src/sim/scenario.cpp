@@ -191,19 +191,17 @@ namespace {
 
 }  // namespace
 
-Pose check_scenario(Scenario& sc, const ExecutionModel& model, const MapGeometry& geo) {
+Pose check_scenario(Scenario& sc, const ExecutionModel& model, const MapGeometry& geo, const std::vector<Place>& places) {
   const auto& map = geo.map();
-  std::vector<std::string> places;
-  for (int r : geo.places()) places.push_back(map.regions[static_cast<std::size_t>(r)].name);
-  auto region_index = [&](const std::string& name, const SourceLocation& where) {
-    for (int r : geo.places())
-      if (map.regions[static_cast<std::size_t>(r)].name == name) return r;
-    unknown(where, "region", name, places);
+  auto place_of = [&](const std::string& name, const SourceLocation& where) -> const Place& {
+    int p = find_place(places, name);
+    if (p < 0) unknown(where, "region", name, place_texts(places));
+    return places[static_cast<std::size_t>(p)];
   };
   auto is = [](const std::vector<std::string>& v, const std::string& n) { return std::find(v.begin(), v.end(), n) != v.end(); };
   for (auto& ev : sc.events) {
     if (!is(model.sensors, ev.sensor)) unknown(ev.sensor_where, "sensor", ev.sensor, model.sensors);
-    if (!ev.region.empty()) ev.region_index = region_index(ev.region, ev.region_where);
+    if (!ev.region.empty()) ev.regions = place_of(ev.region, ev.region_where).regions;
   }
   for (const auto& [name, v] : sc.initial_sensors)
     if (!is(model.sensors, name)) unknown(sc.name_where.at("sensors:" + name), "sensor", name, model.sensors);
@@ -216,8 +214,19 @@ Pose check_scenario(Scenario& sc, const ExecutionModel& model, const MapGeometry
     return *sc.start_point;
   }
   if (geo.places().empty()) throw InputError(SourceLocation::whole_file(map.path), "the map has no regions");
-  int r = sc.start_region ? region_index(*sc.start_region, sc.start_where) : geo.places().front();
-  return geo.interior_point(r);
+  if (!sc.start_region) return geo.interior_point(geo.places().front());
+  // The largest piece: the start a user expects in a region that overlaps others is in its own part.
+  const Place& start = place_of(*sc.start_region, sc.start_where);
+  int best = -1;
+  double best_area = -1;
+  for (int r : start.regions)
+    if (double a = std::abs(bg::area(geo.polygon(r))); a > best_area) best = r, best_area = a;
+  if (best < 0) throw InputError(sc.start_where, "the region '" + *sc.start_region + "' has no piece in the map");
+  return geo.interior_point(best);
+}
+
+Pose check_scenario(Scenario& sc, const ExecutionModel& model, const MapGeometry& geo) {
+  return check_scenario(sc, model, geo, places_of_map(geo.map()));
 }
 
 ScenarioSensors::ScenarioSensors(const Scenario& scenario, std::uint64_t seed, double duration)
@@ -240,16 +249,21 @@ ScenarioSensors::ScenarioSensors(const Scenario& scenario, std::uint64_t seed, d
 
 void ScenarioSensors::advance(double time, int robot_region) {
   time_ = time;
-  const bool entered = !started_ || robot_region != region_;
+  const bool first = !started_;
+  const int before = region_;
   started_ = true;
   region_ = robot_region;
-  if (!entered) return;
+  if (!first && robot_region == before) return;
   for (std::size_t i = 0; i < scenario_.events.size(); ++i) {
     const auto& ev = scenario_.events[i];
-    if (ev.kind != SensorEvent::Kind::OnEntry || ev.region_index != robot_region) continue;
+    if (ev.kind != SensorEvent::Kind::OnEntry || !in(ev, robot_region) || (!first && in(ev, before))) continue;
     if (ev.count >= 0 && static_cast<int>(pulses_[i].size()) >= ev.count) continue;
     pulses_[i].emplace_back(time + ev.delay, time + ev.delay + ev.length);
   }
+}
+
+bool ScenarioSensors::in(const SensorEvent& ev, int region) {
+  return std::binary_search(ev.regions.begin(), ev.regions.end(), region);
 }
 
 bool ScenarioSensors::value(const std::string& sensor) const {
@@ -267,7 +281,7 @@ bool ScenarioSensors::value(const std::string& sensor) const {
         if (ev.from <= time_ && time_ < ev.to) return true;
         break;
       case SensorEvent::Kind::WhileIn:
-        if (ev.region_index == region_ && ev.from <= time_ && time_ < ev.to) return true;
+        if (in(ev, region_) && ev.from <= time_ && time_ < ev.to) return true;
         break;
       case SensorEvent::Kind::OnEntry:
       case SensorEvent::Kind::Random:

@@ -17,6 +17,7 @@
 #include "exec/execution_model.hpp"
 #include "exec/handlers.hpp"
 #include "ltlmop/region_map.hpp"
+#include "sim/places.hpp"
 
 namespace mnemo::sim {
 
@@ -31,9 +32,9 @@ struct SensorEvent {
   double at = 0;                // At: when the value is set
   bool value = true;            // At
   double from = 0, to = 1e300;  // Window, WhileIn, Random: when the event may be active
-  std::string region;           // WhileIn, OnEntry
+  std::string region;           // WhileIn, OnEntry: a place's name (sim/places.hpp)
   SourceLocation region_where;
-  int region_index = -1;        // set by check_scenario
+  std::vector<int> regions;     // set by check_scenario: the place's pieces (RegionMap indices), ascending
   double delay = 0;             // OnEntry: from the entry to the pulse
   double length = 0;            // OnEntry, Random: of each pulse
   int count = -1;               // OnEntry: pulses on the first `count` entries (-1: every entry)
@@ -62,13 +63,19 @@ struct Scenario {
 Scenario parse_scenario(const std::string& text, const std::string& path);
 Scenario read_scenario(const std::string& path);
 
-// Checks the names against the model and the map (unknown sensor, action or region: InputError at
-// the name, with the closest known name) and resolves region indices; the start must lie strictly
-// inside a region. Returns the start pose.
+// Checks the names against the model and the places (unknown sensor, action or place: InputError at
+// the name, with the closest known name among the user's names, not the pieces' labels) and
+// resolves each region condition to its place's pieces; a start point must lie strictly inside a
+// piece, a start region is a point well inside the place's largest piece. Returns the start pose.
+Pose check_scenario(Scenario& scenario, const ExecutionModel& model, const MapGeometry& geometry,
+                    const std::vector<Place>& places);
+// The same with one place per proposition region of the geometry's map.
 Pose check_scenario(Scenario& scenario, const ExecutionModel& model, const MapGeometry& geometry);
 
 // The scenario as the executor's sensor handler. advance() moves its clock (and sees the robot's
-// region, for region-tied events) before each tick.
+// region, for region-tied events) before each tick. A region condition holds while the robot is in
+// any piece of its place; an entry is a move from outside the place into one of its pieces (moving
+// between two pieces of one place is no entry).
 class ScenarioSensors : public SensorHandler {
  public:
   ScenarioSensors(const Scenario& scenario, std::uint64_t seed, double duration);
@@ -77,6 +84,7 @@ class ScenarioSensors : public SensorHandler {
   bool value(const std::string& sensor) const;
 
  private:
+  static bool in(const SensorEvent& event, int region);  // the robot's region is a piece of the event's place
   const Scenario& scenario_;
   double time_ = 0;
   int region_ = -1;

@@ -30,8 +30,9 @@ SimulationResult simulate(const Controller& controller, const ExecutionModel& mo
     for (const auto& r : map.regions) model.region_names.push_back(r.name);
 
   MapGeometry geo(map);
-  const Pose start = check_scenario(scenario, model, geo);
   SimulationResult result;
+  result.places = options.places ? *options.places : places_of_map(map);
+  const Pose start = check_scenario(scenario, model, geo, result.places);
   result.columns = controller.variables;
   result.model = model;
   result.seed = options.seed.value_or(scenario.seed);

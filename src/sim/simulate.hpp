@@ -14,6 +14,7 @@
 #include "exec/monitor.hpp"
 #include "gr1/spec.hpp"
 #include "ltlmop/region_map.hpp"
+#include "sim/places.hpp"
 #include "sim/scenario.hpp"
 
 namespace mnemo::sim {
@@ -23,6 +24,9 @@ struct SimulationOptions {
   std::optional<double> duration;         // replaces the scenario's duration (seconds)
   bool realtime = false;                  // sleep so that simulated time follows the wall clock
   const Gr1Spec* spec = nullptr;          // for the monitor and the goals; nullptr: neither
+  // The user's names over the map's pieces (sim/places.hpp), for the scenario's region conditions
+  // and the reports; nullptr: one place per proposition region of the map.
+  const std::vector<Place>* places = nullptr;
 };
 
 // One tick, as the trace shows it. `values` holds every proposition by controller column: the
@@ -59,6 +63,7 @@ struct GoalReached {
 struct SimulationResult {
   std::vector<std::string> columns;     // the controller's variables
   ExecutionModel model;
+  std::vector<Place> places;            // the user's names over the map's regions (pieces)
   std::vector<TraceRow> trace;
   std::vector<Commit> commits;
   std::vector<PropositionChange> memory_changes;  // in time order

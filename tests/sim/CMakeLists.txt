@@ -1,5 +1,5 @@
 mnemo_test(sim_tests
-  SOURCES test_motion.cpp test_executor.cpp test_scenario.cpp test_outputs.cpp
+  SOURCES test_motion.cpp test_executor.cpp test_scenario.cpp test_outputs.cpp test_places.cpp
   DEPS mnemo_draw)
 
 # Real maps read by the ltlmop stage's reader.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "automaton/controller.hpp"
+#include "decompose/decomposition.hpp"
 #include "exec/execution_model.hpp"
 #include "ltlmop/region_map.hpp"
 
@@ -155,6 +156,70 @@ inline ExecutionModel memory_patrol_model() {
   m.memory = {"m_order"};
   m.region_bits = {"bit0", "bit1"};
   m.region_of_code = {1, 2, 3};
+  return m;
+}
+
+}  // namespace mnemo::test
+
+namespace mnemo::test {
+
+// Two overlapping rooms in a boundary, cut into pieces by hand as decompose() would (the
+// simulator's tests must not depend on it):
+//
+//   (0,0)     (60,0)   (100,0)    (160,0)   (200,0)
+//     +---------+--------+----------+---------+
+//     |    A    | A & B  |    B     | others  |
+//     +---------+--------+----------+---------+ y = 100
+//
+// original: 0 boundary, 1 A = [0,100]x[0,100], 2 B = [60,160]x[0,100].
+// pieces map: 0 boundary, then the pieces k = 0..3 at indices 1..4: "A", "A & B", "B", "others".
+// names: A -> pieces 0, 1; B -> 1, 2; others -> 3.
+inline decompose::Decomposition overlap_decomposition() {
+  decompose::Decomposition d;
+  d.original.path = "overlap.regions";
+  d.original.regions.push_back(rect("boundary", 0, 0, 200, 100));
+  d.original.boundary = 0;
+  d.original.regions.push_back(rect("A", 0, 0, 100, 100, {255, 190, 190}));
+  d.original.regions.push_back(rect("B", 60, 0, 160, 100, {190, 190, 255}));
+  d.pieces.path = "overlap.regions";
+  d.pieces.regions.push_back(rect("boundary", 0, 0, 200, 100));
+  d.pieces.boundary = 0;
+  d.pieces.regions.push_back(rect("A", 0, 0, 60, 100, {255, 190, 190}));
+  d.pieces.regions.push_back(rect("A & B", 60, 0, 100, 100, {220, 190, 220}));
+  d.pieces.regions.push_back(rect("B", 100, 0, 160, 100, {190, 190, 255}));
+  d.pieces.regions.push_back(rect("others", 160, 0, 200, 100, {240, 240, 240}));
+  adjoin(d.pieces, 1, 2, {{{60, 0}, {60, 100}}});
+  adjoin(d.pieces, 2, 3, {{{100, 0}, {100, 100}}});
+  adjoin(d.pieces, 3, 4, {{{160, 0}, {160, 100}}});
+  d.piece_region = {1, 2, 3, 4};
+  d.names = {{"A", "A", false, d.original.regions[1].where, {0, 1}},
+             {"B", "B", false, d.original.regions[2].where, {1, 2}},
+             {"others", "others", false, {}, {3}}};
+  d.covered_by = {{0}, {0, 1}, {1}, {2}};
+  return d;
+}
+
+// A controller over bit0 bit1 (pieces 0..3 by code) that walks A -> A & B -> B -> others and back,
+// with one sensor `ping` it ignores.
+inline Controller walk_controller() {
+  Controller c;
+  c.variables = {"ping", "bit0", "bit1"};
+  c.num_inputs = 1;
+  const int route[] = {0, 1, 2, 3, 2, 1};
+  for (int i = 0; i < 6; ++i)
+    for (bool ping : {false, true}) {
+      const int code = route[i], next = (i + 1) % 6;
+      c.states.push_back({{ping, (code & 2) != 0, (code & 1) != 0}, "0", {2 * next, 2 * next + 1}});
+    }
+  c.initial = {0, 1};
+  return c;
+}
+
+inline ExecutionModel walk_model() {
+  ExecutionModel m;
+  m.sensors = {"ping"};
+  m.region_bits = {"bit0", "bit1"};
+  m.region_of_code = {1, 2, 3, 4};
   return m;
 }
 

@@ -157,6 +157,48 @@ TEST(Outputs, TraceSummaryAndPicturesAreWrittenAndWellFormed) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 4);
 }
 
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// Over a decomposed map: the original regions with their names, every piece faintly, the
+// locative's area outlined once around its pieces (not along the border between them).
+TEST(Outputs, TheMapOfARunOverPiecesShowsTheOriginalRegionsAndThePieces) {
+  auto d = test::overlap_decomposition();
+  d.names.push_back({"near$others$10", "within 10 of others", true, {}, {2, 3}});
+  const auto places = places_of(d);
+  SimulationOptions o;
+  o.places = &places;
+  auto r = simulate(test::walk_controller(), test::walk_model(), d.pieces,
+                    parse_scenario(R"({"duration": 20, "speed": 40, "start": {"region": "A"}})", "walk.json"), o);
+  const std::string dir = ::testing::TempDir() + "/mnemo-sim-pieces";
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(draw::write_simulation_outputs(dir, r, d).size(), 4u);
+  const std::string svg = read_text_file(dir + "/map.svg");
+  std::string why;
+  EXPECT_TRUE(well_formed_xml(svg, why)) << why;
+  EXPECT_EQ(count(svg, "class=\"region\""), 2u) << "the original A and B, not the pieces";
+  EXPECT_NE(svg.find(">A</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">B</text>"), std::string::npos);
+  EXPECT_EQ(count(svg, "class=\"piece\""), 4u);
+  EXPECT_NE(svg.find(">A &amp; B</text>"), std::string::npos) << "the piece A & B labelled (faintly)";
+  EXPECT_EQ(count(svg, "class=\"locative\""), 1u);
+  EXPECT_NE(svg.find(">within 10 of others</text>"), std::string::npos);
+  // The outline of B's piece and others' piece without the edge x = 160 between them: 6 segments.
+  std::size_t at = svg.find("class=\"locative\" d=\"");
+  ASSERT_NE(at, std::string::npos);
+  std::string outline = svg.substr(at, svg.find('"', at + 22) - at);
+  EXPECT_EQ(count(outline, "M"), 6u) << outline;
+  const std::string timeline = read_text_file(dir + "/timeline.svg");
+  EXPECT_TRUE(well_formed_xml(timeline, why)) << why;
+  EXPECT_NE(timeline.find(">in A</text>"), std::string::npos) << "the timeline speaks in the user's names";
+  EXPECT_NE(timeline.find(">in within 10 of others</text>"), std::string::npos);
+  const auto summary = nlohmann::json::parse(read_text_file(dir + "/summary.json"));
+  EXPECT_EQ(summary["arrivals"][0]["region"], "A") << "the start, in the piece labelled A";
+}
+
 TEST(Outputs, TenSimulatedMinutesRunAtAnyRateAndKeepTheirLength) {
   auto c = test::memory_patrol_controller(true);
   Scenario sc = pulses(0.2);

@@ -90,10 +90,19 @@ void draw_pieces(Svg& svg, const View& v, const decompose::Decomposition& d) {
     svg.raw(fmt::format("<path class=\"piece\" d=\"{}\" fill=\"none\" stroke=\"#333\" stroke-opacity=\"0.45\" "
                         "stroke-width=\"0.8\" stroke-dasharray=\"3 3\"/>", path));
   }
+  // Labels the picture already shows (a region's or a locative's own text), and the sole piece of
+  // a region (its name says where it is), are left out.
+  std::vector<bool> unlabelled(pieces.regions.size(), false);
+  for (const auto& name : d.names)
+    if (!name.locative && name.pieces.size() == 1 && name.pieces[0] >= 0 && name.pieces[0] < d.piece_count())
+      unlabelled[static_cast<std::size_t>(d.piece_region[static_cast<std::size_t>(name.pieces[0])])] = true;
+  auto shown = [&](const std::string& label) {
+    return std::any_of(d.original.regions.begin(), d.original.regions.end(), [&](const auto& o) { return o.name == label; }) ||
+           std::any_of(d.names.begin(), d.names.end(), [&](const auto& n) { return n.locative && n.text == label; });
+  };
   for (int r : d.piece_region) {
     const auto& piece = pieces.regions[static_cast<std::size_t>(r)];
-    if (std::any_of(d.original.regions.begin(), d.original.regions.end(), [&](const auto& o) { return o.name == piece.name; }))
-      continue;
+    if (unlabelled[static_cast<std::size_t>(r)] || shown(piece.name)) continue;
     if (view_area > 0 && std::abs(bg::area(geo.polygon(r))) < 0.01 * view_area) continue;
     Pose c = geo.interior_point(r);
     svg.text(v.X(c.x), v.Y(c.y) + 12, piece.name, "class=\"piece-label\" font-size=\"9\" text-anchor=\"middle\" fill=\"#444\" fill-opacity=\"0.6\"");
@@ -101,13 +110,12 @@ void draw_pieces(Svg& svg, const View& v, const decompose::Decomposition& d) {
   for (const auto& name : d.names) {
     if (!name.locative || name.pieces.empty()) continue;
     std::vector<int> regions;
-    int largest = -1;
-    double largest_area = -1;
+    double left = std::numeric_limits<double>::infinity(), right = -left, top = left;
     for (int k : name.pieces) {
       if (k < 0 || k >= d.piece_count()) continue;
       int r = d.piece_region[static_cast<std::size_t>(k)];
       regions.push_back(r);
-      if (double a = std::abs(bg::area(geo.polygon(r))); a > largest_area) largest = r, largest_area = a;
+      for (const auto& p : geo.polygon(r).outer()) left = std::min(left, p.x()), right = std::max(right, p.x()), top = std::min(top, p.y());
     }
     std::string fill;
     for (int r : regions) {
@@ -116,12 +124,12 @@ void draw_pieces(Svg& svg, const View& v, const decompose::Decomposition& d) {
       for (const auto& h : piece.holes) fill += ring_path(v, h);
     }
     const std::string path = union_outline(v, geo, regions);
-    if (path.empty() || largest < 0) continue;
+    if (path.empty()) continue;
     svg.raw(fmt::format("<path d=\"{}\" fill=\"{}\" fill-opacity=\"0.08\" fill-rule=\"evenodd\" stroke=\"none\"/>", fill, kLocative));
     svg.raw(fmt::format("<path class=\"locative\" d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\" "
                         "stroke-dasharray=\"9 4\"/>", path, kLocative));
-    Pose c = geo.interior_point(largest);
-    svg.text(v.X(c.x), v.Y(c.y), name.text, fmt::format("font-size=\"12\" font-style=\"italic\" text-anchor=\"middle\" fill=\"{}\"", kLocative));
+    // Just inside the top of its area: a ring's centre is the region it surrounds.
+    svg.text(v.X((left + right) / 2), v.Y(top) + 15, name.text, fmt::format("font-size=\"12\" font-style=\"italic\" text-anchor=\"middle\" fill=\"{}\"", kLocative));
   }
 }
 
@@ -222,8 +230,9 @@ std::string render(const ltlmop::RegionMap& map, const decompose::Decomposition*
            "font-size=\"12\" fill=\"#333\"");
   if (dec) {
     y += kLegendLine;
-    svg.text(kMargin, y, fmt::format("Faint dashed lines: the {} pieces the controller runs on; purple: the areas of locative phrases.",
-                                     dec->piece_count()),
+    const bool locatives = std::any_of(dec->names.begin(), dec->names.end(), [](const auto& n) { return n.locative; });
+    svg.text(kMargin, y, fmt::format("Faint dashed lines: the {} pieces the controller runs on{}.", dec->piece_count(),
+                                     locatives ? "; purple: the areas of locative phrases" : ""),
              "font-size=\"12\" fill=\"#333\"");
   }
   for (std::size_t i = 0; i < listed; ++i) {

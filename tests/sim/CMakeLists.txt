@@ -2,10 +2,10 @@ mnemo_test(sim_tests
   SOURCES test_motion.cpp test_executor.cpp test_scenario.cpp test_outputs.cpp test_places.cpp
   DEPS mnemo_draw)
 
-# Real maps read by the ltlmop stage's reader.
+# Real maps read by the ltlmop stage's reader, as drawn and decomposed into pieces.
 mnemo_test(sim_map_tests
   SOURCES test_real_maps.cpp
-  DEPS mnemo_sim mnemo_ltlmop)
+  DEPS mnemo_sim mnemo_ltlmop mnemo_decompose)
 
 # The compiled and synthesized restaurant: needs the compiler and the engine.
 mnemo_test(sim_task_tests

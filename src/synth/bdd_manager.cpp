@@ -1,6 +1,7 @@
 #include "synth/bdd_manager.hpp"
 
 #include <algorithm>
+#include <ctime>
 #include <string>
 
 namespace mnemo {
@@ -11,13 +12,20 @@ bool g_alive = false;
 int g_reorderings = 0;
 int g_collections = 0;
 int g_peak_table = 0;
+double g_reorder_seconds = 0;
+std::clock_t g_reorder_start = 0;
 
 // BuDDy calls these from inside its operations; they only count, never print.
 void on_collection(int pre, bddGbcStat* /*stat*/) {
   if (pre) ++g_collections;
 }
 void on_reorder(int pre) {
-  if (pre) ++g_reorderings;
+  if (pre) {
+    ++g_reorderings;
+    g_reorder_start = std::clock();
+  } else {
+    g_reorder_seconds += static_cast<double>(std::clock() - g_reorder_start) / CLOCKS_PER_SEC;
+  }
 }
 void on_resize(int /*old_size*/, int new_size) { g_peak_table = std::max(g_peak_table, new_size); }
 // The default handler prints and calls exit(); a library must not.
@@ -43,6 +51,7 @@ BddManager::BddManager(int num_props) {
   int rc = bdd_init(kInitialNodes, kCacheSize);
   if (rc < 0) throw BddError(std::string("BuDDy: ") + bdd_errstring(rc));
   g_reorderings = g_collections = 0;
+  g_reorder_seconds = 0;
   g_peak_table = bdd_getallocnum();
   // bdd_init installs BuDDy's default hooks, so ours come after it.
   bdd_error_hook(on_error);
@@ -70,6 +79,7 @@ BddManager::~BddManager() {
 }
 
 int BddManager::reorderings() const { return g_reorderings; }
+double BddManager::reorder_seconds() const { return g_reorder_seconds; }
 int BddManager::garbage_collections() const { return g_collections; }
 int BddManager::peak_table_nodes() const { return std::max(g_peak_table, bdd_getallocnum()); }
 

@@ -38,6 +38,7 @@ class BddManager {
 
   // Automatic reorderings and garbage collections so far, and the largest node table allocated.
   int reorderings() const;
+  double reorder_seconds() const;  // CPU seconds spent inside automatic reorderings
   int garbage_collections() const;
   int peak_table_nodes() const;
 };

@@ -63,6 +63,7 @@ SynthesisResult synthesize(const Gr1Spec& spec, const SynthesisOptions& options)
     }
   }
   stat("bdd.reorderings", manager.reorderings());
+  stat("time.reordering", manager.reorder_seconds());
   stat("bdd.garbage_collections", manager.garbage_collections());
   stat("bdd.peak_table_nodes", manager.peak_table_nodes());
   return result;

@@ -1,6 +1,8 @@
 #include "decompose/decomposition.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 #include <map>
 #include <tuple>
 
@@ -13,11 +15,22 @@ namespace mnemo::decompose {
 namespace {
 
 constexpr std::array<int, 3> kFreeSpaceColor{220, 220, 220};
-constexpr double kDust = 1e-9;  // of the universe's area: numerical debris of the boolean operations
+// Numerical debris of the boolean operations: a polygon of less than a billionth of the universe's
+// area, or a needle whose mean width (2 area / perimeter) is under a millionth of the map's extent
+// (the tolerance within which ltlmop::shared_edges sees borders as one).
+struct Dust {
+  double area = 0, width = 0;
+  bool operator()(const BPolygon& p) const {
+    const double a = bg::area(p);
+    return a <= area || 2 * a <= width * bg::perimeter(p);
+  }
+  bool all(const BMulti& m) const { return std::all_of(m.begin(), m.end(), *this); }
+};
 
-// A cell of the arrangement under construction: the points covered by exactly `covered`.
+// A cell of the arrangement under construction: a connected part of the points covered by
+// exactly `covered`.
 struct Cell {
-  BMulti area;
+  BPolygon area;
   std::vector<int> covered;  // indices into the name areas, ascending
 };
 
@@ -34,33 +47,63 @@ BPoint smallest_vertex(const BPolygon& p) {
   return best;
 }
 
-// The universe cut by each name area in turn: every cell C becomes C ∩ N and C − N. A side of
-// dust is not split off, so that neighbouring cells keep the same border vertices.
-std::vector<Cell> arrangement(const BMulti& universe, const std::vector<BMulti>& areas, double dust) {
-  std::vector<Cell> cells{{universe, {}}};
+// C ∩ N and C − N, checked: Boost 1.74's overlay now and then loses a part of C that touches N at a
+// vertex. The two sides must add up to C; when they do not, the side computed from the other (C
+// minus the intersection, or C minus the difference) is tried instead.
+bool split(const BPolygon& c, const BMulti& n, BMulti& in, BMulti& out) {
+  const double whole = bg::area(c), tolerance = 1e-9 * whole;
+  auto adds_up = [&] { return std::abs(bg::area(in) + bg::area(out) - whole) <= tolerance; };
+  bg::intersection(c, n, in);
+  clean(in);
+  bg::difference(c, n, out);
+  clean(out);
+  if (adds_up()) return true;
+  BMulti other;
+  bg::difference(c, in, other);
+  clean(other);
+  if (std::abs(bg::area(in) + bg::area(other) - whole) <= tolerance) {
+    out = std::move(other);
+    return true;
+  }
+  other.clear();
+  bg::difference(c, out, other);
+  clean(other);
+  if (std::abs(bg::area(other) + bg::area(out) - whole) <= tolerance) {
+    in = std::move(other);
+    return true;
+  }
+  return false;
+}
+
+// The universe cut by each name area in turn: every cell C becomes the parts of C ∩ N and of
+// C − N. A side of dust is not split off, so that neighbouring cells keep the same border vertices.
+std::vector<Cell> arrangement(const BMulti& universe, const std::vector<BMulti>& areas, const Dust& dust) {
+  std::vector<Cell> cells;
+  for (const auto& p : universe) cells.push_back({p, {}});
   for (std::size_t n = 0; n < areas.size(); ++n) {
     const BBox box = bg::return_envelope<BBox>(areas[n]);
     std::vector<Cell> next;
     for (Cell& cell : cells) {
-      if (cell.area.empty() || !bg::intersects(bg::return_envelope<BBox>(cell.area), box)) {
+      if (!bg::intersects(bg::return_envelope<BBox>(cell.area), box)) {
         next.push_back(std::move(cell));
         continue;
       }
       BMulti in, out;
-      bg::intersection(cell.area, areas[n], in);
-      if (bg::area(in) <= dust) {
+      if (!split(cell.area, areas[n], in, out)) {
+        throw std::runtime_error("Boost.Geometry could not split a piece of the map: its areas do not add up");
+      }
+      if (dust.all(in)) {
         next.push_back(std::move(cell));
         continue;
       }
-      bg::difference(cell.area, areas[n], out);
       std::vector<int> covered = cell.covered;
       covered.push_back(static_cast<int>(n));
-      if (bg::area(out) <= dust) {
+      if (dust.all(out)) {
         next.push_back({std::move(cell.area), std::move(covered)});
         continue;
       }
-      next.push_back({std::move(in), std::move(covered)});
-      next.push_back({std::move(out), std::move(cell.covered)});
+      for (auto& p : in) next.push_back({std::move(p), covered});
+      for (auto& p : out) next.push_back({std::move(p), cell.covered});
     }
     cells = std::move(next);
   }
@@ -79,7 +122,7 @@ BMulti union_of(const std::vector<BMulti>& areas) {
 
 // With `decompose: False`: the regions as drawn are the pieces, and nothing may make that wrong.
 Decomposition as_drawn(const ltlmop::RegionMap& map, const std::vector<Locative>& locatives,
-                       const std::vector<BMulti>& areas, double dust) {
+                       const std::vector<BMulti>& areas, const Dust& dust) {
   const std::string forbids = "the .spec's `decompose: False` forbids it (LTLMoP decomposes the map only when "
                               "`decompose: True`)";
   if (!locatives.empty()) {
@@ -91,7 +134,7 @@ Decomposition as_drawn(const ltlmop::RegionMap& map, const std::vector<Locative>
     for (std::size_t i = 0; i < j; ++i) {
       BMulti common;
       bg::intersection(areas[i], areas[j], common);
-      if (bg::area(common) > dust) {
+      if (!dust.all(common)) {
         const auto& later = map.regions[static_cast<std::size_t>(props[j])];
         throw InputError(later.where,
                          "region '" + later.name + "' overlaps region '" +
@@ -163,7 +206,9 @@ Decomposition decompose_map(const ltlmop::RegionMap& map, const std::vector<Loca
       map.boundary >= 0 ? region_area(map.regions[static_cast<std::size_t>(map.boundary)]) : union_of(areas);
   BMulti universe;
   bg::difference(outer, obstacles, universe);
-  const double dust = kDust * std::max(bg::area(universe), 1e-300);
+  clean(universe);
+  const BBox extent = bg::return_envelope<BBox>(universe.empty() ? outer : universe);
+  const Dust dust{1e-9 * bg::area(universe), 1e-6 * bg::distance(extent.min_corner(), extent.max_corner())};
 
   if (!options.decompose) return as_drawn(map, locatives, areas, dust);
 
@@ -173,15 +218,13 @@ Decomposition decompose_map(const ltlmop::RegionMap& map, const std::vector<Loca
   d.original = map;
   std::vector<Piece> pieces;
   for (Cell& cell : arrangement(universe, areas, dust)) {
-    for (BPolygon& p : cell.area) {
-      const double a = bg::area(p);
-      if (a <= dust || (cell.covered.empty() && a < sliver)) {
-        d.dropped_area += a;
-        continue;
-      }
-      pieces.push_back({std::move(p), cell.covered, {}});
-      pieces.back().corner = smallest_vertex(pieces.back().polygon);
+    const double a = bg::area(cell.area);
+    if (dust(cell.area) || (cell.covered.empty() && a < sliver)) {
+      d.dropped_area += a;
+      continue;
     }
+    BPoint corner = smallest_vertex(cell.area);
+    pieces.push_back({std::move(cell.area), std::move(cell.covered), corner});
   }
   std::sort(pieces.begin(), pieces.end(), [](const Piece& x, const Piece& y) {
     return std::make_tuple(x.covered.empty(), std::cref(x.covered), x.corner.x(), x.corner.y()) <

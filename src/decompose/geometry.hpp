@@ -23,6 +23,9 @@ using BBox = bg::model::box<BPoint>;
 
 // The region's area as drawn (outline minus holes), valid for Boost's boolean operations.
 BMulti region_area(const ltlmop::Region& region);
+// The result of a boolean operation made fit for the next one: Boost sometimes leaves a spike (an
+// edge running back along itself) where a computed intersection point lies on an input edge.
+void clean(BMulti& area);
 // A polygon as a Region's outline and holes (absolute coordinates, no repeated closing point).
 void set_outline(ltlmop::Region& region, const BPolygon& polygon);
 

@@ -89,6 +89,7 @@ BMulti locative_area(const ltlmop::RegionMap& map, const Locative& locative) {
     bg::intersection(out, region_area(map.regions[static_cast<std::size_t>(map.boundary)]), clipped);
     out = std::move(clipped);
   }
+  clean(out);
   return out;
 }
 

@@ -2,14 +2,17 @@
 //
 // Conditions and requirements share one expression tree: a proposition name, true/false, the
 // connectives, the group quantifiers `any G` / `all G`, `start of` / `end of`, and the tense phrases
-// ("you are sensing s", "you were in r", "you have visited r") as a Tensed node over their body.
-// Every node keeps its columns, so the meaning layer can point at the words it rejects.
+// ("you are sensing s", "you were in r", "you have visited r") as a Tensed node over their body, and
+// the locative phrases (`near r`, `within 40 of r`, `between a and b`, decompose/locative.hpp) as
+// region propositions of their own. Every node keeps its columns, so the meaning layer can point at
+// the words it rejects.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "decompose/locative.hpp"
 #include "english/lexer.hpp"
 
 namespace mnemo::english {
@@ -26,8 +29,9 @@ struct Expr;
 using ExprPtr = std::shared_ptr<const Expr>;
 
 struct Expr {
-  enum Kind { Name, True, False, Not, And, Or, Any, All, StartOf, EndOf, Tensed } kind = Name;
-  std::string name;          // Name, Any, All: the proposition or group
+  enum Kind { Name, Locative, True, False, Not, And, Or, Any, All, StartOf, EndOf, Tensed } kind = Name;
+  std::string name;          // Name, Any, All: the proposition or group; Locative: locative.name()
+  decompose::Locative locative;  // Locative: the phrase, located
   Tense tense = Tense::Present;  // Tensed
   Verb verb = Verb::Sense;       // Tensed
   ExprPtr a, b;              // operands (Not, StartOf, EndOf, Tensed use a)

@@ -4,10 +4,10 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "english/free_space.hpp"
 #include "english/lexer.hpp"
 #include "english/meaning.hpp"
 #include "english/parser.hpp"
+#include "english/regions.hpp"
 #include "ltlmop/region_encoding.hpp"
 
 namespace mnemo::english {
@@ -64,13 +64,7 @@ CompiledTask compile_task(const std::string& spec_path, const CompileOptions& op
   if (!std::filesystem::is_regular_file(region_path, ec))
     throw InputError(file.region_file_where, "region file '" + file.region_file + "' does not exist",
                      {"looked for " + region_path, "RegionFile: is relative to the .spec file's folder"});
-  ltlmop::RegionMap map = ltlmop::read_region_map(region_path);
-  // LTLMoP decomposes the map unless told not to (its default compile options say decompose: True).
-  auto decompose = file.compile_options.find("decompose");
-  bool off = decompose != file.compile_options.end() &&
-             (decompose->second == "False" || decompose->second == "false" || decompose->second == "0");
-  if (!off) add_free_space(map);
-  return compile_spec(file, map, options);
+  return compile_spec(file, ltlmop::read_region_map(region_path), options);
 }
 
 CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap& map, const CompileOptions& options) {
@@ -81,7 +75,14 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
   // Layer 1: sentences.
   std::vector<Sentence> sentences = parse_sentences(split_sentences(file.spec, file.path), task.grammar);
 
-  // Layer 2: meaning, over the task's propositions with each region a proposition.
+  // The map cut into pieces by its regions and the sentences' locatives (LTLMoP decomposes unless
+  // the file says `decompose: False`).
+  decompose::Options cut;
+  cut.decompose = decompose_option(file);
+  task.decomposition = decompose::decompose(map, collect_locatives(sentences), cut);
+  const decompose::Decomposition& d = task.decomposition;
+
+  // Layer 2: meaning, over the task's propositions with each region name a proposition.
   Vocabulary v;
   for (const auto& p : file.sensors) {
     if (p.enabled) v.add(p.name, PropKind::Sensor);
@@ -92,14 +93,12 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
     else v.disabled.push_back(p.name);
   }
   for (const auto& p : file.customs) v.add(p.name, PropKind::Custom);
-  for (int i : map.proposition_regions()) {
-    const std::string& name = map.regions[static_cast<std::size_t>(i)].name;
-    if (v.find(name) >= 0)
-      throw InputError(map.regions[static_cast<std::size_t>(i)].where,
-                       "region '" + name + "' has the name of a proposition of the task",
+  std::vector<int> region_var;  // per name of the decomposition
+  for (const auto& name : d.names) {
+    if (v.find(name.name) >= 0)
+      throw InputError(name.where, "region '" + name.text + "' has the name of a proposition of the task",
                        {"rename the region or the proposition"});
-    v.add(name, PropKind::Region);
-    task.regions.push_back(name);
+    region_var.push_back(v.add(name.name, PropKind::Region));
   }
   v.add("stay_there", PropKind::Stay);
   Translation t = translate(sentences, std::move(v), MeaningOptions{task.grammar, options.stay_there});
@@ -116,11 +115,19 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
   declare(PropKind::Action, Owner::Sys);
   declare(PropKind::Custom, Owner::Sys);
   declare(PropKind::Memory, Owner::Sys);
-  ltlmop::RegionEncoding encoding(map, task.spec);
+  // The bits encode pieces; a name is the disjunction of its pieces (english/regions.hpp).
+  ltlmop::RegionEncoding encoding(d.pieces, task.spec);
+  task.regions = encoding.region_names();
+  NameMeanings meaning = name_meanings(d, encoding);
+  std::vector<int> name_of(props.size(), -1);
+  for (std::size_t i = 0; i < region_var.size(); ++i) name_of[static_cast<std::size_t>(region_var[i])] = static_cast<int>(i);
   Substitution encode([&](int var, bool primed) -> Formula {
     const TaskProposition& p = props[static_cast<std::size_t>(var)];
     if (p.kind == PropKind::Stay) return encoding.stay();
-    if (p.kind == PropKind::Region) return encoding.in_region(encoding.find(p.name), primed);
+    if (p.kind == PropKind::Region) {
+      auto i = static_cast<std::size_t>(name_of[static_cast<std::size_t>(var)]);
+      return primed ? meaning.next[i] : meaning.now[i];
+    }
     return f_atom(to_spec[static_cast<std::size_t>(var)], primed);
   });
 

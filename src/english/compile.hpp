@@ -2,9 +2,12 @@
 // entry point the command line uses (layer 3 of 3: files, variables, regions, assembly).
 //
 //   read the .spec -> cut sentences -> parse (parser.hpp) -> meaning (meaning.hpp, table1.cpp)
+//   -> the map cut into pieces by its regions and the sentences' locatives (decompose/, unless the
+//      file says `decompose: False`)
 //   -> variables: sensors, then actions, customs, memory propositions, then the region bits
-//   -> regions and "stay there" encoded on the bits (LTLMoP's use_region_bit_encoding), topology,
-//      valid codes -> one Gr1Spec whose requirements point back at their sentences
+//   -> pieces and "stay there" encoded on the bits (LTLMoP's use_region_bit_encoding), each region
+//      name the disjunction of its pieces (english/regions.hpp), topology between pieces, valid
+//      codes -> one Gr1Spec whose requirements point back at their sentences
 //      (origin = sentence index, where = file:line:column).
 // Which grammar: CompileOptions.grammar, else the file's `parser:` option (`memory` = the paper's
 // grammar with implicit memory; `structured` or none = LTLMoP's).
@@ -64,7 +67,7 @@ struct CompiledTask {
 
 // Reads SPEC.spec and the region file it names. Throws InputError (file:line:column) on any error.
 CompiledTask compile_task(const std::string& spec_path, const CompileOptions& options = {});
-// The same from files already read.
+// The same from files already read (the map as drawn: it is decomposed here).
 CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap& map,
                           const CompileOptions& options = {});
 

@@ -31,6 +31,13 @@ const char* temporal(Part p) {
 }  // namespace
 
 std::string explain(const CompiledTask& task) {
+  // Locatives in the user's words, bracketed so that the phrase reads as one proposition.
+  const decompose::Decomposition& d = task.decomposition;
+  std::vector<std::string> shown = task.task_names;
+  for (auto& name : shown) {
+    int i = d.find(name);
+    if (i >= 0 && d.names[static_cast<std::size_t>(i)].locative) name = "[" + d.names[static_cast<std::size_t>(i)].text + "]";
+  }
   std::ostringstream out;
   out << task.file.path << ": " << (task.grammar == Grammar::Memory ? "grammar with implicit memory" : "LTLMoP's structured English")
       << ", " << task.sentences.size() << " sentences\n";
@@ -42,7 +49,7 @@ std::string explain(const CompiledTask& task) {
     out << "\n";
     for (const auto& r : s.requirements) {
       out << "  " << part_description(r.part) << ": " << temporal(r.part) << "("
-          << to_infix(r.formula, task.task_names) << ")\n";
+          << to_infix(r.formula, shown) << ")\n";
     }
   }
   if (!task.memories.empty()) {
@@ -51,6 +58,18 @@ std::string explain(const CompiledTask& task) {
       out << "  " << m.name << ": remembers " << m.remembers << " (from line "
           << task.sentences[static_cast<std::size_t>(m.sentence)].where.line << ")";
       if (m.stay) out << "; stays there when it turns true";
+      out << "\n";
+    }
+  }
+  if (d.piece_count() > 0) {
+    out << "\nregions on the map's " << d.piece_count() << " pieces (code and label):\n";
+    for (const auto& name : d.names) {
+      out << "  " << name.text << ":";
+      const char* comma = " ";
+      for (int k : name.pieces) {
+        out << comma << k << " (" << d.pieces.regions[static_cast<std::size_t>(d.piece_region[static_cast<std::size_t>(k)])].name << ")";
+        comma = ", ";
+      }
       out << "\n";
     }
   }

@@ -58,8 +58,12 @@ std::vector<SentenceSource> split_sentences(const std::vector<ltlmop::SpecLine>&
         ++i;
         continue;
       }
-      if (word_char(c)) {
-        std::size_t j = i;
+      // A minus sign only in "within -3 of r": read as part of the distance, so that the parser can
+      // say that a distance cannot be negative.
+      bool negative_distance = c == '-' && i + 1 < t.size() && std::isdigit(static_cast<unsigned char>(t[i + 1])) != 0 &&
+                               !s.tokens.empty() && s.tokens.back().word == "within";
+      if (word_char(c) || negative_distance) {
+        std::size_t j = negative_distance ? i + 1 : i;
         // Periods and apostrophes inside a word belong to it ("don't", "e.g"): LTLMoP keeps them too.
         while (j < t.size() &&
                (word_char(t[j]) || ((t[j] == '.' || t[j] == '\'') && j + 1 < t.size() && word_char(t[j + 1]) &&

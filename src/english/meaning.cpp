@@ -64,7 +64,12 @@ Formula Translator::next(const Sentence& s, const Expr& where, const Formula& f)
 
 int Translator::resolve(const Sentence& s, const Expr& e, const Reading& r) {
   int var = v_.find(e.name);
-  if (var < 0 || v_[var].kind == PropKind::Stay) {
+  if (e.kind == Expr::Locative) {
+    // The compiler puts every locative the sentences use into the vocabulary (compile.cpp).
+    if (var < 0 || v_[var].kind != PropKind::Region)
+      fail(s, e.column, e.length, "the region '" + e.locative.text() + "' is not part of the task's map",
+           {"locatives are regions of the decomposed map: compile the whole task (english/compile.hpp)"});
+  } else if (var < 0 || v_[var].kind == PropKind::Stay) {
     if (v_.groups.count(e.name) != 0 || v_.all_groups.count(e.name) != 0)
       fail(s, e.column, e.length, "'" + e.name + "' is a group, not a proposition",
            {"write 'any " + e.name + "' (one of them) or 'all " + e.name + "' (each of them)"});
@@ -82,17 +87,18 @@ int Translator::resolve(const Sentence& s, const Expr& e, const Reading& r) {
     fail(s, e.column, e.length, "unknown proposition or region '" + e.name + "'", notes);
   }
   PropKind kind = v_[var].kind;
+  const std::string shown = e.kind == Expr::Locative ? e.locative.text() : e.name;  // the user's words
   std::string where = *r.what ? std::string(" (in ") + r.what + ")" : std::string();
   if (r.robot_only && kind == PropKind::Sensor)
     fail(s, e.column, e.length, "sensor '" + e.name + "' where only robot propositions may stand" + where,
          {"the robot cannot choose a sensor's value; use an action, a custom proposition or a region"});
   if (r.sensors_only && kind != PropKind::Sensor)
-    fail(s, e.column, e.length, "robot proposition '" + e.name + "' where only sensors may stand" + where,
+    fail(s, e.column, e.length, "robot proposition '" + shown + "' where only sensors may stand" + where,
          {"the environment's initial condition speaks of sensors only"});
   if (r.regions_only && kind != PropKind::Region)
     fail(s, e.column, e.length, "'" + e.name + "' is not a region" + where, {"expected a region of the map"});
   if (r.no_regions && kind == PropKind::Region)
-    fail(s, e.column, e.length, "region '" + e.name + "' where only actions and customs may stand" + where,
+    fail(s, e.column, e.length, "region '" + shown + "' where only actions and customs may stand" + where,
          {r.mode == Mode::Event ? "a region is where the robot is: only actions and customs are set, reset or toggled"
                                 : "write the initial region as 'robot starts in <region>'"});
   return var;
@@ -135,7 +141,8 @@ Formula Translator::read(const Sentence& s, const Expr& e, const Reading& r, boo
     case Expr::Not: return f_not(read(s, *e.a, r, prime));
     case Expr::And: return f_and(read(s, *e.a, r, prime), read(s, *e.b, r, prime));
     case Expr::Or: return f_or(read(s, *e.a, r, prime), read(s, *e.b, r, prime));
-    case Expr::Name: {
+    case Expr::Name:
+    case Expr::Locative: {
       int var = resolve(s, e, r);
       if (r.mode == Mode::Event) prime = !v_.is_robot(var);
       return f_atom(var, prime && !(r.env && v_.is_robot(var)));

@@ -1,5 +1,7 @@
 #include "english/parser.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <set>
 
 namespace mnemo::english {
@@ -155,6 +157,7 @@ class Parser {
     if (t.kind == TokenKind::LParen) return true;
     if (t.kind != TokenKind::Word) return false;
     if (t.word == "not" || t.word == "true" || t.word == "false" || t.word == "any" || t.word == "all") return true;
+    if (t.word == "the" && pos_ + k + 1 < n() && tok(pos_ + k + 1).word == "region") return true;
     return kStopWords.count(t.word) == 0;
   }
 
@@ -195,9 +198,15 @@ class Parser {
       return e;
     }
     if (t.kind != TokenKind::Word) fail("expected a proposition, not '" + t.text + "'");
-    if (kLocatives.count(t.word) != 0)
-      throw InputError(s_.at(t), "locatives are not supported yet ('" + t.text + "')",
-                       {"'between', 'near' and 'within' need the map decomposition of a later issue"});
+    // LTLMoP's "the region between tree and wall": the words name the region that follows.
+    if (t.word == "the" && is(1, "region")) {
+      pos_ += 2;
+      if (pos_ >= n() || tok(pos_).kind != TokenKind::Word || kStopWords.count(tok(pos_).word) != 0)
+        fail("expected a region after 'the region'",
+             {"the region <name>  /  the region between <region> and <region>  /  the region near <region>"});
+      return primary();
+    }
+    if (kLocatives.count(t.word) != 0) return locative();
     if (accept("true")) return node(Expr::True, start);
     if (accept("false")) return node(Expr::False, start);
     if (t.word == "any" || t.word == "all") {
@@ -225,6 +234,69 @@ class Parser {
     e->length = t.length;
     ++pos_;
     return e;
+  }
+
+  // ---- locatives: `near R`, `within D of R` / `within D from R`, `between A and B` ----
+  // The `and` of `between A and B` belongs to the phrase, so it is read here, before the
+  // connectives see it.
+  std::string locative_region(const std::string& after) {
+    if (pos_ >= n() || tok(pos_).kind != TokenKind::Word || kStopWords.count(tok(pos_).word) != 0 ||
+        kLocatives.count(tok(pos_).word) != 0 || tok(pos_).word == "not" || tok(pos_).word == "any" ||
+        tok(pos_).word == "all" || tok(pos_).word == "true" || tok(pos_).word == "false")
+      fail("expected a region of the map after '" + after + "'",
+           {"near <region>  /  within <distance> of <region>  /  between <region> and <region>"});
+    return tok(pos_++).text;
+  }
+
+  ExprPtr locative() {
+    std::size_t start = pos_;
+    const Token& head = tok(pos_++);
+    decompose::Locative loc;
+    if (head.word == "near") {
+      loc.kind = decompose::Locative::Kind::Near;
+      loc.a = locative_region("near");
+    } else if (head.word == "within") {
+      loc.kind = decompose::Locative::Kind::Within;
+      loc.distance = distance();
+      if (!accept("of") && !accept("from"))
+        fail("expected 'of <region>' after 'within " + tok(pos_ - 1).text + "'",
+             {"within <distance> of <region>, e.g. 'within 40 of kitchen'"});
+      loc.a = locative_region("within " + tok(pos_ - 2).text + " " + tok(pos_ - 1).text);
+    } else {
+      loc.kind = decompose::Locative::Kind::Between;
+      loc.a = locative_region("between");
+      if (!accept("and"))
+        fail("expected 'and <region>' after 'between " + loc.a + "'",
+             {"between <region> and <region>: the region between the two"});
+      loc.b = locative_region("between " + loc.a + " and");
+    }
+    auto e = std::make_shared<Expr>();
+    e->kind = Expr::Locative;
+    e->column = col_of(start);
+    e->length = len_from(start);
+    loc.where = s_.span(e->column, e->length);
+    e->name = loc.name();
+    e->locative = std::move(loc);
+    return e;
+  }
+
+  // A distance in map units: a non-negative decimal number ("40", "12.5").
+  double distance() {
+    const std::vector<std::string> notes = {"within <distance> of <region>: a distance in map units, e.g. 'within 40 of kitchen'"};
+    if (pos_ >= n() || tok(pos_).kind != TokenKind::Word) fail("expected a distance after 'within'", notes);
+    const Token& t = tok(pos_);
+    if (!t.text.empty() && t.text[0] == '-') fail("the distance after 'within' cannot be negative", notes);
+    bool digits = false, point = false, number = true;
+    for (char c : t.text) {
+      if (c >= '0' && c <= '9') digits = true;
+      else if (c == '.' && !point) point = true;
+      else number = false;
+    }
+    if (!number || !digits) fail("expected a distance after 'within', not '" + t.text + "'", notes);
+    double d = std::strtod(t.text.c_str(), nullptr);
+    if (!std::isfinite(d) || d > 1e12) fail("the distance '" + t.text + "' is too large", notes);
+    ++pos_;
+    return d;
   }
 
   // ---- conditions: clauses joined by and/or/not ----

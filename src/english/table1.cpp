@@ -33,12 +33,21 @@ namespace mnemo::english {
 
 namespace {
 
+// A locative's key (between$r1$and$r2$, near$r1$50$) as a word of a memory's name: between_r1_and_r2.
+std::string name_word(const std::string& name) {
+  std::string out;
+  for (char c : name) out += c == '$' ? '_' : c;
+  while (name.find('$') != std::string::npos && !out.empty() && out.back() == '_') out.pop_back();
+  return out;
+}
+
 void atom_names(const Formula& f, const Vocabulary& v, std::vector<std::string>& out) {
   for_each_atom(f, [&](int var, bool) {
     if (v[var].kind == PropKind::Memory || v[var].kind == PropKind::Stay) return;
+    std::string word = name_word(v[var].name);
     for (const auto& n : out)
-      if (n == v[var].name) return;
-    out.push_back(v[var].name);
+      if (n == word) return;
+    out.push_back(word);
   });
 }
 

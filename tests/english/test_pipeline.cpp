@@ -94,20 +94,11 @@ std::string corpus(const std::string& rel) { return std::string(MNEMO_SHARED_DIR
 TEST(Corpus, EverySpecCompilesOrSaysWhyNot) {
   if (!std::filesystem::exists(corpus(""))) GTEST_SKIP() << "no LTLMoP corpus at " << corpus("");
   for (const char* rel : {"DeliverMeals/meals.spec", "firefighting/firefighting.spec", "lineFollower/linefollower.spec",
-                          "robotWaiter/robotWaiter.spec", "unsynth/unsynth_simple.spec"}) {
+                          "robotWaiter/robotWaiter.spec", "unsynth/unsynth_simple.spec", "grocery/grocery.spec"}) {
     SCOPED_TRACE(rel);
     CompiledTask t = compile_task(corpus(rel));
     EXPECT_FALSE(t.sentences.empty());
     EXPECT_EQ(t.grammar, Grammar::Structured);
-  }
-  // grocery speaks of "between r1 and r2": a located "not supported yet"
-  try {
-    compile_task(corpus("grocery/grocery.spec"));
-    ADD_FAILURE() << "grocery compiled";
-  } catch (const InputError& e) {
-    EXPECT_NE(e.diagnostic().message.find("locatives are not supported yet"), std::string::npos);
-    EXPECT_EQ(e.diagnostic().where.line, 58);
-    EXPECT_EQ(e.diagnostic().where.column, 49);
   }
   // CleanRooms names a region file that is not in the corpus (iRobotCreate.regions)
   try {
@@ -119,11 +110,17 @@ TEST(Corpus, EverySpecCompilesOrSaysWhyNot) {
   }
 }
 
-TEST(Corpus, FreeSpaceBecomesTheRegionOthersAsLtlmopDecomposes) {
+TEST(Corpus, FreeSpaceBecomesThePiecesOfOthersAsLtlmopDecomposes) {
   if (!std::filesystem::exists(corpus(""))) GTEST_SKIP() << "no LTLMoP corpus at " << corpus("");
-  // meals.regions: kitchen, r1, r2 in open space (LTLMoP's RegionMapping: others = p5, ..., p16)
-  EXPECT_EQ(compile_task(corpus("DeliverMeals/meals.spec")).regions,
-            (std::vector<std::string>{"kitchen", "r2", "r1", "others"}));
+  // meals.regions: kitchen, r1, r2 in open space (LTLMoP's RegionMapping: others = p5, ..., p16,
+  // convex pieces; ours are not made convex): the named regions keep their codes 0 .. 2.
+  CompiledTask meals = compile_task(corpus("DeliverMeals/meals.spec"));
+  ASSERT_GE(meals.regions.size(), 4u);
+  EXPECT_EQ(std::vector<std::string>(meals.regions.begin(), meals.regions.begin() + 3),
+            (std::vector<std::string>{"kitchen", "r2", "r1"}));
+  int others = meals.decomposition.find("others");
+  ASSERT_GE(others, 0);
+  EXPECT_EQ(meals.decomposition.names[static_cast<std::size_t>(others)].pieces.size(), meals.regions.size() - 3);
   // floorplan.regions is covered by its rooms and walls (RegionMapping: others = nothing)
   EXPECT_EQ(compile_task(corpus("firefighting/firefighting.spec")).regions.size(), 6u);
   // the restaurant says decompose: False

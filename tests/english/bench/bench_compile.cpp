@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "english/compile.hpp"
-#include "english/free_space.hpp"
 
 namespace {
 
@@ -22,6 +21,7 @@ std::vector<std::pair<std::string, std::string>> tasks() {
       {"linefollower", corpus + "lineFollower/linefollower.spec"},
       {"robotWaiter", corpus + "robotWaiter/robotWaiter.spec"},
       {"unsynth_simple", corpus + "unsynth/unsynth_simple.spec"},
+      {"grocery", corpus + "grocery/grocery.spec"},
   };
   std::erase_if(out, [](const auto& t) { return !std::filesystem::exists(t.second); });
   return out;
@@ -41,8 +41,6 @@ void compile_from_files(benchmark::State& state, const std::string& path) {
 void compile_in_memory(benchmark::State& state, const std::string& path) {
   auto file = mnemo::ltlmop::read_spec_file(path);
   auto map = mnemo::ltlmop::read_region_map(file.region_path());
-  if (file.compile_options.count("decompose") == 0 || file.compile_options["decompose"] != "False")
-    mnemo::english::add_free_space(map);
   for (auto _ : state) benchmark::DoNotOptimize(mnemo::english::compile_spec(file, map));
 }
 

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
@@ -30,7 +31,7 @@ double peak_mib() {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: mnemo-bench FILE.slugsin [--extract] [--robotics] [--stats]\n");
+  std::fprintf(stderr, "usage: mnemo-bench FILE.slugsin [--extract] [--robotics] [--stats] [--cluster-nodes N] [--reorder-once]\n");
   return 2;
 }
 
@@ -44,6 +45,8 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[a], "--extract")) extract = true;
     else if (!std::strcmp(argv[a], "--robotics")) options.semantics = mnemo::InitSemantics::Robotics;
     else if (!std::strcmp(argv[a], "--stats")) stats = true;
+    else if (!std::strcmp(argv[a], "--reorder-once")) options.reorder_after_encoding = true;
+    else if (!std::strcmp(argv[a], "--cluster-nodes") && a + 1 < argc) options.cluster_nodes = std::atoi(argv[++a]);
     else if (argv[a][0] == '-' || !file.empty()) return usage();
     else file = argv[a];
   }

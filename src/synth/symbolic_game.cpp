@@ -7,6 +7,34 @@ namespace mnemo {
 
 namespace {
 
+// The top-level conjuncts of a formula (an And tree read as its leaves).
+void collect_conjuncts(const Formula& f, std::vector<Formula>& out) {
+  std::vector<const Formula*> stack{&f};
+  while (!stack.empty()) {
+    const Formula& g = *stack.back();
+    stack.pop_back();
+    if (g->op == Op::And) {
+      stack.push_back(&g->rhs);
+      stack.push_back(&g->lhs);
+    } else {
+      out.push_back(g);
+    }
+  }
+}
+
+// A balanced tree of conjunctions keeps the intermediate products small; conjoining thousands of
+// requirements one by one onto a growing relation costs more.
+bdd conjoin(std::vector<bdd> layer) {
+  if (layer.empty()) return bddtrue;
+  while (layer.size() > 1) {
+    std::vector<bdd> next;
+    for (std::size_t k = 0; k + 1 < layer.size(); k += 2) next.push_back(layer[k] & layer[k + 1]);
+    if (layer.size() % 2) next.push_back(layer.back());
+    layer = std::move(next);
+  }
+  return layer.front();
+}
+
 bdd cube(const std::vector<int>& props, bool primed) {
   bdd c = bddtrue;
   for (int k : props) c &= bdd_ithvar(primed ? BddManager::primed(k) : BddManager::unprimed(k));
@@ -28,24 +56,24 @@ SymbolicGame::SymbolicGame(const Gr1Spec& s) : spec(s) {
   next_outputs = cube(spec.outputs(), true);
 
   EncodeMemo memo;
-  // A balanced tree of conjunctions keeps the intermediate products small; conjoining thousands of
-  // requirements one by one onto a growing relation costs more.
-  auto conjoin = [&](Part p) {
-    std::vector<bdd> layer;
-    for (const Requirement& q : spec[p]) layer.push_back(encode(q.formula, memo));
-    if (layer.empty()) return bdd(bddtrue);
-    while (layer.size() > 1) {
-      std::vector<bdd> next;
-      for (std::size_t k = 0; k + 1 < layer.size(); k += 2) next.push_back(layer[k] & layer[k + 1]);
-      if (layer.size() % 2) next.push_back(layer.back());
-      layer = std::move(next);
-    }
-    return layer.front();
+  auto requirements = [&](Part p) {
+    std::vector<bdd> r;
+    for (const Requirement& q : spec[p]) r.push_back(encode(q.formula, memo));
+    return r;
   };
-  env_init = conjoin(Part::EnvInit);
-  sys_init = conjoin(Part::SysInit);
-  env_trans = conjoin(Part::EnvTrans);
-  sys_trans = conjoin(Part::SysTrans);
+  auto conjuncts = [&](Part p) {
+    std::vector<Formula> leaves;
+    for (const Requirement& q : spec[p]) collect_conjuncts(q.formula, leaves);
+    std::vector<bdd> r;
+    for (const Formula& f : leaves) r.push_back(encode(f, memo));
+    return r;
+  };
+  env_init = conjoin(requirements(Part::EnvInit));
+  sys_init = conjoin(requirements(Part::SysInit));
+  env_conjuncts_ = conjuncts(Part::EnvTrans);
+  sys_conjuncts_ = conjuncts(Part::SysTrans);
+  env_trans = conjoin(env_conjuncts_);
+  sys_trans = conjoin(sys_conjuncts_);
   for (const Formula& f : spec.livenesses(Part::EnvLiveness)) env_liveness.push_back(encode(f, memo));
   for (const Formula& f : spec.livenesses(Part::SysLiveness)) sys_liveness.push_back(encode(f, memo));
 }
@@ -91,10 +119,27 @@ bdd SymbolicGame::encode(const Formula& root, EncodeMemo& done) {
 bdd SymbolicGame::prime(const bdd& current) const { return bdd_replace(current, to_next_); }
 bdd SymbolicGame::unprime(const bdd& next) const { return bdd_replace(next, to_current_); }
 
+void SymbolicGame::partition_transitions(int max_cluster_nodes) {
+  std::vector<int> primed_inputs, primed_outputs;
+  for (int k : spec.inputs()) primed_inputs.push_back(BddManager::primed(k));
+  for (int k : spec.outputs()) primed_outputs.push_back(BddManager::primed(k));
+  // A relation within the budget is one cluster: the monolithic relation.
+  if (bdd_nodecount(sys_trans) > max_cluster_nodes)
+    sys_partition_ = TransitionPartition(sys_conjuncts_, primed_outputs, max_cluster_nodes);
+  if (bdd_nodecount(env_trans) > max_cluster_nodes)
+    env_partition_ = TransitionPartition(env_conjuncts_, primed_inputs, max_cluster_nodes);
+  sys_partitioned_ = sys_trans;
+  env_partitioned_ = env_trans;
+}
+
 bdd SymbolicGame::system_can(const bdd& target) const {
+  if (sys_partitioned_ == sys_trans && sys_partition_.clusters() > 1) return sys_partition_.exists_and(target);
   return bdd_appex(sys_trans, target, bddop_and, next_outputs);
 }
 
-bdd SymbolicGame::force(const bdd& can) const { return bdd_appall(env_trans, can, bddop_imp, next_inputs); }
+bdd SymbolicGame::force(const bdd& can) const {
+  if (env_partitioned_ == env_trans && env_partition_.clusters() > 1) return env_partition_.forall_implies(can);
+  return bdd_appall(env_trans, can, bddop_imp, next_inputs);
+}
 
 }  // namespace mnemo

@@ -18,6 +18,7 @@
 
 #include "gr1/spec.hpp"
 #include "synth/bdd_manager.hpp"
+#include "synth/transition_partition.hpp"
 
 namespace mnemo {
 
@@ -45,6 +46,14 @@ class SymbolicGame {
   bdd system_can(const bdd& target) const;
   bdd force(const bdd& system_can) const;
 
+  // Keeps rho_s and rho_e also as conjunctive partitions of their requirements' top-level conjuncts
+  // (transition_partition.hpp), clusters of at most `max_cluster_nodes` nodes, which system_can and
+  // force then use. A later assignment to env_trans or sys_trans (a game over some requirements
+  // only) is noticed, and the monolithic relation used again.
+  void partition_transitions(int max_cluster_nodes);
+  const TransitionPartition& sys_partition() const { return sys_partition_; }
+  const TransitionPartition& env_partition() const { return env_partition_; }
+
   const Gr1Spec& spec;
   bdd env_init, sys_init, env_trans, sys_trans;
   std::vector<bdd> env_liveness, sys_liveness;  // never empty (an empty list is one `true`)
@@ -52,6 +61,9 @@ class SymbolicGame {
   bdd next_inputs, next_outputs;                // cubes of the primed ones
 
  private:
+  std::vector<bdd> env_conjuncts_, sys_conjuncts_;
+  TransitionPartition env_partition_, sys_partition_;
+  bdd env_partitioned_ = bddfalse, sys_partitioned_ = bddfalse;  // the relations they partition
   bddPair* to_next_ = nullptr;
   bddPair* to_current_ = nullptr;
 };

@@ -24,6 +24,12 @@ namespace mnemo {
 struct SynthesisOptions {
   InitSemantics semantics = InitSemantics::Standard;
   bool extract_controller = true;
+  // Node budget of one cluster of the partitioned transition relations (transition_partition.hpp);
+  // 0 keeps them monolithic. 2000 measured best of 0/1000/2000/5000 on the quick corpus (genbuf_03
+  // 0.8 -> 0.1 s, moving_obstacle_32x32_11 4.1 -> 1.9 s; the rest within noise).
+  int cluster_nodes = 2000;
+  // One explicit SIFT reordering once the relations are built (before they are partitioned).
+  bool reorder_after_encoding = false;
 };
 
 // Figures for `mnemo synth --stats`: one line each, in the order measured.

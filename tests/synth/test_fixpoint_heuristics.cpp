@@ -1,4 +1,4 @@
-// The fixpoint's heuristics (recycling, X within Z) change how fast, never what: the same winning
+// The fixpoint's heuristics (recycling, X within Z, partitioned relations) change how fast, never what: the same winning
 // region, on every quick corpus specification, for all four combinations; and the same strategy
 // layers in the last round.
 #include <gtest/gtest.h>
@@ -43,6 +43,19 @@ TEST(FixpointHeuristics, SameWinningRegionAndLayers) {
         // In the last round every layer consists of winning states, so the heuristics keep them.
         EXPECT_EQ(w.goals[j].y, reference.goals[j].y) << name << " goal " << j;
         EXPECT_EQ(w.goals[j].x, reference.goals[j].x) << name << " goal " << j;
+      }
+    }
+    // Partitioned transition relations, from one conjunct per cluster to large clusters.
+    for (int budget : {1, 2000}) {
+      game.partition_transitions(budget);
+      FixpointOptions o = plain;
+      o.recycle = o.x_within_z = true;
+      const WinningRegion w = winning_region(game, o);
+      EXPECT_EQ(w.z, reference.z) << name << " partitioned " << budget;
+      ASSERT_EQ(w.goals.size(), reference.goals.size()) << name;
+      for (std::size_t j = 0; j < w.goals.size(); ++j) {
+        EXPECT_EQ(w.goals[j].y, reference.goals[j].y) << name << " goal " << j << " partitioned " << budget;
+        EXPECT_EQ(w.goals[j].x, reference.goals[j].x) << name << " goal " << j << " partitioned " << budget;
       }
     }
   }

@@ -2,11 +2,13 @@
 # The slugsin benchmark: mnemo's GR(1) engine against slugs' reference figures on the 118 specs of
 # shared/bench/slugsin/ (realizability only, standard semantics, 60 s timeout each).
 #
-#   bash bench/run-slugsin.sh [DRIVER] [--extract] [--only REGEX]
+#   bash bench/run-slugsin.sh [DRIVER] [--extract] [--only REGEX] [--cpu-limit]
 #
 # DRIVER is mnemo-bench, or the mnemo command (then mnemo-bench next to it, in bench/ of the same
 # build folder, is used when present; otherwise `mnemo synth SPEC --realizability-only`).
 # --extract also times controller extraction on the realizable specs that finish.
+# --cpu-limit makes the 60 s a limit on CPU seconds (ulimit -t; wall stops at 5x that), for a
+# machine shared with other work, where wall seconds say more about the load than the engine.
 # Prints a table, then the totals the engine's targets are stated in.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -15,11 +17,12 @@ corpus=$shared/bench/slugsin
 reference=$shared/bench/slugs-reference.tsv
 limit=${MNEMO_BENCH_TIMEOUT:-60}
 
-driver="" extract=0 only=""
+driver="" extract=0 only="" cpu_limit=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --extract) extract=1 ;;
     --only) only=$2; shift ;;
+    --cpu-limit) cpu_limit=1 ;;
     *) driver=$1 ;;
   esac
   shift
@@ -34,12 +37,15 @@ fi
 
 # One run: prints "verdict seconds peak_mib extraction_seconds states cpu_seconds" ("-" where not
 # measured). CPU seconds are shown beside wall seconds because the machine may be shared.
+limited() {
+  if [ $cpu_limit = 1 ]; then (ulimit -t "$limit"; exec timeout $((5 * limit)) "$@"); else timeout "$limit" "$@"; fi
+}
 run_one() {
   local spec=$1 out rc verdict seconds mib
   if [ $mode = bench ]; then
     local flags=""
     [ $extract = 1 ] && flags=--extract
-    out=$(timeout "$limit" "$driver" "$spec" $flags 2>/dev/null); rc=$?
+    out=$(limited "$driver" "$spec" $flags 2>/dev/null); rc=$?
     if [ $rc -ge 124 ] || [ -z "$out" ]; then echo "timeout - - - - -"; return; fi
     verdict=$(sed -n 's/^RESULT: \([a-z]*\).*/\1/p' <<<"$out")
     seconds=$(grep -o ' seconds=[0-9.]*' <<<"$out" | head -1 | cut -d= -f2)
@@ -50,7 +56,7 @@ run_one() {
     echo "$verdict $seconds $mib ${with:--} ${states:--} ${cpu:--}"
   else
     local tmp; tmp=$(mktemp)
-    out=$(/usr/bin/time -f '%e %M' -o "$tmp" timeout "$limit" "$driver" synth "$spec" --realizability-only 2>/dev/null); rc=$?
+    out=$(limited /usr/bin/time -f '%e %M' -o "$tmp" "$driver" synth "$spec" --realizability-only 2>/dev/null); rc=$?
     read -r seconds kib < "$tmp"; rm -f "$tmp"
     verdict=$(sed -n 's/^RESULT: \([a-z]*\).*/\1/p' <<<"$out")
     if [ $rc -ge 124 ] || [ -z "$verdict" ]; then echo "timeout - - - - -"; return; fi

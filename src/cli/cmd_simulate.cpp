@@ -10,7 +10,6 @@
 #include "draw/outputs.hpp"
 #include "english/compile.hpp"
 #include "exec/task_model.hpp"
-#include "ltlmop/region_map.hpp"
 #include "sim/places.hpp"
 #include "sim/report.hpp"
 #include "sim/scenario.hpp"
@@ -29,19 +28,6 @@ struct SimulateArgs {
   bool realtime = false;
 };
 
-// A compiler that has not cut the map (no pieces): the regions as drawn are the pieces.
-decompose::Decomposition as_drawn(const ltlmop::RegionMap& map) {
-  decompose::Decomposition d;
-  d.original = d.pieces = map;
-  for (int r : map.proposition_regions()) {
-    d.names.push_back({map.regions[static_cast<std::size_t>(r)].name, map.regions[static_cast<std::size_t>(r)].name, false,
-                       map.regions[static_cast<std::size_t>(r)].where, {d.piece_count()}});
-    d.covered_by.push_back({d.piece_count()});
-    d.piece_region.push_back(r);
-  }
-  return d;
-}
-
 int run_simulate(const SimulateArgs& args) {
   english::CompileOptions compile_options;
   compile_options.stay_there = !args.no_stay_there;
@@ -50,8 +36,7 @@ int run_simulate(const SimulateArgs& args) {
   sim::Scenario scenario = sim::read_scenario(args.scenario);
   // The controller runs on the pieces of the map (regions may overlap; locatives and the free
   // space `others` are pieces of their own); the scenario names the user's places over them.
-  decompose::Decomposition d = task.decomposition;
-  if (d.piece_region.empty()) d = as_drawn(ltlmop::read_region_map(task.file.region_path()));
+  const decompose::Decomposition& d = task.decomposition;
   const std::vector<sim::Place> places = sim::places_of(d);
 
   SynthesisResult synthesis = synthesize(task.spec, {InitSemantics::Robotics, true});
@@ -69,8 +54,7 @@ int run_simulate(const SimulateArgs& args) {
   options.spec = &task.spec;
   options.places = &places;
   sim::SimulationResult run =
-      sim::simulate(*synthesis.controller, task.decomposition.piece_region.empty() ? task_execution_model(task, d.pieces) : task_execution_model(task),
-                    d.pieces, std::move(scenario), options);
+      sim::simulate(*synthesis.controller, task_execution_model(task), d.pieces, std::move(scenario), options);
 
   std::cout << sim::summary_text(run, d.pieces);
   for (const std::string& file : draw::write_simulation_outputs(args.out, run, d)) std::cout << "wrote " << file << "\n";

@@ -16,3 +16,8 @@ mnemo_test(sim_task_tests
 mnemo_test(sim_demonstration_tests
   SOURCES test_demonstration.cpp
   DEPS mnemo_exec_task mnemo_ltlmop mnemo_sim mnemo_synth)
+
+# Issue #6: the locatives example over its decomposed map, and corpus tasks over their free space.
+mnemo_test(sim_locatives_tests
+  SOURCES test_locatives.cpp
+  DEPS mnemo_exec_task mnemo_ltlmop mnemo_sim mnemo_synth mnemo_io)

@@ -25,7 +25,7 @@ struct Restaurant {
     english::CompileOptions options;
     options.stay_there = stay_there;
     task = english::compile_task(kExamples + "restaurant.spec", options);
-    map = ltlmop::read_region_map(task.file.region_path());
+    map = task.decomposition.pieces;  // the map the controller runs on (as drawn: `decompose: False`)
     SynthesisResult s = synthesize(task.spec, {InitSemantics::Robotics, true});
     if (!s.realizable || !s.controller) throw std::runtime_error("the restaurant should be realizable");
     controller = std::move(*s.controller);
@@ -35,7 +35,7 @@ struct Restaurant {
     sim::SimulationOptions options;
     options.spec = &task.spec;
     options.seed = seed;
-    return sim::simulate(controller, task_execution_model(task, map), map, scenario, options);
+    return sim::simulate(controller, task_execution_model(task), map, scenario, options);
   }
 };
 

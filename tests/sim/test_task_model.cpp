@@ -12,8 +12,8 @@ namespace {
 
 TEST(TaskModel, TheCompiledRestaurantNamesEveryColumnOnce) {
   auto task = english::compile_task(std::string(MNEMO_SOURCE_DIR) + "/examples/restaurant/restaurant.spec");
-  auto map = ltlmop::read_region_map(task.file.region_path());
-  ExecutionModel m = task_execution_model(task, map);
+  const auto& map = task.decomposition.pieces;
+  ExecutionModel m = task_execution_model(task);
   EXPECT_EQ(m.sensors, (std::vector<std::string>{"truck", "customer", "order"}));
   EXPECT_EQ(m.actions, (std::vector<std::string>{"wear_tux"}));
   EXPECT_EQ(m.memory.size(), task.memories.size());
@@ -36,7 +36,7 @@ TEST(TaskModel, TheCompiledRestaurantNamesEveryColumnOnce) {
 // orders and trucks: the monitor finds no step breaking the safety, the goals keep being reached.
 TEST(TaskModel, TheSynthesizedRestaurantRunsTenMinutesWithoutAViolation) {
   auto task = english::compile_task(std::string(MNEMO_SOURCE_DIR) + "/examples/restaurant/restaurant.spec");
-  auto map = ltlmop::read_region_map(task.file.region_path());
+  const auto& map = task.decomposition.pieces;
   auto synth = synthesize(task.spec, {InitSemantics::Robotics, true});
   ASSERT_TRUE(synth.realizable && synth.controller);
   auto scenario = sim::parse_scenario(R"({"duration": 600, "start": {"region": "entrance"}, "events": [
@@ -47,7 +47,7 @@ TEST(TaskModel, TheSynthesizedRestaurantRunsTenMinutesWithoutAViolation) {
   sim::SimulationOptions options;
   options.spec = &task.spec;
   options.seed = 11;
-  auto r = sim::simulate(*synth.controller, task_execution_model(task, map), map, scenario, options);
+  auto r = sim::simulate(*synth.controller, task_execution_model(task), map, scenario, options);
   EXPECT_TRUE(r.violations.empty()) << r.violations.front().requirement << " at " << r.violations.front().time;
   EXPECT_GT(r.goals.size(), 5u);
   EXPECT_GT(r.memory_changes.size(), 3u);

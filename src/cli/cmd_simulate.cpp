@@ -10,6 +10,7 @@
 #include "draw/outputs.hpp"
 #include "english/compile.hpp"
 #include "exec/task_model.hpp"
+#include "sim/geometry.hpp"
 #include "sim/places.hpp"
 #include "sim/report.hpp"
 #include "sim/scenario.hpp"
@@ -38,6 +39,12 @@ int run_simulate(const SimulateArgs& args) {
   // space `others` are pieces of their own); the scenario names the user's places over them.
   const decompose::Decomposition& d = task.decomposition;
   const std::vector<sim::Place> places = sim::places_of(d);
+  const ExecutionModel model = task_execution_model(task);
+  {  // the scenario's names and start, checked before the synthesis too
+    sim::Scenario probe = scenario;
+    const sim::MapGeometry geometry(d.pieces);
+    sim::check_scenario(probe, model, geometry, places);
+  }
 
   SynthesisResult synthesis = synthesize(task.spec, {InitSemantics::Robotics, true});
   if (!synthesis.realizable) {
@@ -54,7 +61,7 @@ int run_simulate(const SimulateArgs& args) {
   options.spec = &task.spec;
   options.places = &places;
   sim::SimulationResult run =
-      sim::simulate(*synthesis.controller, task_execution_model(task), d.pieces, std::move(scenario), options);
+      sim::simulate(*synthesis.controller, model, d.pieces, std::move(scenario), options);
 
   std::cout << sim::summary_text(run, d.pieces);
   for (const std::string& file : draw::write_simulation_outputs(args.out, run, d)) std::cout << "wrote " << file << "\n";

@@ -3,7 +3,9 @@
 // A sentence ends at a period (not one inside a word) or at the end of its line, as in LTLMoP (one
 // sentence a line) and in the paper's Listing 2 (sentences ended by periods). `#` starts a comment
 // that runs to the end of the line. Words are letters, digits, `_` and an apostrophe inside a word
-// (`don't`); commas and parentheses are tokens of their own. Anything else is a located InputError.
+// (`don't`); commas and parentheses are tokens of their own; a minus sign only right after `within`
+// (so that `within -3 of r` is told that a distance cannot be negative). Anything else is a located
+// InputError.
 #pragma once
 
 #include <string>

@@ -61,19 +61,15 @@ SymbolicGame::SymbolicGame(const Gr1Spec& s) : spec(s) {
     for (const Requirement& q : spec[p]) r.push_back(encode(q.formula, memo));
     return r;
   };
-  auto conjuncts = [&](Part p) {
-    std::vector<Formula> leaves;
-    for (const Requirement& q : spec[p]) collect_conjuncts(q.formula, leaves);
-    std::vector<bdd> r;
-    for (const Formula& f : leaves) r.push_back(encode(f, memo));
-    return r;
-  };
+  // The relations are built from whole requirements, as before partitions existed: conjoining
+  // the top-level conjuncts instead led the reorderings elsewhere (lift50: rho_e 431 -> 13 013 nodes,
+  // 1.2 -> 2.5 s). The conjuncts are kept as formulas for partition_transitions.
+  for (const Requirement& q : spec[Part::EnvTrans]) collect_conjuncts(q.formula, env_conjuncts_);
+  for (const Requirement& q : spec[Part::SysTrans]) collect_conjuncts(q.formula, sys_conjuncts_);
   env_init = conjoin(requirements(Part::EnvInit));
   sys_init = conjoin(requirements(Part::SysInit));
-  env_conjuncts_ = conjuncts(Part::EnvTrans);
-  sys_conjuncts_ = conjuncts(Part::SysTrans);
-  env_trans = conjoin(env_conjuncts_);
-  sys_trans = conjoin(sys_conjuncts_);
+  env_trans = conjoin(requirements(Part::EnvTrans));
+  sys_trans = conjoin(requirements(Part::SysTrans));
   for (const Formula& f : spec.livenesses(Part::EnvLiveness)) env_liveness.push_back(encode(f, memo));
   for (const Formula& f : spec.livenesses(Part::SysLiveness)) sys_liveness.push_back(encode(f, memo));
 }
@@ -123,11 +119,17 @@ void SymbolicGame::partition_transitions(int max_cluster_nodes) {
   std::vector<int> primed_inputs, primed_outputs;
   for (int k : spec.inputs()) primed_inputs.push_back(BddManager::primed(k));
   for (int k : spec.outputs()) primed_outputs.push_back(BddManager::primed(k));
+  EncodeMemo memo;
+  auto encoded = [&](const std::vector<Formula>& fs) {
+    std::vector<bdd> r;
+    for (const Formula& f : fs) r.push_back(encode(f, memo));
+    return r;
+  };
   // A relation within the budget is one cluster: the monolithic relation.
   if (bdd_nodecount(sys_trans) > max_cluster_nodes)
-    sys_partition_ = TransitionPartition(sys_conjuncts_, primed_outputs, max_cluster_nodes);
+    sys_partition_ = TransitionPartition(encoded(sys_conjuncts_), primed_outputs, max_cluster_nodes);
   if (bdd_nodecount(env_trans) > max_cluster_nodes)
-    env_partition_ = TransitionPartition(env_conjuncts_, primed_inputs, max_cluster_nodes);
+    env_partition_ = TransitionPartition(encoded(env_conjuncts_), primed_inputs, max_cluster_nodes);
   sys_partitioned_ = sys_trans;
   env_partitioned_ = env_trans;
 }

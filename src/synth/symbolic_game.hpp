@@ -61,7 +61,7 @@ class SymbolicGame {
   bdd next_inputs, next_outputs;                // cubes of the primed ones
 
  private:
-  std::vector<bdd> env_conjuncts_, sys_conjuncts_;
+  std::vector<Formula> env_conjuncts_, sys_conjuncts_;  // top-level conjuncts of the requirements
   TransitionPartition env_partition_, sys_partition_;
   bdd env_partitioned_ = bddfalse, sys_partitioned_ = bddfalse;  // the relations they partition
   bddPair* to_next_ = nullptr;

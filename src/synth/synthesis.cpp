@@ -44,6 +44,8 @@ SynthesisResult synthesize(const Gr1Spec& spec, const SynthesisOptions& options)
     stat("bdd.rho_e.clusters", static_cast<double>(game.env_partition().clusters()));
     stat("bdd.rho_s.clusters", static_cast<double>(game.sys_partition().clusters()));
     stat("bdd.rho_s.largest_cluster_nodes", game.sys_partition().largest_cluster_nodes());
+    stat("bdd.rho_s.cluster_nodes", game.sys_partition().total_cluster_nodes());
+    stat("bdd.rho_e.cluster_nodes", game.env_partition().total_cluster_nodes());
 
     start = Clock::now();
     FixpointOptions fixpoint;

@@ -129,3 +129,13 @@ int TransitionPartition::largest_cluster_nodes() const {
 }
 
 }  // namespace mnemo
+
+namespace mnemo {
+
+int TransitionPartition::total_cluster_nodes() const {
+  int n = 0;
+  for (const bdd& c : clusters_) n += bdd_nodecount(c);
+  return n;
+}
+
+}  // namespace mnemo

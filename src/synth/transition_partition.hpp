@@ -30,6 +30,7 @@ class TransitionPartition {
 
   std::size_t clusters() const { return clusters_.size(); }
   int largest_cluster_nodes() const;
+  int total_cluster_nodes() const;  // the sum of the clusters' sizes
 
  private:
   bdd free_cube_ = bddtrue;  // V_0

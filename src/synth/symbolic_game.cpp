@@ -126,6 +126,7 @@ void SymbolicGame::partition_transitions(int max_cluster_nodes) {
     return r;
   };
   // A relation within the budget is one cluster: the monolithic relation.
+  sys_partition_ = env_partition_ = TransitionPartition();
   if (bdd_nodecount(sys_trans) > max_cluster_nodes)
     sys_partition_ = TransitionPartition(encoded(sys_conjuncts_), primed_outputs, max_cluster_nodes);
   if (bdd_nodecount(env_trans) > max_cluster_nodes)

@@ -4,9 +4,9 @@ mnemo_library(mnemo_decompose
   DEPS mnemo_ltlmop mnemo_diag Boost::headers)
 # Boost 1.74's Geometry includes a deprecated header of its own; its pragma message is noise.
 # NO_ROBUSTNESS: Boost 1.74 rescales coordinates to integers inside every boolean operation, which
-# moves the input's own vertices by ~1e-6 and makes pieces touching at nearly one point overlap;
-# later Boost versions turned it off by default. PUBLIC, so that every user of these operations in
-# one program instantiates them the same way.
+# moves even the input's own vertices by ~1e-6, so areas no longer add up and pieces touching
+# nearly at a point overlap; later Boost versions turned it off by default. PUBLIC, so that every
+# user of these operations in one program instantiates them the same way.
 target_compile_definitions(mnemo_decompose PUBLIC BOOST_ALLOW_DEPRECATED_HEADERS BOOST_GEOMETRY_NO_ROBUSTNESS)
 # GCC 12 warns of uninitialised members deep inside Boost.Geometry's overlay (rescale_policy,
 # envelope of multi-polygons) once inlined at -O2: false positives in Boost's code, not ours.

@@ -47,32 +47,82 @@ BPoint smallest_vertex(const BPolygon& p) {
   return best;
 }
 
-// C ∩ N and C − N, checked: Boost 1.74's overlay now and then loses a part of C that touches N at a
-// vertex. The two sides must add up to C; when they do not, the side computed from the other (C
-// minus the intersection, or C minus the difference) is tried instead.
-bool split(const BPolygon& c, const BMulti& n, BMulti& in, BMulti& out) {
-  const double whole = bg::area(c), tolerance = 1e-9 * whole;
-  auto adds_up = [&] { return std::abs(bg::area(in) + bg::area(out) - whole) <= tolerance; };
+// C ∩ N and C − N, checked: Boost 1.74's overlay now and then loses or doubles a part of C where
+// C and N share vertices or nearly so. A pair is accepted when its areas add up to C's and the
+// intersection's area is the one the union implies (|C| + |N| − |C ∪ N|, a third, independent
+// operation); when the direct pair fails, each side is computed from the other instead.
+bool split(const BPolygon& c, const BMulti& n, BMulti& in, BMulti& out, std::string& why) {
+  const double whole = bg::area(c), tolerance = 1e-9 * (whole + bg::area(n));
+  // |C ∩ N| from unions, part by part (N's parts are disjoint); a union that fails shows as an
+  // impossible area, and then there is no arbiter.
+  double expected_in = 0;
+  bool arbiter = true;
+  for (const auto& part : n) {
+    BMulti joined;
+    bg::union_(c, part, joined);
+    const double common = whole + bg::area(part) - bg::area(joined);
+    arbiter = arbiter && common >= -tolerance && common <= std::min(whole, bg::area(part)) + tolerance;
+    expected_in += common;
+  }
+  auto good = [&](const BMulti& i, const BMulti& o) {
+    return std::abs(bg::area(i) + bg::area(o) - whole) <= tolerance &&
+           (!arbiter || std::abs(bg::area(i) - expected_in) <= tolerance);
+  };
   bg::intersection(c, n, in);
   clean(in);
   bg::difference(c, n, out);
   clean(out);
-  if (adds_up()) return true;
+  // Without an arbiter a wrong pair can add up (nothing in, all out): fail, and let the caller
+  // move N a little.
+  if (!arbiter) {
+    why = "a union failed";
+    return false;
+  }
+  if (good(in, out)) return true;
   BMulti other;
   bg::difference(c, in, other);
   clean(other);
-  if (std::abs(bg::area(in) + bg::area(other) - whole) <= tolerance) {
+  if (good(in, other)) {
     out = std::move(other);
     return true;
   }
   other.clear();
   bg::difference(c, out, other);
   clean(other);
-  if (std::abs(bg::area(other) + bg::area(out) - whole) <= tolerance) {
+  if (good(other, out)) {
     in = std::move(other);
     return true;
   }
+  why = "C " + std::to_string(whole) + " in " + std::to_string(bg::area(in)) + " out " + std::to_string(bg::area(out)) +
+        " expected in " + std::to_string(expected_in);
   return false;
+}
+
+// Every cell C split into the parts of C ∩ N and of C − N (into next); false when a split fails.
+bool step(std::vector<Cell>& cells, const BMulti& area, int n, const Dust& dust, std::vector<Cell>& next,
+          std::string& why) {
+  const BBox box = bg::return_envelope<BBox>(area);
+  for (const Cell& cell : cells) {
+    if (!bg::intersects(bg::return_envelope<BBox>(cell.area), box)) {
+      next.push_back(cell);
+      continue;
+    }
+    BMulti in, out;
+    if (!split(cell.area, area, in, out, why)) return false;
+    if (dust.all(in)) {
+      next.push_back(cell);
+      continue;
+    }
+    std::vector<int> covered = cell.covered;
+    covered.push_back(n);
+    if (dust.all(out)) {
+      next.push_back({cell.area, std::move(covered)});
+      continue;
+    }
+    for (auto& p : in) next.push_back({std::move(p), covered});
+    for (auto& p : out) next.push_back({std::move(p), cell.covered});
+  }
+  return true;
 }
 
 // The universe cut by each name area in turn: every cell C becomes the parts of C ∩ N and of
@@ -81,29 +131,23 @@ std::vector<Cell> arrangement(const BMulti& universe, const std::vector<BMulti>&
   std::vector<Cell> cells;
   for (const auto& p : universe) cells.push_back({p, {}});
   for (std::size_t n = 0; n < areas.size(); ++n) {
-    const BBox box = bg::return_envelope<BBox>(areas[n]);
+    // Boost fails where a cell and N share vertices exactly or nearly; N moved by a few
+    // ten-millionths of the map (far below shared_edges' tolerance) no longer does.
     std::vector<Cell> next;
-    for (Cell& cell : cells) {
-      if (!bg::intersects(bg::return_envelope<BBox>(cell.area), box)) {
-        next.push_back(std::move(cell));
-        continue;
+    std::string why;
+    for (int attempt = 0; attempt < 4; ++attempt) {
+      BMulti area = areas[n];
+      if (attempt > 0) {
+        const double shift = 1e-7 * attempt * dust.width * 1e6;
+        BMulti moved;
+        bg::transform(area, moved, bg::strategy::transform::translate_transformer<double, 2, 2>(shift, 0.618 * shift));
+        area = std::move(moved);
       }
-      BMulti in, out;
-      if (!split(cell.area, areas[n], in, out)) {
-        throw std::runtime_error("Boost.Geometry could not split a piece of the map: its areas do not add up");
+      if (step(cells, area, static_cast<int>(n), dust, next, why)) break;
+      next.clear();
+      if (attempt == 3) {
+        throw std::runtime_error("Boost.Geometry could not split a piece of the map: its areas do not add up: " + why);
       }
-      if (dust.all(in)) {
-        next.push_back(std::move(cell));
-        continue;
-      }
-      std::vector<int> covered = cell.covered;
-      covered.push_back(static_cast<int>(n));
-      if (dust.all(out)) {
-        next.push_back({std::move(cell.area), std::move(covered)});
-        continue;
-      }
-      for (auto& p : in) next.push_back({std::move(p), covered});
-      for (auto& p : out) next.push_back({std::move(p), cell.covered});
     }
     cells = std::move(next);
   }

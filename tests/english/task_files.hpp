@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "english/compile.hpp"
+
 namespace mnemo::english::testing {
 
 inline std::string restaurant_dir() { return std::string(MNEMO_SOURCE_DIR) + "/examples/restaurant"; }
@@ -43,5 +45,22 @@ class TaskDir {
  private:
   std::filesystem::path dir_;
 };
+
+// The error compiling the task `spec` gives (a test failure when it compiles).
+inline Diagnostic error_of(const std::string& spec) {
+  try {
+    compile_task(spec);
+  } catch (const InputError& e) {
+    return e.diagnostic();
+  }
+  ADD_FAILURE() << "compiled without error";
+  return {};
+}
+
+inline bool has_note(const Diagnostic& d, const std::string& piece) {
+  for (const auto& n : d.notes)
+    if (n.find(piece) != std::string::npos) return true;
+  return false;
+}
 
 }  // namespace mnemo::english::testing

@@ -19,6 +19,8 @@ namespace mnemo::english {
 namespace {
 
 using testing::TaskDir;
+using testing::error_of;
+using testing::has_note;
 
 // y grows downward; `lamp` overlaps the corner of `r1`; the rest of the boundary is free space.
 //
@@ -214,22 +216,6 @@ TEST(Pieces, AMapWithoutOverlapsKeepsTheRegionCodesOfTheMapsOrder) {
 }
 
 // ---- errors, at the phrase or at the region's definition ----
-
-Diagnostic error_of(const std::string& spec) {
-  try {
-    compile_task(spec);
-  } catch (const InputError& e) {
-    return e.diagnostic();
-  }
-  ADD_FAILURE() << "compiled without error";
-  return {};
-}
-
-bool has_note(const Diagnostic& d, const std::string& piece) {
-  for (const auto& n : d.notes)
-    if (n.find(piece) != std::string::npos) return true;
-  return false;
-}
 
 TEST(PiecesErrors, ALocativeNamingAnUnknownRegionIsLocatedAtThePhrase) {
   TaskDir d;

@@ -13,6 +13,8 @@ namespace {
 
 using testing::restaurant_dir;
 using testing::TaskDir;
+using testing::error_of;
+using testing::has_note;
 
 std::vector<std::string> memory_names(const CompiledTask& t) {
   std::vector<std::string> out;
@@ -128,22 +130,6 @@ TEST(Corpus, FreeSpaceBecomesThePiecesOfOthersAsLtlmopDecomposes) {
 }
 
 // ---- errors a user will make ----
-
-Diagnostic error_of(const std::string& spec) {
-  try {
-    compile_task(spec);
-  } catch (const InputError& e) {
-    return e.diagnostic();
-  }
-  ADD_FAILURE() << "compiled without error";
-  return {};
-}
-
-bool has_note(const Diagnostic& d, const std::string& piece) {
-  for (const auto& n : d.notes)
-    if (n.find(piece) != std::string::npos) return true;
-  return false;
-}
 
 TEST(Errors, UnknownRegionSaysWhichWhereAndTheClosestName) {
   TaskDir d;

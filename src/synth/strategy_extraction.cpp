@@ -1,9 +1,13 @@
 #include "synth/strategy_extraction.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <functional>
+#include <map>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 
 namespace mnemo {
@@ -14,6 +18,32 @@ namespace {
 // inputs come first, so comparing two such strings orders them by inputs first, lexicographically.
 using Valuation = std::string;
 
+// Controllers have millions of edges; each successor is found, sorted and looked up as a packed
+// key: proposition k at the k-th most significant bit, so that the keys' natural order is the
+// lexicographic order of the Valuations. Up to 64 propositions a key is one machine word; beyond,
+// a string of bytes (up to 120 propositions still in std::string's inline buffer).
+struct WordKeys {
+  using Key = std::uint64_t;
+  static constexpr std::size_t max_props = 64;
+  static Key empty(std::size_t) { return 0; }
+  static bool get(const Key& key, std::size_t k) { return (key >> (63 - k)) & 1; }
+  static void set(Key& key, std::size_t k, bool value) {
+    const Key mask = Key{1} << (63 - k);
+    key = value ? key | mask : key & ~mask;
+  }
+};
+
+struct ByteKeys {
+  using Key = std::string;
+  static Key empty(std::size_t props) { return Key((props + 7) / 8, 0); }
+  static bool get(const Key& key, std::size_t k) { return (static_cast<unsigned char>(key[k / 8]) >> (7 - k % 8)) & 1; }
+  static void set(Key& key, std::size_t k, bool value) {
+    const auto mask = static_cast<unsigned char>(0x80 >> (k % 8));
+    const auto byte = static_cast<unsigned char>(key[k / 8]);
+    key[k / 8] = static_cast<char>(value ? byte | mask : byte & ~mask);
+  }
+};
+
 // Truth of a BDD at a valuation, read in the current state (primed = false) or the next one.
 bool holds(const bdd& f, const Valuation& v, bool primed) {
   BDD node = f.id();
@@ -22,6 +52,18 @@ bool holds(const bdd& f, const Valuation& v, bool primed) {
     bool on_next = var % 2 == 1;
     // A variable of the other state is free: any branch would do, take the low one.
     bool value = on_next == primed && v[static_cast<std::size_t>(var / 2)];
+    node = value ? bdd_high(node) : bdd_low(node);
+  }
+  return node == 1;
+}
+
+// holds() on a packed key.
+template <class Keys>
+bool holds_at(const bdd& f, const typename Keys::Key& v, bool primed) {
+  BDD node = f.id();
+  while (node > 1) {
+    int var = bdd_var(node);
+    bool value = (var % 2 == 1) == primed && Keys::get(v, static_cast<std::size_t>(var / 2));
     node = value ? bdd_high(node) : bdd_low(node);
   }
   return node == 1;
@@ -65,7 +107,10 @@ bdd cube_of(const std::vector<int>& vars, const Valuation& bits) {
   return c;
 }
 
+template <class Keys>
 class Extractor {
+  using Key = typename Keys::Key;
+
  public:
   Extractor(const SymbolicGame& game, const WinningRegion& region) : game_(game), region_(region) {
     const Gr1Spec& spec = game.spec;
@@ -89,6 +134,7 @@ class Extractor {
       next_x_.push_back(std::move(xs));
     }
     by_goal_.resize(region.goals.size());
+    for (const bdd& a : game.env_liveness) not_env_liveness_.push_back(!a);
   }
 
   Controller run(InitSemantics semantics) {
@@ -102,7 +148,8 @@ class Extractor {
     c.states.resize(valuations_.size());
     for (std::size_t s = 0; s < valuations_.size(); ++s) {
       ControllerState& st = c.states[s];
-      st.valuation.assign(valuations_[s].begin(), valuations_[s].end());
+      const Valuation v = unpack(valuations_[s]);
+      st.valuation.assign(v.begin(), v.end());
       st.rank = std::to_string(goal_of_[s]);
       st.successors = std::move(successors_[s]);
     }
@@ -123,7 +170,21 @@ class Extractor {
     });
   }
 
-  int state(const Valuation& v, std::size_t goal) {
+  Key pack(const Valuation& v) const {
+    Key key = Keys::empty(v.size());
+    for (std::size_t k = 0; k < v.size(); ++k) Keys::set(key, k, v[k]);
+    return key;
+  }
+
+  Valuation unpack(const Key& key) const {
+    Valuation v(all_.size(), 0);
+    for (std::size_t k = 0; k < v.size(); ++k) v[k] = Keys::get(key, k);
+    return v;
+  }
+
+  int state(const Valuation& v, std::size_t goal) { return state_of(pack(v), goal); }
+
+  int state_of(const Key& v, std::size_t goal) {
     auto [it, fresh] = by_goal_[goal].emplace(v, static_cast<int>(valuations_.size()));
     if (fresh) {
       valuations_.push_back(v);
@@ -134,7 +195,7 @@ class Extractor {
   }
 
   void expand(std::size_t id) {
-    const Valuation v = valuations_[id];
+    const Valuation v = unpack(valuations_[id]);
     const std::size_t j = goal_of_[id];
     const GoalStrategy& g = region_.goals[j];
     std::size_t r = 0;
@@ -144,57 +205,82 @@ class Extractor {
     while (i < g.x[r].size() && !holds(g.x[r][i], v, false)) ++i;
     if (i == g.x[r].size()) throw std::logic_error("strategy extraction: state outside every X_{j,r,i}");
 
-    // All next inputs at once: the relation over (x', y') of the first possible option ...
+    // What the state's options read of it; states that agree on these have the same successors.
     const bdd here = cube_of(all_, v);
-    const bdd moves = bdd_restrict(game_.sys_trans, here);
-    const bdd to_goal = moves & bdd_restrict(game_.sys_liveness[j], here) & next_z_;
-    const bdd to_lower = moves & next_y_[j][r];
-    const bdd to_same = moves & bdd_restrict(!game_.env_liveness[i], here) & next_x_[j][r][i];
+    const std::array<bdd, 4> local{bdd_restrict(game_.sys_trans, here), bdd_restrict(game_.sys_liveness[j], here),
+                                   bdd_restrict(not_env_liveness_[i], here), bdd_restrict(game_.env_trans, here)};
+    const StepsKey key{j, r, i, local[0].id(), local[1].id(), local[2].id(), local[3].id()};
+    auto known = successors_by_options_.find(key);
+    if (known == successors_by_options_.end()) {
+      pinned_.insert(pinned_.end(), local.begin(), local.end());
+      // The successors' state numbers are the same for every state with these options (j is in the
+      // key): found once, copied after, so that most edges cost no lookup.
+      const std::size_t next_goal = (j + 1) % region_.goals.size();
+      std::vector<int> successors;
+      for (const Step& step : steps_of(local, next_y_[j][r], next_x_[j][r][i]))
+        successors.push_back(state_of(step.next, step.reaches_goal ? next_goal : j));
+      known = successors_by_options_.emplace(key, std::move(successors)).first;
+    }
+    successors_[id] = known->second;
+  }
+
+  struct Step {
+    Key next;
+    bool reaches_goal;
+  };
+
+  // The successors a state's options allow, sorted, from what the options read of the state: rho_s,
+  // J^s_j, !J^e_i and rho_e restricted to it. All next inputs at once: the relation over (x', y') of
+  // the first possible option, made a function of x' by taking each output 0 where some completion
+  // allows it, in declared order.
+  std::vector<Step> steps_of(const std::array<bdd, 4>& local, const bdd& next_lower, const bdd& next_same) const {
+    const auto& [moves, goal_here, unfair_here, env_here] = local;
+    const bdd to_goal = moves & goal_here & next_z_;
+    const bdd to_lower = moves & next_lower;
+    const bdd to_same = moves & unfair_here & next_same;
     const bdd goal_possible = bdd_exist(to_goal, game_.next_outputs);
     const bdd lower_possible = bdd_exist(to_lower, game_.next_outputs);
     const bdd otherwise_same = bdd_apply(to_same, lower_possible, bddop_diff);
     const bdd otherwise_lower = bdd_apply(to_lower | otherwise_same, goal_possible, bddop_diff);
-    bdd choice = bdd_restrict(game_.env_trans, here) & (to_goal | otherwise_lower);
-    // ... made a function of x' by taking each output 0 where some completion allows it, in
-    // declared order.
+    bdd choice = env_here & (to_goal | otherwise_lower);
     for (int y : next_outputs_) {
       const bdd zero_possible = bdd_appex(choice, bdd_nithvar(y), bddop_and, game_.next_outputs);
       choice &= bdd_imp(zero_possible, bdd_nithvar(y));
     }
-    std::vector<Valuation> next = next_states(choice);
+    std::vector<Key> next = next_states(choice);
     std::sort(next.begin(), next.end());
-    const std::size_t next_goal = (j + 1) % region_.goals.size();
-    std::vector<int> successors;
-    successors.reserve(next.size());
-    for (const Valuation& n : next) successors.push_back(state(n, holds(goal_possible, n, true) ? next_goal : j));
-    successors_[id] = std::move(successors);
+    std::vector<Step> steps;
+    steps.reserve(next.size());
+    for (const Key& n : next) steps.push_back({n, holds_at<Keys>(goal_possible, n, true)});
+    return steps;
   }
 
   // The next-state valuations of `f` (over next-state variables, y' a function of x'), x'
   // variables absent from a path taking both values. Walks the diagram: no BDD operations.
-  std::vector<Valuation> next_states(const bdd& f) const {
-    std::vector<Valuation> found;
-    Valuation v(all_.size(), 0);
+  std::vector<Key> next_states(const bdd& f) const {
+    std::vector<Key> found;
+    Key v = Keys::empty(all_.size());
     std::vector<char> fixed(all_.size(), 0);
+    auto set = [&](std::size_t k, bool value) { Keys::set(v, k, value); };
     std::function<void(std::size_t)> expand_inputs = [&](std::size_t k) {
+      while (k < inputs_.size() && fixed[k]) ++k;
       if (k == inputs_.size()) return found.push_back(v);
-      if (fixed[k]) return expand_inputs(k + 1);
-      for (char bit = 0; bit < 2; ++bit) {
-        v[k] = bit;
-        expand_inputs(k + 1);
-      }
-      v[k] = 0;
+      set(k, false);
+      expand_inputs(k + 1);
+      set(k, true);
+      expand_inputs(k + 1);
+      set(k, false);
     };
     std::function<void(BDD)> walk = [&](BDD node) {
       if (node == 0) return;
       if (node == 1) return expand_inputs(0);
       auto prop = static_cast<std::size_t>(bdd_var(node) / 2);
       fixed[prop] = 1;
-      v[prop] = 0;
+      set(prop, false);
       walk(bdd_low(node));
-      v[prop] = 1;
+      set(prop, true);
       walk(bdd_high(node));
-      v[prop] = 0;
+      set(prop, false);
       fixed[prop] = 0;
     };
     walk(f.id());
@@ -205,20 +291,28 @@ class Extractor {
   const WinningRegion& region_;
   std::vector<int> inputs_, outputs_, next_outputs_, all_;  // BuDDy variables, in declared order
   bdd next_z_;
+  std::vector<bdd> not_env_liveness_;
   std::vector<std::vector<bdd>> next_y_;
   std::vector<std::vector<std::vector<bdd>>> next_x_;
   // The states found so far, in BFS order, and the index from (valuation, goal) to state.
-  std::vector<Valuation> valuations_;
+  std::vector<Key> valuations_;
   std::vector<std::size_t> goal_of_;
   std::vector<std::vector<int>> successors_;
   std::vector<int> initial_;
-  std::vector<std::unordered_map<Valuation, int>> by_goal_;
+  std::vector<std::unordered_map<Key, int>> by_goal_;
+  // Successors by (j, r, i) and the node numbers of the restricted relations, which stay
+  // referenced in pinned_: node numbers are canonical and survive reordering.
+  using StepsKey = std::tuple<std::size_t, std::size_t, std::size_t, BDD, BDD, BDD, BDD>;
+  std::map<StepsKey, std::vector<int>> successors_by_options_;
+  std::vector<bdd> pinned_;
 };
 
 }  // namespace
 
 Controller extract_controller(const SymbolicGame& game, const WinningRegion& region, InitSemantics semantics) {
-  return Extractor(game, region).run(semantics);
+  if (static_cast<std::size_t>(game.spec.num_vars()) <= WordKeys::max_props)
+    return Extractor<WordKeys>(game, region).run(semantics);
+  return Extractor<ByteKeys>(game, region).run(semantics);
 }
 
 }  // namespace mnemo

@@ -17,6 +17,10 @@
 // enumerated in lexicographic order of the declared propositions, and y' is the least valuation
 // (each output 0 where possible, in declared order). States are numbered in BFS order from the
 // initial states; only reachable states are built.
+//
+// Cost: states agreeing on their rank and on what rho_s, rho_e and the two livenesses read of them
+// have the same successors, so the BDD work and the successor lookups are done once per such class
+// (amba_02: 1 903 classes for 54 065 states and 3.8 million edges); states are packed bit keys.
 #pragma once
 
 #include "automaton/controller.hpp"

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <optional>
 
 #include "explicit/explicit.hpp"
 #include "io/slugsin.hpp"
@@ -95,4 +97,37 @@ TEST(Extraction, SameInputGivesTheSameController) {
       EXPECT_EQ(a.states[s].successors, b.states[s].successors) << name << " state " << s;
     }
   }
+}
+
+// Past 64 propositions extraction keys states by bytes instead of one machine word. Outputs the
+// specification never mentions are 0 in every state (the least choice), so the controller with 70
+// of them must be the one without, column for column, state for state.
+TEST(Extraction, ManyPropositionsGiveTheSameController) {
+  fs::path file = fs::path(MNEMO_SHARED_DIR) / "bench" / "slugsin" / "examples" / "firefighting.slugsin";
+  if (!fs::exists(file)) GTEST_SKIP() << "shared bench not found: " << file;
+  std::ifstream in(file);
+  std::string text, line;
+  while (std::getline(in, line)) {
+    text += line + "\n";
+    if (line == "[OUTPUT]")
+      for (int k = 0; k < 70; ++k) text += "unused" + std::to_string(k) + "\n";
+  }
+  Gr1Spec narrow = read_slugsin(file.string());
+  Gr1Spec wide = parse_slugsin(text, "wide.slugsin");
+  ASSERT_GT(wide.num_vars(), 64);
+  Controller a = *synthesize(narrow).controller;
+  Controller b = *synthesize(wide).controller;
+  ASSERT_EQ(a.states.size(), b.states.size());
+  EXPECT_EQ(a.initial, b.initial);
+  for (std::size_t s = 0; s < a.states.size(); ++s) {
+    std::vector<bool> expected;
+    for (const std::string& name : b.variables) {
+      std::optional<int> k = a.column(name);
+      expected.push_back(k && a.states[s].valuation[static_cast<std::size_t>(*k)]);
+    }
+    EXPECT_EQ(b.states[s].valuation, expected) << "state " << s;
+    EXPECT_EQ(a.states[s].successors, b.states[s].successors) << "state " << s;
+  }
+  VerifyResult v = verify_controller(wide, b, InitSemantics::Standard);
+  EXPECT_TRUE(v.ok) << v.violation;
 }

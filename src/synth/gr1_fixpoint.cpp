@@ -37,10 +37,13 @@ WinningRegion winning_region(const SymbolicGame& game, const FixpointOptions& op
   // and bounds every later r as well; when it stopped at Y = Z there is no such layer.
   std::vector<std::vector<std::vector<bdd>>> previous_x(goals);
   std::vector<char> previous_has_fixpoint_layer(goals, 0);
-  for (;;) {
+  // Z is the fixpoint once a whole cycle of goals, in any rotation, leaves it unchanged: each Y_j
+  // was then computed from this Z and contains it. Counting goals rather than rounds saves the
+  // goals after the last change of a round from being confirmed twice.
+  std::size_t unchanged = 0;
+  while (unchanged < goals) {
     ++w.z_iterations;
-    bool changed = false;
-    for (std::size_t j = 0; j < goals; ++j) {
+    for (std::size_t j = 0; j < goals && unchanged < goals; ++j) {
       GoalStrategy& memory = round[j];
       memory = {};
       bdd y = bddfalse;
@@ -103,8 +106,9 @@ WinningRegion winning_region(const SymbolicGame& game, const FixpointOptions& op
         if (options.recycle) previous_x[j] = std::move(this_x);
       }
       const bdd next_z = w.z & y;
+      ++unchanged;
       if (next_z != w.z) {
-        changed = true;
+        unchanged = 0;
         w.z = next_z;
         if (options.still_winnable && !options.still_winnable(w.z)) {
           w.stopped_early = true;
@@ -112,7 +116,6 @@ WinningRegion winning_region(const SymbolicGame& game, const FixpointOptions& op
         }
       }
     }
-    if (!changed) break;
   }
   if (options.keep_strategy) w.goals = std::move(round);
   return w;

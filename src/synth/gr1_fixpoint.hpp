@@ -4,8 +4,8 @@
 //   Z = nu Z. /\_j mu Y. \/_i nu X. cpre( (J^s_j & Z') | Y' | (!J^e_i & X') )
 //
 // The outer iteration conjoins each goal's Y into Z as soon as it is computed: every iterate still
-// contains the greatest fixpoint (monotonicity) and a round that changes nothing is a post-fixpoint,
-// so the result is the same Z. Each iterate over-approximates the winning region, which lets the
+// contains the greatest fixpoint (monotonicity) and n goals in a row that change nothing (a cycle,
+// in any rotation) make a post-fixpoint, so the result is the same Z. Each iterate over-approximates the winning region, which lets the
 // caller stop early once the initial states are lost.
 //
 // With `keep_strategy`, the last round (Z at its fixpoint) keeps, for every goal j, the layers

@@ -198,9 +198,16 @@ class Extractor {
     const Valuation v = unpack(valuations_[id]);
     const std::size_t j = goal_of_[id];
     const GoalStrategy& g = region_.goals[j];
-    std::size_t r = 0;
-    while (r + 1 < g.y.size() && !holds(g.y[r + 1], v, false)) ++r;
-    if (r + 1 >= g.y.size()) throw std::logic_error("strategy extraction: state outside Y_j");
+    // The layers grow with r (Y_j^r is contained in Y_j^{r+1}): the least r with v in Y_j^{r+1} by
+    // bisection, since goals can have thousands of layers.
+    if (g.y.size() < 2 || !holds(g.y.back(), v, false)) throw std::logic_error("strategy extraction: state outside Y_j");
+    std::size_t low = 1, high = g.y.size() - 1;  // v is in y[high], and not in y[low - 1]
+    while (low < high) {
+      const std::size_t mid = (low + high) / 2;
+      if (holds(g.y[mid], v, false)) high = mid;
+      else low = mid + 1;
+    }
+    const std::size_t r = high - 1;
     std::size_t i = 0;
     while (i < g.x[r].size() && !holds(g.x[r][i], v, false)) ++i;
     if (i == g.x[r].size()) throw std::logic_error("strategy extraction: state outside every X_{j,r,i}");
@@ -211,18 +218,27 @@ class Extractor {
                                    bdd_restrict(not_env_liveness_[i], here), bdd_restrict(game_.env_trans, here)};
     const StepsKey key{j, r, i, local[0].id(), local[1].id(), local[2].id(), local[3].id()};
     auto known = successors_by_options_.find(key);
-    if (known == successors_by_options_.end()) {
-      pinned_.insert(pinned_.end(), local.begin(), local.end());
-      // The successors' state numbers are the same for every state with these options (j is in the
-      // key): found once, copied after, so that most edges cost no lookup.
-      const std::size_t next_goal = (j + 1) % region_.goals.size();
-      std::vector<int> successors;
-      for (const Step& step : steps_of(local, next_y_[j][r], next_x_[j][r][i]))
-        successors.push_back(state_of(step.next, step.reaches_goal ? next_goal : j));
-      known = successors_by_options_.emplace(key, std::move(successors)).first;
+    if (known != successors_by_options_.end()) {
+      ++classes_reused_;
+      successors_[id] = known->second;
+      return;
     }
-    successors_[id] = known->second;
+    // The successors' state numbers are the same for every state with these options (j is in the
+    // key): found once, copied after, so that most edges cost no lookup.
+    const std::size_t next_goal = (j + 1) % region_.goals.size();
+    std::vector<int> successors;
+    for (const Step& step : steps_of(local, next_y_[j][r], next_x_[j][r][i]))
+      successors.push_back(state_of(step.next, step.reaches_goal ? next_goal : j));
+    // Where states rarely share their options (every variable matters, as on grids), the pinned
+    // BDDs would only fill the node table, and with it cause collections and reorderings.
+    if (successors_by_options_.size() < kClassesOnTrial || classes_reused_ >= successors_by_options_.size()) {
+      pinned_.insert(pinned_.end(), local.begin(), local.end());
+      successors_by_options_.emplace(key, successors);
+    }
+    successors_[id] = std::move(successors);
   }
+
+  static constexpr std::size_t kClassesOnTrial = 1000;
 
   struct Step {
     Key next;
@@ -305,6 +321,7 @@ class Extractor {
   using StepsKey = std::tuple<std::size_t, std::size_t, std::size_t, BDD, BDD, BDD, BDD>;
   std::map<StepsKey, std::vector<int>> successors_by_options_;
   std::vector<bdd> pinned_;
+  std::size_t classes_reused_ = 0;
 };
 
 }  // namespace

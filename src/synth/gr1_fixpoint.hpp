@@ -5,8 +5,9 @@
 //
 // The outer iteration conjoins each goal's Y into Z as soon as it is computed: every iterate still
 // contains the greatest fixpoint (monotonicity) and n goals in a row that change nothing (a cycle,
-// in any rotation) make a post-fixpoint, so the result is the same Z. Each iterate over-approximates the winning region, which lets the
-// caller stop early once the initial states are lost.
+// in any rotation) make a post-fixpoint, so the result is the same Z. Each iterate
+// over-approximates the winning region, which lets the caller stop early once the initial states
+// are lost.
 //
 // With `keep_strategy`, the last round (Z at its fixpoint) keeps, for every goal j, the layers
 // Y_j^0 = false, Y_j^{r+1} = \/_i X_{j,r,i}, and the X_{j,r,i}: what strategy extraction needs.

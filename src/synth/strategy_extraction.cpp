@@ -36,7 +36,9 @@ struct WordKeys {
 struct ByteKeys {
   using Key = std::string;
   static Key empty(std::size_t props) { return Key((props + 7) / 8, 0); }
-  static bool get(const Key& key, std::size_t k) { return (static_cast<unsigned char>(key[k / 8]) >> (7 - k % 8)) & 1; }
+  static bool get(const Key& key, std::size_t k) {
+    return (static_cast<unsigned char>(key[k / 8]) >> (7 - k % 8)) & 1;
+  }
   static void set(Key& key, std::size_t k, bool value) {
     const auto mask = static_cast<unsigned char>(0x80 >> (k % 8));
     const auto byte = static_cast<unsigned char>(key[k / 8]);
@@ -44,25 +46,13 @@ struct ByteKeys {
   }
 };
 
-// Truth of a BDD at a valuation, read in the current state (primed = false) or the next one.
-bool holds(const bdd& f, const Valuation& v, bool primed) {
-  BDD node = f.id();
-  while (node > 1) {
-    int var = bdd_var(node);
-    bool on_next = var % 2 == 1;
-    // A variable of the other state is free: any branch would do, take the low one.
-    bool value = on_next == primed && v[static_cast<std::size_t>(var / 2)];
-    node = value ? bdd_high(node) : bdd_low(node);
-  }
-  return node == 1;
-}
-
-// holds() on a packed key.
+// Truth of a BDD at a packed valuation, read in the current state (primed = false) or the next one.
 template <class Keys>
 bool holds_at(const bdd& f, const typename Keys::Key& v, bool primed) {
   BDD node = f.id();
   while (node > 1) {
     int var = bdd_var(node);
+    // A variable of the other state is free: any branch would do, take the low one.
     bool value = (var % 2 == 1) == primed && Keys::get(v, static_cast<std::size_t>(var / 2));
     node = value ? bdd_high(node) : bdd_low(node);
   }
@@ -195,27 +185,30 @@ class Extractor {
   }
 
   void expand(std::size_t id) {
-    const Valuation v = unpack(valuations_[id]);
+    const Key at = valuations_[id];  // a copy: valuations_ grows below
+    const Valuation v = unpack(at);
     const std::size_t j = goal_of_[id];
     const GoalStrategy& g = region_.goals[j];
     // The layers grow with r (Y_j^r is contained in Y_j^{r+1}): the least r with v in Y_j^{r+1} by
     // bisection, since goals can have thousands of layers.
-    if (g.y.size() < 2 || !holds(g.y.back(), v, false)) throw std::logic_error("strategy extraction: state outside Y_j");
+    if (g.y.size() < 2 || !holds_at<Keys>(g.y.back(), at, false))
+      throw std::logic_error("strategy extraction: state outside Y_j");
     std::size_t low = 1, high = g.y.size() - 1;  // v is in y[high], and not in y[low - 1]
     while (low < high) {
       const std::size_t mid = (low + high) / 2;
-      if (holds(g.y[mid], v, false)) high = mid;
+      if (holds_at<Keys>(g.y[mid], at, false)) high = mid;
       else low = mid + 1;
     }
     const std::size_t r = high - 1;
     std::size_t i = 0;
-    while (i < g.x[r].size() && !holds(g.x[r][i], v, false)) ++i;
+    while (i < g.x[r].size() && !holds_at<Keys>(g.x[r][i], at, false)) ++i;
     if (i == g.x[r].size()) throw std::logic_error("strategy extraction: state outside every X_{j,r,i}");
 
     // What the state's options read of it; states that agree on these have the same successors.
     const bdd here = cube_of(all_, v);
     const std::array<bdd, 4> local{bdd_restrict(game_.sys_trans, here), bdd_restrict(game_.sys_liveness[j], here),
-                                   bdd_restrict(not_env_liveness_[i], here), bdd_restrict(game_.env_trans, here)};
+                                   bdd_restrict(not_env_liveness_[i], here),
+                                   bdd_restrict(game_.env_trans, here)};
     const StepsKey key{j, r, i, local[0].id(), local[1].id(), local[2].id(), local[3].id()};
     auto known = successors_by_options_.find(key);
     if (known != successors_by_options_.end()) {
@@ -249,7 +242,8 @@ class Extractor {
   // J^s_j, !J^e_i and rho_e restricted to it. All next inputs at once: the relation over (x', y') of
   // the first possible option, made a function of x' by taking each output 0 where some completion
   // allows it, in declared order.
-  std::vector<Step> steps_of(const std::array<bdd, 4>& local, const bdd& next_lower, const bdd& next_same) const {
+  std::vector<Step> steps_of(const std::array<bdd, 4>& local, const bdd& next_lower,
+                             const bdd& next_same) const {
     const auto& [moves, goal_here, unfair_here, env_here] = local;
     const bdd to_goal = moves & goal_here & next_z_;
     const bdd to_lower = moves & next_lower;

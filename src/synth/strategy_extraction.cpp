@@ -209,7 +209,7 @@ class Extractor {
     const std::array<bdd, 4> local{bdd_restrict(game_.sys_trans, here), bdd_restrict(game_.sys_liveness[j], here),
                                    bdd_restrict(not_env_liveness_[i], here),
                                    bdd_restrict(game_.env_trans, here)};
-    const StepsKey key{j, r, i, local[0].id(), local[1].id(), local[2].id(), local[3].id()};
+    const OptionsKey key{j, r, i, local[0].id(), local[1].id(), local[2].id(), local[3].id()};
     auto known = successors_by_options_.find(key);
     if (known != successors_by_options_.end()) {
       ++classes_reused_;
@@ -312,8 +312,8 @@ class Extractor {
   std::vector<std::unordered_map<Key, int>> by_goal_;
   // Successors by (j, r, i) and the node numbers of the restricted relations, which stay
   // referenced in pinned_: node numbers are canonical and survive reordering.
-  using StepsKey = std::tuple<std::size_t, std::size_t, std::size_t, BDD, BDD, BDD, BDD>;
-  std::map<StepsKey, std::vector<int>> successors_by_options_;
+  using OptionsKey = std::tuple<std::size_t, std::size_t, std::size_t, BDD, BDD, BDD, BDD>;
+  std::map<OptionsKey, std::vector<int>> successors_by_options_;
   std::vector<bdd> pinned_;
   std::size_t classes_reused_ = 0;
 };

@@ -128,10 +128,6 @@ int TransitionPartition::largest_cluster_nodes() const {
   return n;
 }
 
-}  // namespace mnemo
-
-namespace mnemo {
-
 int TransitionPartition::total_cluster_nodes() const {
   int n = 0;
   for (const bdd& c : clusters_) n += bdd_nodecount(c);

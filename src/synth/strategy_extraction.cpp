@@ -206,9 +206,8 @@ class Extractor {
 
     // What the state's options read of it; states that agree on these have the same successors.
     const bdd here = cube_of(all_, v);
-    const std::array<bdd, 4> local{bdd_restrict(game_.sys_trans, here), bdd_restrict(game_.sys_liveness[j], here),
-                                   bdd_restrict(not_env_liveness_[i], here),
-                                   bdd_restrict(game_.env_trans, here)};
+    const std::array<bdd, 4> local{game_.sys_trans_at(here), bdd_restrict(game_.sys_liveness[j], here),
+                                   bdd_restrict(not_env_liveness_[i], here), game_.env_trans_at(here)};
     const OptionsKey key{j, r, i, local[0].id(), local[1].id(), local[2].id(), local[3].id()};
     auto known = successors_by_options_.find(key);
     if (known != successors_by_options_.end()) {

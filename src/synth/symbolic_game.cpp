@@ -120,29 +120,40 @@ void SymbolicGame::partition_transitions(int max_cluster_nodes) {
   for (int k : spec.inputs()) primed_inputs.push_back(BddManager::primed(k));
   for (int k : spec.outputs()) primed_outputs.push_back(BddManager::primed(k));
   EncodeMemo memo;
-  auto encoded = [&](const std::vector<Formula>& fs) {
-    std::vector<bdd> r;
-    for (const Formula& f : fs) r.push_back(encode(f, memo));
-    return r;
+  auto split = [&](bdd& relation, bdd& partitioned, TransitionPartition& partition, bool was_split,
+                   const std::vector<Formula>& conjuncts, const std::vector<int>& quantified) {
+    partition = TransitionPartition();
+    // A relation within the budget is one cluster: the monolithic relation. One given up by an
+    // earlier split is over the budget.
+    if (was_split || bdd_nodecount(relation) > max_cluster_nodes) {
+      std::vector<bdd> parts;
+      for (const Formula& f : conjuncts) parts.push_back(encode(f, memo));
+      partition = TransitionPartition(parts, quantified, max_cluster_nodes);
+      if (partition.clusters() > 1) relation = bddfalse;
+      else if (was_split) relation = partition.whole();
+    }
+    partitioned = relation;
   };
-  // A relation within the budget is one cluster: the monolithic relation.
-  sys_partition_ = env_partition_ = TransitionPartition();
-  if (bdd_nodecount(sys_trans) > max_cluster_nodes)
-    sys_partition_ = TransitionPartition(encoded(sys_conjuncts_), primed_outputs, max_cluster_nodes);
-  if (bdd_nodecount(env_trans) > max_cluster_nodes)
-    env_partition_ = TransitionPartition(encoded(env_conjuncts_), primed_inputs, max_cluster_nodes);
-  sys_partitioned_ = sys_trans;
-  env_partitioned_ = env_trans;
+  split(sys_trans, sys_partitioned_, sys_partition_, sys_split(), sys_conjuncts_, primed_outputs);
+  split(env_trans, env_partitioned_, env_partition_, env_split(), env_conjuncts_, primed_inputs);
 }
 
 bdd SymbolicGame::system_can(const bdd& target) const {
-  if (sys_partitioned_ == sys_trans && sys_partition_.clusters() > 1) return sys_partition_.exists_and(target);
+  if (sys_split()) return sys_partition_.exists_and(target);
   return bdd_appex(sys_trans, target, bddop_and, next_outputs);
 }
 
 bdd SymbolicGame::force(const bdd& can) const {
-  if (env_partitioned_ == env_trans && env_partition_.clusters() > 1) return env_partition_.forall_implies(can);
+  if (env_split()) return env_partition_.forall_implies(can);
   return bdd_appall(env_trans, can, bddop_imp, next_inputs);
+}
+
+bdd SymbolicGame::sys_trans_at(const bdd& state) const {
+  return sys_split() ? sys_partition_.restricted_to(state) : bdd_restrict(sys_trans, state);
+}
+
+bdd SymbolicGame::env_trans_at(const bdd& state) const {
+  return env_split() ? env_partition_.restricted_to(state) : bdd_restrict(env_trans, state);
 }
 
 }  // namespace mnemo

@@ -46,13 +46,22 @@ class SymbolicGame {
   bdd system_can(const bdd& target) const;
   bdd force(const bdd& system_can) const;
 
-  // Keeps rho_s and rho_e also as conjunctive partitions of their requirements' top-level conjuncts
-  // (transition_partition.hpp), clusters of at most `max_cluster_nodes` nodes, which system_can and
-  // force then use. A later assignment to env_trans or sys_trans (a game over some requirements
-  // only) is noticed, and the monolithic relation used again.
+  // Splits rho_s and rho_e, where larger than `max_cluster_nodes`, into conjunctive partitions of
+  // their requirements' top-level conjuncts (transition_partition.hpp), which system_can and force
+  // then use. A relation split into several clusters gives its monolithic BDD up: sys_trans or
+  // env_trans becomes bddfalse, and is read through sys_trans_at / env_trans_at. Kept alive, the
+  // monolithic BDD would fill the node table and steer every reordering toward a diagram nothing
+  // reads (factory_assembly_7x5_2_10: rho_e 139 000 nodes against 7 200 in its clusters). A later
+  // assignment to env_trans or sys_trans (a game over some requirements only) is noticed, and the
+  // monolithic relation used again; calling this again splits anew.
   void partition_transitions(int max_cluster_nodes);
   const TransitionPartition& sys_partition() const { return sys_partition_; }
   const TransitionPartition& env_partition() const { return env_partition_; }
+
+  // rho_s and rho_e restricted to a state (a cube over every current-state variable): BDDs over the
+  // next-state variables, whether or not the relation is partitioned.
+  bdd sys_trans_at(const bdd& state) const;
+  bdd env_trans_at(const bdd& state) const;
 
   const Gr1Spec& spec;
   bdd env_init, sys_init, env_trans, sys_trans;
@@ -62,8 +71,13 @@ class SymbolicGame {
 
  private:
   std::vector<Formula> env_conjuncts_, sys_conjuncts_;  // top-level conjuncts of the requirements
+  // Whether a side is read through its partition: split, and not assigned since.
+  bool sys_split() const { return sys_partition_.clusters() > 1 && sys_trans == sys_partitioned_; }
+  bool env_split() const { return env_partition_.clusters() > 1 && env_trans == env_partitioned_; }
+
   TransitionPartition env_partition_, sys_partition_;
-  bdd env_partitioned_ = bddfalse, sys_partitioned_ = bddfalse;  // the relations they partition
+  // What env_trans and sys_trans held right after partitioning (bddfalse where given up).
+  bdd env_partitioned_ = bddfalse, sys_partitioned_ = bddfalse;
   bddPair* to_next_ = nullptr;
   bddPair* to_current_ = nullptr;
 };

@@ -37,10 +37,10 @@ SynthesisResult synthesize(const Gr1Spec& spec, const SynthesisOptions& options)
     auto start = Clock::now();
     SymbolicGame game(spec);
     if (options.reorder_after_encoding) bdd_reorder(BDD_REORDER_SIFT);
-    if (options.cluster_nodes > 0) game.partition_transitions(options.cluster_nodes);
-    stat("time.encode", seconds_since(start));
     stat("bdd.rho_e.nodes", bdd_nodecount(game.env_trans));
     stat("bdd.rho_s.nodes", bdd_nodecount(game.sys_trans));
+    if (options.cluster_nodes > 0) game.partition_transitions(options.cluster_nodes);
+    stat("time.encode", seconds_since(start));
     stat("bdd.rho_e.clusters", static_cast<double>(game.env_partition().clusters()));
     stat("bdd.rho_s.clusters", static_cast<double>(game.sys_partition().clusters()));
     stat("bdd.rho_s.largest_cluster_nodes", game.sys_partition().largest_cluster_nodes());

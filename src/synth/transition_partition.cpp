@@ -122,6 +122,18 @@ bdd TransitionPartition::forall_implies(const bdd& q) const {
   return r;
 }
 
+bdd TransitionPartition::restricted_to(const bdd& state) const {
+  bdd r = bddtrue;
+  for (const bdd& c : clusters_) r &= bdd_restrict(c, state);
+  return r;
+}
+
+bdd TransitionPartition::whole() const {
+  bdd r = bddtrue;
+  for (const bdd& c : clusters_) r &= c;
+  return r;
+}
+
 int TransitionPartition::largest_cluster_nodes() const {
   int n = 0;
   for (const bdd& c : clusters_) n = std::max(n, bdd_nodecount(c));

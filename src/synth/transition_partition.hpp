@@ -27,6 +27,10 @@ class TransitionPartition {
 
   bdd exists_and(const bdd& q) const;
   bdd forall_implies(const bdd& q) const;
+  // The relation restricted to `state`, a cube over current-state variables: the clusters'
+  // restrictions conjoined, each small, so the whole relation is never built.
+  bdd restricted_to(const bdd& state) const;
+  bdd whole() const;  // the conjunction of the clusters
 
   std::size_t clusters() const { return clusters_.size(); }
   int largest_cluster_nodes() const;

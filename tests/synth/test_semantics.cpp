@@ -25,6 +25,16 @@ bool realizable(const std::string& text, InitSemantics semantics) {
 // lets it pick bit0 initially; robotics semantics demands the start with !bit0 be winning too.
 const char* kPickStart = "[INPUT]\nperson\n[OUTPUT]\nbit0\n[SYS_TRANS]\nbit0\n[ENV_LIVENESS]\nperson\n! person\n";
 
+void expect_same_controller(const Controller& a, const Controller& b, const std::string& what) {
+  ASSERT_EQ(a.states.size(), b.states.size()) << what;
+  EXPECT_EQ(a.initial, b.initial) << what;
+  for (std::size_t s = 0; s < a.states.size(); ++s) {
+    EXPECT_EQ(a.states[s].valuation, b.states[s].valuation) << what << " state " << s;
+    EXPECT_EQ(a.states[s].rank, b.states[s].rank) << what << " state " << s;
+    EXPECT_EQ(a.states[s].successors, b.states[s].successors) << what << " state " << s;
+  }
+}
+
 }  // namespace
 
 TEST(Semantics, StandardLetsTheSystemPickItsStart) {
@@ -87,15 +97,22 @@ TEST(Extraction, SameInputGivesTheSameController) {
   for (const char* name : {"examples/firefighting.slugsin", "examples/multi_robot_scenario.slugsin",
                            "genbuf/genbuf_05.slugsin", "amba/amba_01.slugsin"}) {
     Gr1Spec spec = read_slugsin((dir / name).string());
-    Controller a = *synthesize(spec).controller;
-    Controller b = *synthesize(spec).controller;
-    ASSERT_EQ(a.states.size(), b.states.size()) << name;
-    EXPECT_EQ(a.initial, b.initial) << name;
-    for (std::size_t s = 0; s < a.states.size(); ++s) {
-      EXPECT_EQ(a.states[s].valuation, b.states[s].valuation) << name << " state " << s;
-      EXPECT_EQ(a.states[s].rank, b.states[s].rank) << name << " state " << s;
-      EXPECT_EQ(a.states[s].successors, b.states[s].successors) << name << " state " << s;
-    }
+    expect_same_controller(*synthesize(spec).controller, *synthesize(spec).controller, name);
+  }
+}
+
+// A partitioned relation gives its monolithic BDD up; extraction then reads the clusters restricted
+// to each state, which must be the same relation: the same controller as without partitioning.
+TEST(Extraction, PartitionedRelationsGiveTheSameController) {
+  fs::path dir = fs::path(MNEMO_SHARED_DIR) / "bench" / "slugsin";
+  if (!fs::exists(dir)) GTEST_SKIP() << "shared bench not found at " << dir;
+  for (const char* name : {"examples/firefighting.slugsin", "genbuf/genbuf_05.slugsin", "amba/amba_01.slugsin",
+                           "generators/factory_assembly_4x3_1_1errors.slugsin"}) {
+    Gr1Spec spec = read_slugsin((dir / name).string());
+    SynthesisOptions whole, split;
+    whole.cluster_nodes = 0;
+    split.cluster_nodes = 1;  // every conjunct its own cluster
+    expect_same_controller(*synthesize(spec, whole).controller, *synthesize(spec, split).controller, name);
   }
 }
 

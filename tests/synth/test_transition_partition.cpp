@@ -1,5 +1,6 @@
-// A partitioned transition relation quantifies exactly as the monolithic one: random conjuncts over
-// few variables, random targets, every cluster budget from one conjunct per cluster to one cluster.
+// A partitioned transition relation quantifies and restricts exactly as the monolithic one: random
+// conjuncts over few variables, random targets and states, every cluster budget from one conjunct
+// per cluster to one cluster.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -30,6 +31,7 @@ TEST(TransitionPartition, SameAsMonolithic) {
   const int props = 5;  // 10 BuDDy variables
   BddManager manager(props);
   const int n = 2 * props;
+  std::uniform_int_distribution<int> coin(0, 1);
   for (int trial = 0; trial < 300; ++trial) {
     std::vector<bdd> conjuncts;
     for (int k = std::uniform_int_distribution<int>(0, 6)(rng); k > 0; --k) conjuncts.push_back(random_function(rng, n));
@@ -44,6 +46,11 @@ TEST(TransitionPartition, SameAsMonolithic) {
       TransitionPartition p(conjuncts, quantified, budget);
       EXPECT_EQ(p.exists_and(q), bdd_appex(whole, q, bddop_and, cube)) << "trial " << trial << " budget " << budget;
       EXPECT_EQ(p.forall_implies(q), bdd_appall(whole, q, bddop_imp, cube)) << "trial " << trial << " budget " << budget;
+      EXPECT_EQ(p.whole(), whole) << "trial " << trial << " budget " << budget;
+      // A state: every current-state (even) variable fixed at random.
+      bdd state = bddtrue;
+      for (int v = 0; v < n; v += 2) state &= coin(rng) ? bdd_ithvar(v) : bdd_nithvar(v);
+      EXPECT_EQ(p.restricted_to(state), bdd_restrict(whole, state)) << "trial " << trial << " budget " << budget;
     }
   }
 }

@@ -25,8 +25,12 @@ struct SynthesisOptions {
   InitSemantics semantics = InitSemantics::Standard;
   bool extract_controller = true;
   // Node budget of one cluster of the partitioned transition relations (transition_partition.hpp);
-  // 0 keeps them monolithic. 2000 measured best of 0/1000/2000/5000 on the quick corpus (genbuf_03
-  // 0.8 -> 0.1 s, moving_obstacle_32x32_11 4.1 -> 1.9 s; the rest within noise).
+  // 0 keeps them monolithic. 2000 measured best of 0/500/1000/2000/5000 on the quick corpus
+  // (genbuf_03 0.8 -> 0.1 s, moving_obstacle_32x32_11 4.1 -> 1.9 s) and on the specs slugs left
+  // undecided: 1000 loses amba_10 and cinderella n7c1_33, 500 also makes 4 quick specs slower
+  // than slugs. Splitting moving_obstacle_64x64_28's rho_s (1 020 nodes) in two takes it from 76
+  // to 39 s, but the same rule (split relations over half the budget) makes arbiter50 and
+  // gr1c_gw2goals1obs 2-3x slower.
   int cluster_nodes = 2000;
   // One explicit SIFT reordering once the relations are built (before they are partitioned).
   bool reorder_after_encoding = false;

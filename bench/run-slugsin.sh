@@ -2,13 +2,16 @@
 # The slugsin benchmark: mnemo's GR(1) engine against slugs' reference figures on the 118 specs of
 # shared/bench/slugsin/ (realizability only, standard semantics, 60 s timeout each).
 #
-#   bash bench/run-slugsin.sh [DRIVER] [--extract] [--only REGEX] [--cpu-limit]
+#   bash bench/run-slugsin.sh [DRIVER] [--extract] [--only REGEX] [--cpu-limit] [--jobs N]
 #
 # DRIVER is mnemo-bench, or the mnemo command (then mnemo-bench next to it, in bench/ of the same
 # build folder, is used when present; otherwise `mnemo synth SPEC --realizability-only`).
 # --extract also times controller extraction on the realizable specs that finish.
 # --cpu-limit makes the 60 s a limit on CPU seconds (ulimit -t; wall stops at 5x that), for a
 # machine shared with other work, where wall seconds say more about the load than the engine.
+# --jobs N races N engine configurations in N processes (synth/portfolio.hpp; mnemo-bench only):
+# CPU and peak memory are then summed over the processes, and since ulimit -t limits each process
+# on its own, measure it with the wall limit on an otherwise idle machine.
 # Prints a table, then the totals the engine's targets are stated in.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -17,12 +20,13 @@ corpus=$shared/bench/slugsin
 reference=$shared/bench/slugs-reference.tsv
 limit=${MNEMO_BENCH_TIMEOUT:-60}
 
-driver="" extract=0 only="" cpu_limit=0
+driver="" extract=0 only="" cpu_limit=0 jobs=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --extract) extract=1 ;;
     --only) only=$2; shift ;;
     --cpu-limit) cpu_limit=1 ;;
+    --jobs) jobs=$2; shift ;;
     *) driver=$1 ;;
   esac
   shift
@@ -43,8 +47,8 @@ limited() {
 run_one() {
   local spec=$1 out rc verdict seconds mib
   if [ $mode = bench ]; then
-    local flags=""
-    [ $extract = 1 ] && flags=--extract
+    local flags="--jobs $jobs"
+    [ $extract = 1 ] && flags="$flags --extract"
     out=$(limited "$driver" "$spec" $flags 2>/dev/null); rc=$?
     if [ $rc -ge 124 ] || [ -z "$out" ]; then echo "timeout - - - - -"; return; fi
     verdict=$(sed -n 's/^RESULT: \([a-z]*\).*/\1/p' <<<"$out")

@@ -8,7 +8,6 @@
 #include <iostream>
 #include <memory>
 
-
 #include <fmt/format.h>
 
 #include "analysis/explain.hpp"
@@ -20,6 +19,7 @@
 #include "io/controller_json.hpp"
 #include "io/dot.hpp"
 #include "io/text_file.hpp"
+#include "synth/portfolio.hpp"
 #include "synth/synthesis.hpp"
 
 namespace mnemo::cli {
@@ -32,6 +32,8 @@ struct SynthArgs {
   std::string semantics;
   bool realizability_only = false;
   bool stats = false;
+  int jobs = 1;
+  std::size_t max_controller_size = SynthesisOptions{}.max_controller_size;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -55,8 +57,17 @@ int run_synth(const SynthArgs& args) {
   SynthesisOptions options;
   options.semantics = chosen_semantics(args.semantics, loaded.default_semantics);
   options.extract_controller = want_controller;
+  options.max_controller_size = args.max_controller_size;
+  PortfolioOptions portfolio;
+  portfolio.configurations = portfolio_configurations(options, args.jobs);
   start = Clock::now();
-  SynthesisResult result = synthesize(loaded.spec, options);
+  SynthesisResult result;
+  try {
+    result = synthesize_portfolio(loaded.spec, portfolio);
+  } catch (const ControllerTooLarge&) {
+    report << "RESULT: realizable\n";  // the verdict stands; only the controller is out of reach
+    throw;
+  }
   double synthesis_time = seconds_since(start);
 
   auto print_stats = [&](double write_time) {
@@ -135,6 +146,14 @@ Command add_synth_command(CLI::App& parent) {
       ->excludes(aut)
       ->excludes(json)
       ->excludes(dot);
+  app->add_option("--jobs", args->jobs,
+                  "processes racing different engine configurations, the first answer kept (a second starts "
+                  "after 1 s without an answer); default 1")
+      ->check(CLI::Range(1, 64));
+  app->add_option("--max-controller-size", args->max_controller_size,
+                  "stop extraction past this many states and transitions together (exit 4); default " +
+                      std::to_string(args->max_controller_size))
+      ->check(CLI::PositiveNumber);
   app->add_flag("--stats", args->stats, "print times per phase and the engine's figures on stderr, one 'stat NAME VALUE' a line");
   return {app, [args] { return run_synth(*args); }};
 }

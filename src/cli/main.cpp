@@ -1,7 +1,8 @@
 // The `mnemo` command: one program, one subcommand per face of the library (cmd_<name>.cpp).
 //
 // Every error reaches the user from here: bad input (InputError) rendered with its location, exit 2;
-// anything else is a bug in mnemo, reported in one line, exit 3.
+// a controller over the size bound, exit 4; anything else is a bug in mnemo, reported in one line,
+// exit 3.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 
 #include "cli/commands.hpp"
 #include "diag/diagnostic.hpp"
+#include "synth/synthesis.hpp"
 
 namespace {
 
@@ -21,6 +23,10 @@ int run_reporting_errors(const std::function<int()>& run) {
   } catch (const mnemo::InputError& e) {
     std::cerr << mnemo::render(e.diagnostic());
     return static_cast<int>(ExitCode::BadInput);
+  } catch (const mnemo::ControllerTooLarge& e) {
+    std::cerr << "mnemo: error: " << e.what() << "\n"
+              << "note: --max-controller-size raises the bound; --realizability-only decides realizability alone\n";
+    return static_cast<int>(ExitCode::ControllerTooLarge);
   } catch (const std::bad_alloc&) {
     std::cerr << "mnemo: internal error: out of memory\n";
   } catch (const std::exception& e) {

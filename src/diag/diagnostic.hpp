@@ -24,6 +24,7 @@ enum class ExitCode : int {
   Unrealizable = 1,  // the specification is unrealizable (or `verify` found a violation)
   BadInput = 2,      // malformed file, unknown name, bad usage
   Internal = 3,      // a bug in mnemo: please report it
+  ControllerTooLarge = 4,  // realizable, but the explicit controller is over the size bound
 };
 
 struct SourceLocation {

@@ -102,7 +102,8 @@ class Extractor {
   using Key = typename Keys::Key;
 
  public:
-  Extractor(const SymbolicGame& game, const WinningRegion& region) : game_(game), region_(region) {
+  Extractor(const SymbolicGame& game, const WinningRegion& region, std::size_t max_size)
+      : game_(game), region_(region), max_size_(max_size) {
     const Gr1Spec& spec = game.spec;
     for (int k : spec.inputs()) inputs_.push_back(BddManager::unprimed(k));
     for (int k : spec.outputs()) {
@@ -177,6 +178,7 @@ class Extractor {
   int state_of(const Key& v, std::size_t goal) {
     auto [it, fresh] = by_goal_[goal].emplace(v, static_cast<int>(valuations_.size()));
     if (fresh) {
+      check_size(1, 0);
       valuations_.push_back(v);
       goal_of_.push_back(goal);
       successors_.emplace_back();
@@ -212,6 +214,7 @@ class Extractor {
     auto known = successors_by_options_.find(key);
     if (known != successors_by_options_.end()) {
       ++classes_reused_;
+      check_size(0, known->second.size());
       successors_[id] = known->second;
       return;
     }
@@ -219,8 +222,9 @@ class Extractor {
     // key): found once, copied after, so that most edges cost no lookup.
     const std::size_t next_goal = (j + 1) % region_.goals.size();
     std::vector<int> successors;
-    for (const Step& step : steps_of(local, next_y_[j][r], next_x_[j][r][i]))
-      successors.push_back(state_of(step.next, step.reaches_goal ? next_goal : j));
+    const std::vector<Step> steps = steps_of(local, next_y_[j][r], next_x_[j][r][i]);
+    check_size(0, steps.size());
+    for (const Step& step : steps) successors.push_back(state_of(step.next, step.reaches_goal ? next_goal : j));
     // Where states rarely share their options (every variable matters, as on grids), the pinned
     // BDDs would only fill the node table, and with it cause collections and reorderings.
     if (successors_by_options_.size() < kClassesOnTrial || classes_reused_ >= successors_by_options_.size()) {
@@ -231,6 +235,12 @@ class Extractor {
   }
 
   static constexpr std::size_t kClassesOnTrial = 1000;
+
+  void check_size(std::size_t more_states, std::size_t more_transitions) {
+    states_ += more_states;
+    transitions_ += more_transitions;
+    if (states_ + transitions_ > max_size_) throw ControllerTooLarge(max_size_, states_, transitions_);
+  }
 
   struct Step {
     Key next;
@@ -273,7 +283,12 @@ class Extractor {
     auto set = [&](std::size_t k, bool value) { Keys::set(v, k, value); };
     std::function<void(std::size_t)> expand_inputs = [&](std::size_t k) {
       while (k < inputs_.size() && fixed[k]) ++k;
-      if (k == inputs_.size()) return found.push_back(v);
+      if (k == inputs_.size()) {
+        // One state's successors alone can be beyond the bound (2^inputs of them).
+        if (states_ + transitions_ + found.size() >= max_size_)
+          throw ControllerTooLarge(max_size_, states_, transitions_ + found.size() + 1);
+        return found.push_back(v);
+      }
       set(k, false);
       expand_inputs(k + 1);
       set(k, true);
@@ -315,14 +330,25 @@ class Extractor {
   std::map<OptionsKey, std::vector<int>> successors_by_options_;
   std::vector<bdd> pinned_;
   std::size_t classes_reused_ = 0;
+  const std::size_t max_size_;
+  std::size_t states_ = 0, transitions_ = 0;
 };
 
 }  // namespace
 
-Controller extract_controller(const SymbolicGame& game, const WinningRegion& region, InitSemantics semantics) {
+ControllerTooLarge::ControllerTooLarge(std::size_t bound_, std::size_t states_, std::size_t transitions_)
+    : std::runtime_error("the explicit controller has more than " + std::to_string(bound_) +
+                         " states and transitions (" + std::to_string(states_) + " states and " +
+                         std::to_string(transitions_) + " transitions built when extraction stopped)"),
+      bound(bound_),
+      states(states_),
+      transitions(transitions_) {}
+
+Controller extract_controller(const SymbolicGame& game, const WinningRegion& region, InitSemantics semantics,
+                              std::size_t max_size) {
   if (static_cast<std::size_t>(game.spec.num_vars()) <= WordKeys::max_props)
-    return Extractor<WordKeys>(game, region).run(semantics);
-  return Extractor<ByteKeys>(game, region).run(semantics);
+    return Extractor<WordKeys>(game, region, max_size).run(semantics);
+  return Extractor<ByteKeys>(game, region, max_size).run(semantics);
 }
 
 }  // namespace mnemo

@@ -21,14 +21,23 @@
 // Cost: states agreeing on their rank and on what rho_s, rho_e and the two livenesses read of them
 // have the same successors, so the BDD work and the successor lookups are done once per such class
 // (amba_02: 1 903 classes for 54 065 states and 3.8 million edges); states are packed bit keys.
+//
+// Size: a controller branches on every admissible next input, so some realizable specifications have
+// no explicit controller that fits in memory (arbiter15: 2^15 successors a state). Extraction stops
+// with ControllerTooLarge once it has built more than `max_size` states and transitions together,
+// instead of growing until the kernel kills the process.
 #pragma once
+
+#include <cstddef>
 
 #include "automaton/controller.hpp"
 #include "synth/gr1_fixpoint.hpp"
 #include "synth/symbolic_game.hpp"
+#include "synth/synthesis.hpp"  // ControllerTooLarge
 
 namespace mnemo {
 
-Controller extract_controller(const SymbolicGame& game, const WinningRegion& region, InitSemantics semantics);
+Controller extract_controller(const SymbolicGame& game, const WinningRegion& region, InitSemantics semantics,
+                              std::size_t max_size);
 
 }  // namespace mnemo

@@ -12,7 +12,9 @@
 // states, one per valuation and goal index, the same controller for the same input.
 #pragma once
 
+#include <cstddef>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,11 @@ struct SynthesisOptions {
   int cluster_nodes = 2000;
   // One explicit SIFT reordering once the relations are built (before they are partitioned).
   bool reorder_after_encoding = false;
+  // Extraction stops with ControllerTooLarge past this many states and transitions together.
+  // amba_03's controller has 1 016 393 states and 228 million transitions: 14 s, 5 GB at the peak
+  // with its 2.1 GB .aut text; the default stops at under half of that. amba_04 and arbiter15 have
+  // none that fits in 24 GB (2^15 successors a state on arbiter15).
+  std::size_t max_controller_size = 100'000'000;
 };
 
 // Figures for `mnemo synth --stats`: one line each, in the order measured.
@@ -46,6 +53,13 @@ struct SynthesisResult {
   bool realizable = false;
   std::optional<Controller> controller;  // set when realizable and extract_controller
   std::vector<SynthesisStat> stats;
+};
+
+// Thrown by synthesize() when the specification is realizable but its explicit controller is over
+// SynthesisOptions::max_controller_size.
+struct ControllerTooLarge : std::runtime_error {
+  ControllerTooLarge(std::size_t bound, std::size_t states, std::size_t transitions);
+  std::size_t bound, states, transitions;  // states and transitions built when extraction stopped
 };
 
 SynthesisResult synthesize(const Gr1Spec& spec, const SynthesisOptions& options = {});

@@ -133,3 +133,31 @@ TEST_F(CliTest, VersionAndHelp) {
   EXPECT_NE(r.out.find("--aut"), std::string::npos);
   EXPECT_NE(r.out.find("--semantics"), std::string::npos);
 }
+
+// A controller over --max-controller-size: the verdict stands, no file is written, exit 4, and the
+// message says what to do. alarm_memory's controller has a handful of states and transitions.
+TEST_F(CliTest, ControllerOverTheSizeBoundExitsFourAndWritesNothing) {
+  CliRun r = mnemo("synth " + example("alarm_memory.slugsin") + " --aut c.aut --max-controller-size 3");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_EQ(r.out, "RESULT: realizable\n");
+  EXPECT_NE(r.err.find("error: the explicit controller has more than 3 states and transitions"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("--max-controller-size raises the bound"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists("c.aut"));
+  // The same through the portfolio's child processes.
+  r = mnemo("synth " + example("alarm_memory.slugsin") + " --aut c.aut --max-controller-size 3 --jobs 2");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_FALSE(exists("c.aut"));
+  EXPECT_EQ(mnemo("synth " + example("alarm_memory.slugsin") + " --aut c.aut --max-controller-size 1000").exit_code, 0);
+}
+
+// Racing configurations writes the file one process writes.
+TEST_F(CliTest, JobsWriteTheSameController) {
+  for (const char* name : {"two_rooms.slugsin", "alarm_memory.slugsin"}) {
+    ASSERT_EQ(mnemo("synth " + example(name) + " --aut one.aut").exit_code, 0) << name;
+    CliRun r = mnemo("synth " + example(name) + " --aut two.aut --jobs 2 --stats");
+    ASSERT_EQ(r.exit_code, 0) << name << r.err;
+    EXPECT_EQ(read("one.aut"), read("two.aut")) << name;
+    EXPECT_NE(r.err.find("stat portfolio.processes 1"), std::string::npos) << r.err;  // quick: one process
+  }
+}

@@ -4,3 +4,4 @@ mnemo_test(test_synth_corpus SOURCES test_corpus_verdicts.cpp DEPS mnemo_synth m
 mnemo_test(test_synth_bdd_manager SOURCES test_bdd_manager.cpp DEPS mnemo_synth)
 mnemo_test(test_synth_fixpoint_heuristics SOURCES test_fixpoint_heuristics.cpp DEPS mnemo_synth mnemo_io)
 mnemo_test(test_synth_transition_partition SOURCES test_transition_partition.cpp DEPS mnemo_synth)
+mnemo_test(test_synth_portfolio SOURCES test_portfolio.cpp DEPS mnemo_synth mnemo_io mnemo_explicit)

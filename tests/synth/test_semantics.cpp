@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <random>
 
 #include "explicit/explicit.hpp"
 #include "io/slugsin.hpp"
@@ -147,4 +148,35 @@ TEST(Extraction, ManyPropositionsGiveTheSameController) {
   }
   VerifyResult v = verify_controller(wide, b, InitSemantics::Standard);
   EXPECT_TRUE(v.ok) << v.violation;
+}
+
+// The size bound counts states and transitions together: a bound of exactly the controller's size
+// builds it, one less stops with ControllerTooLarge, on random realizable specifications.
+TEST(Extraction, SizeBoundIsExact) {
+  std::mt19937_64 rng(11);
+  int checked = 0;
+  for (int round = 0; round < 300 && checked < 40; ++round) {
+    RandomSpecShape shape;
+    shape.inputs = std::uniform_int_distribution<int>(1, 3)(rng);
+    shape.outputs = std::uniform_int_distribution<int>(1, 4)(rng);
+    Gr1Spec spec = random_spec(rng, shape);
+    SynthesisResult full = synthesize(spec);
+    if (!full.realizable) continue;
+    std::size_t size = full.controller->states.size();
+    for (const ControllerState& s : full.controller->states) size += s.successors.size();
+    if (size == 0) continue;  // no initial state (ENV_INIT false): nothing to bound
+    SynthesisOptions bounded;
+    bounded.max_controller_size = size;
+    EXPECT_EQ(synthesize(spec, bounded).controller->states.size(), full.controller->states.size());
+    bounded.max_controller_size = size - 1;
+    try {
+      synthesize(spec, bounded);
+      ADD_FAILURE() << "round " << round << ": no ControllerTooLarge at " << size - 1;
+    } catch (const ControllerTooLarge& e) {
+      EXPECT_EQ(e.bound, size - 1);
+      EXPECT_GT(e.states + e.transitions, size - 1);
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 40);
 }

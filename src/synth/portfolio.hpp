@@ -4,8 +4,8 @@
 // to the next: with the cluster budget at 2000 nodes amba_09 takes over 60 s and at 1000 about 30 s,
 // while cinderella n7c1_33 goes the other way. Racing configurations gives, in wall time, the best
 // of them on every specification (the idea of portfolio SAT solvers such as ManySAT), less what the
-// processes cost each other: BDD operations are bound by memory, and on 2 cores each run was 20-50 %
-// slower beside the other (README, `--jobs`), so `mnemo synth` races only when asked.
+// processes cost each other in memory bandwidth; the memory they hold adds up, so `mnemo synth`
+// races only when asked (README, `--jobs`, has the measurements).
 //
 // Every configuration computes the same winning region and the same controller (extraction reads
 // the sets, not the shapes of their BDDs: tests/synth/test_portfolio.cpp), so the result does not

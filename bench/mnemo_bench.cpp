@@ -74,7 +74,6 @@ int main(int argc, char** argv) {
     std::printf("RESULT: %s seconds=%.3f peak_mib=%.1f cpu=%.3f", r.realizable ? "realizable" : "unrealizable",
                 seconds, peak_mib(r), cpu_seconds());
     if (extract && r.realizable) {
-      options.extract_controller = true;
       start = std::chrono::steady_clock::now();
       for (mnemo::SynthesisOptions& c : portfolio.configurations) c.extract_controller = true;
       mnemo::SynthesisResult full;

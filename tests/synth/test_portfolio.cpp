@@ -12,6 +12,7 @@
 #include "synth/bdd_manager.hpp"
 #include "synth/portfolio.hpp"
 #include "synth/result_codec.hpp"
+#include "same_controller.hpp"
 
 using namespace mnemo;
 namespace fs = std::filesystem;
@@ -28,18 +29,7 @@ double stat_of(const SynthesisResult& r, const std::string& name) {
 void expect_same_result(const SynthesisResult& a, const SynthesisResult& b, const std::string& what) {
   ASSERT_EQ(a.realizable, b.realizable) << what;
   ASSERT_EQ(a.controller.has_value(), b.controller.has_value()) << what;
-  if (!a.controller) return;
-  const Controller& x = *a.controller;
-  const Controller& y = *b.controller;
-  EXPECT_EQ(x.variables, y.variables) << what;
-  EXPECT_EQ(x.num_inputs, y.num_inputs) << what;
-  EXPECT_EQ(x.initial, y.initial) << what;
-  ASSERT_EQ(x.states.size(), y.states.size()) << what;
-  for (std::size_t s = 0; s < x.states.size(); ++s) {
-    EXPECT_EQ(x.states[s].valuation, y.states[s].valuation) << what << " state " << s;
-    EXPECT_EQ(x.states[s].rank, y.states[s].rank) << what << " state " << s;
-    EXPECT_EQ(x.states[s].successors, y.states[s].successors) << what << " state " << s;
-  }
+  if (a.controller) mnemo::testing::expect_same_controller(*a.controller, *b.controller, what);
 }
 
 // Both configurations started at once (no stagger), so either may win.

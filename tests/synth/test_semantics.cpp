@@ -9,6 +9,7 @@
 #include "explicit/explicit.hpp"
 #include "io/slugsin.hpp"
 #include "synth/synthesis.hpp"
+#include "same_controller.hpp"
 
 namespace fs = std::filesystem;
 using namespace mnemo;
@@ -25,16 +26,6 @@ bool realizable(const std::string& text, InitSemantics semantics) {
 // sys_trans reads bit0 unprimed: the system must start with bit0 and keep it. Standard semantics
 // lets it pick bit0 initially; robotics semantics demands the start with !bit0 be winning too.
 const char* kPickStart = "[INPUT]\nperson\n[OUTPUT]\nbit0\n[SYS_TRANS]\nbit0\n[ENV_LIVENESS]\nperson\n! person\n";
-
-void expect_same_controller(const Controller& a, const Controller& b, const std::string& what) {
-  ASSERT_EQ(a.states.size(), b.states.size()) << what;
-  EXPECT_EQ(a.initial, b.initial) << what;
-  for (std::size_t s = 0; s < a.states.size(); ++s) {
-    EXPECT_EQ(a.states[s].valuation, b.states[s].valuation) << what << " state " << s;
-    EXPECT_EQ(a.states[s].rank, b.states[s].rank) << what << " state " << s;
-    EXPECT_EQ(a.states[s].successors, b.states[s].successors) << what << " state " << s;
-  }
-}
 
 }  // namespace
 
@@ -98,7 +89,7 @@ TEST(Extraction, SameInputGivesTheSameController) {
   for (const char* name : {"examples/firefighting.slugsin", "examples/multi_robot_scenario.slugsin",
                            "genbuf/genbuf_05.slugsin", "amba/amba_01.slugsin"}) {
     Gr1Spec spec = read_slugsin((dir / name).string());
-    expect_same_controller(*synthesize(spec).controller, *synthesize(spec).controller, name);
+    mnemo::testing::expect_same_controller(*synthesize(spec).controller, *synthesize(spec).controller, name);
   }
 }
 
@@ -113,7 +104,8 @@ TEST(Extraction, PartitionedRelationsGiveTheSameController) {
     SynthesisOptions whole, split;
     whole.cluster_nodes = 0;
     split.cluster_nodes = 1;  // every conjunct its own cluster
-    expect_same_controller(*synthesize(spec, whole).controller, *synthesize(spec, split).controller, name);
+    mnemo::testing::expect_same_controller(*synthesize(spec, whole).controller, *synthesize(spec, split).controller,
+                                           name);
   }
 }
 

@@ -10,7 +10,10 @@
 # one spec ran 12.6, 15.5 and 19.8 s in three runs one after the other (moving_obstacle_48x48_19),
 # so runs taken at different moments compare the machine, not the engine. Runs taken together
 # vary less, but not little: two cache settings on cinderella n6c1_29 gave B/A 0.59 to 0.95 over
-# five pairs. Take several repetitions and trust only medians well away from 1.
+# five pairs. Take several repetitions and trust only medians well away from 1; beside them,
+# `mnemo-bench SPEC --stats` prints bdd.produced_nodes, BuDDy's count of nodes made, which is the
+# same on every run of one binary (it leaves out reordering and cache misses, and a change that
+# only keeps one more BDD alive can still move it 2x through what sifting then finds).
 set -u
 reps=3 limit=300
 while [ $# -gt 0 ]; do

@@ -82,5 +82,10 @@ int BddManager::reorderings() const { return g_reorderings; }
 double BddManager::reorder_seconds() const { return g_reorder_seconds; }
 int BddManager::garbage_collections() const { return g_collections; }
 int BddManager::peak_table_nodes() const { return std::max(g_peak_table, bdd_getallocnum()); }
+long BddManager::produced_nodes() const {
+  bddStat stat;
+  bdd_stats(&stat);
+  return stat.produced;
+}
 
 }  // namespace mnemo

@@ -41,6 +41,9 @@ class BddManager {
   double reorder_seconds() const;  // CPU seconds spent inside automatic reorderings
   int garbage_collections() const;
   int peak_table_nodes() const;
+  // Nodes BuDDy has made so far: a measure of the work done that, unlike seconds, does not drift
+  // with the machine's load (the same run on the same input gives the same count).
+  long produced_nodes() const;
 };
 
 }  // namespace mnemo

@@ -73,6 +73,7 @@ SynthesisResult synthesize(const Gr1Spec& spec, const SynthesisOptions& options)
   stat("time.reordering", manager.reorder_seconds());
   stat("bdd.garbage_collections", manager.garbage_collections());
   stat("bdd.peak_table_nodes", manager.peak_table_nodes());
+  stat("bdd.produced_nodes", static_cast<double>(manager.produced_nodes()));
   return result;
 }
 

@@ -36,3 +36,20 @@ TEST(BddManager, ManyNodesGrowTheTableAndReorderQuietly) {
   }
   EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
 }
+
+// The work measure benchmarks compare by, since seconds drift with the machine: the same operations
+// in a fresh manager produce the same number of nodes, and more operations produce more.
+TEST(BddManager, ProducedNodesRepeatForTheSameWork) {
+  auto work = [](int pairs) {
+    BddManager m(40);
+    const long before = m.produced_nodes();
+    bdd f = bddtrue;
+    for (int k = 0; k < pairs; ++k)
+      f &= bdd_biimp(bdd_ithvar(BddManager::unprimed(k)), bdd_ithvar(BddManager::unprimed(k + 20)));
+    return m.produced_nodes() - before;
+  };
+  const long once = work(12);
+  EXPECT_GT(once, 0);
+  EXPECT_EQ(work(12), once);
+  EXPECT_GT(work(16), once);
+}

@@ -9,8 +9,9 @@
 # B's over A's, then the median ratio per spec. Why: on these 2-core virtual machines one binary on
 # one spec ran 12.6, 15.5 and 19.8 s in three runs one after the other (moving_obstacle_48x48_19),
 # so runs taken at different moments compare the machine, not the engine. Runs taken together
-# vary less, but not little: two cache settings on cinderella n6c1_29 gave B/A 0.59 to 0.95 over
-# five pairs. Take several repetitions and trust only medians well away from 1; beside them,
+# still vary: the same binary as A and as B gave B/A 0.73 to 1.29 over four pairs on
+# factory_assembly_5x5_2_0. So take several repetitions (which one starts first alternates) and
+# trust only medians well away from 1, say below 0.8 or above 1.25; beside them,
 # `mnemo-bench SPEC --stats` prints bdd.produced_nodes, BuDDy's count of nodes made, which is the
 # same on every run of one binary (it leaves out reordering and cache misses, and a change that
 # only keeps one more BDD alive can still move it 2x through what sifting then finds).
@@ -36,10 +37,13 @@ for spec in "$@"; do
   ratios=()
   for rep in $(seq "$reps"); do
     # Word splitting of $a and $b is wanted: each is a command with its flags.
-    timeout "$limit" $a "$spec" >"$out/a" 2>/dev/null &
-    pa=$!
-    timeout "$limit" $b "$spec" >"$out/b" 2>/dev/null &
-    pb=$!
+    if [ $((rep % 2)) = 1 ]; then
+      timeout "$limit" $a "$spec" >"$out/a" 2>/dev/null & pa=$!
+      timeout "$limit" $b "$spec" >"$out/b" 2>/dev/null & pb=$!
+    else
+      timeout "$limit" $b "$spec" >"$out/b" 2>/dev/null & pb=$!
+      timeout "$limit" $a "$spec" >"$out/a" 2>/dev/null & pa=$!
+    fi
     wait $pa $pb
     sa=$(seconds "$out/a") sb=$(seconds "$out/b")
     ratio=-

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include <fmt/format.h>
+
 #include "io/text_file.hpp"
 #include "sim/geometry.hpp"
 #include "sim/located_json.hpp"
@@ -208,10 +210,26 @@ Pose check_scenario(Scenario& sc, const ExecutionModel& model, const MapGeometry
   for (const auto& [name, v] : sc.initial_actions)
     if (!is(model.actions, name)) unknown(sc.name_where.at("actions:" + name), "action", name, model.actions);
   if (sc.start_point) {
-    if (geo.locate(*sc.start_point) < 0 || !geo.strictly_inside(*sc.start_point, geo.locate(*sc.start_point)))
-      throw InputError(sc.start_where, "the start point is not inside a region of the map",
-                       {"expected a point strictly inside one region, outside every obstacle"});
-    return *sc.start_point;
+    const Pose p = *sc.start_point;
+    const int r = geo.locate(p);
+    if (r >= 0 && geo.strictly_inside(p, r)) return p;
+    // Which of the three ways it missed, so the user knows which way to move it.
+    const std::vector<std::string> expected = {"expected a point strictly inside one region, outside every obstacle"};
+    const BPoint q(p.x, p.y);
+    for (int o : geo.obstacles())
+      if (bg::covered_by(q, geo.polygon(o)))
+        throw InputError(sc.start_where,
+                         fmt::format("the start point ({:g}, {:g}) is in the obstacle '{}'", p.x, p.y,
+                                     map.regions[static_cast<std::size_t>(o)].name),
+                         expected);
+    if (r < 0)
+      throw InputError(sc.start_where,
+                       fmt::format("the start point ({:g}, {:g}) is outside every region of the map", p.x, p.y), expected);
+    const Pose inside = geo.interior_point(r);
+    throw InputError(sc.start_where,
+                     fmt::format("the start point ({:g}, {:g}) is on the border of region '{}'", p.x, p.y,
+                                 map.regions[static_cast<std::size_t>(r)].name),
+                     {expected[0], fmt::format("a point inside it: ({:g}, {:g})", inside.x, inside.y)});
   }
   if (geo.places().empty()) throw InputError(SourceLocation::whole_file(map.path), "the map has no regions");
   if (!sc.start_region) return geo.interior_point(geo.places().front());

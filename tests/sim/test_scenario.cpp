@@ -148,10 +148,33 @@ TEST(Scenario, ErrorsPointAtTheLineAndColumn) {
   EXPECT_EQ(e.diagnostic().where.column, 45);
 
   e = error_of("{\"start\": {\"x\": 500, \"y\": 5}}", true);
-  EXPECT_NE(e.diagnostic().message.find("not inside"), std::string::npos);
+  EXPECT_NE(e.diagnostic().message.find("(500, 5) is outside every region"), std::string::npos);
+  EXPECT_EQ(e.diagnostic().where.column, 11);
+
+  // On the wall between r1 and r2: which region, and a point that would do.
+  e = error_of("{\"start\": {\"x\": 100, \"y\": 50}}", true);
+  EXPECT_NE(e.diagnostic().message.find("(100, 50) is on the border of region 'r"), std::string::npos)
+      << e.diagnostic().message;
+  ASSERT_EQ(e.diagnostic().notes.size(), 2u);
+  EXPECT_NE(e.diagnostic().notes[1].find("a point inside it: ("), std::string::npos);
 
   e = error_of("{\"seed\": -1}");
   EXPECT_NE(e.diagnostic().message.find("whole number"), std::string::npos);
+}
+
+TEST(Scenario, StartInAnObstacleNamesIt) {
+  auto map = test::l_map();
+  MapGeometry geo(map);
+  Scenario sc = parse_scenario(R"({"start": {"x": 200, "y": 150}})", "s.json");
+  try {
+    check_scenario(sc, sensors_model(), geo);
+    ADD_FAILURE() << "a start inside the pillar was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.diagnostic().message.find("(200, 150) is in the obstacle 'pillar'"), std::string::npos)
+        << e.diagnostic().message;
+  }
+  sc = parse_scenario(R"({"start": {"x": 150, "y": 150}})", "s.json");  // inside B, beside the pillar
+  EXPECT_NO_THROW(check_scenario(sc, sensors_model(), geo));
 }
 
 TEST(Scenario, MalformedTextNeverCrashes) {

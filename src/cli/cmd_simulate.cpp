@@ -6,6 +6,8 @@
 // runtime monitor saw a violation, 2 bad input (spec, map or scenario).
 #include <iostream>
 
+#include <fmt/format.h>
+
 #include "cli/commands.hpp"
 #include "draw/outputs.hpp"
 #include "english/compile.hpp"
@@ -35,6 +37,14 @@ int run_simulate(const SimulateArgs& args) {
   english::CompiledTask task = english::compile_task(args.spec, compile_options);
   // Read the scenario before the (longer) synthesis, so that its errors come at once.
   sim::Scenario scenario = sim::read_scenario(args.scenario);
+  // The scenario's own duration was checked as it was read; one from the command line is checked
+  // here, against the scenario's rate, rather than after the synthesis.
+  if (args.duration && *args.duration * scenario.rate > static_cast<double>(sim::kMaxTicks))
+    throw InputError(SourceLocation{},
+                     fmt::format("--duration {:g} is too long: {:g} ticks at the scenario's rate of {:g} a second",
+                                 *args.duration, *args.duration * scenario.rate, scenario.rate),
+                     {fmt::format("expected at most {:g} s (a run has at most {} ticks)",
+                                  static_cast<double>(sim::kMaxTicks) / scenario.rate, sim::kMaxTicks)});
   // The controller runs on the pieces of the map (regions may overlap; locatives and the free
   // space `others` are pieces of their own); the scenario names the user's places over them.
   const decompose::Decomposition& d = task.decomposition;

@@ -99,3 +99,14 @@ TEST_F(CliTest, BadUsageExitsTwo) {
   EXPECT_NE(r.err.find("unknown command 'synht'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("did you mean 'synth'?"), std::string::npos) << r.err;
 }
+
+// A --duration past what one run may hold is refused before the (long) synthesis, as a usage error.
+TEST_F(CliTest, SimulateRefusesATooLongDurationBeforeSynthesis) {
+  CliRun r = mnemo("simulate " + example("restaurant/restaurant.spec") + " --scenario " +
+                   example("restaurant/story.json") + " --duration 1e12 --out run");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");  // no "RESULT:": nothing was synthesized
+  EXPECT_EQ(r.err.rfind("error: --duration 1e+12 is too long: 2e+13 ticks", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("note: expected at most"), std::string::npos) << r.err;
+  EXPECT_EQ(file_count(), 0u);
+}

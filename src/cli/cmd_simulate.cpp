@@ -39,7 +39,7 @@ int run_simulate(const SimulateArgs& args) {
   sim::Scenario scenario = sim::read_scenario(args.scenario);
   // The scenario's own duration was checked as it was read; one from the command line is checked
   // here, against the scenario's rate, rather than after the synthesis.
-  if (args.duration && *args.duration * scenario.rate > static_cast<double>(sim::kMaxTicks))
+  if (args.duration && !sim::fits_one_run(*args.duration, scenario.rate))
     throw InputError(SourceLocation{},
                      fmt::format("--duration {:g} is too long: {:g} ticks at the scenario's rate of {:g} a second",
                                  *args.duration, *args.duration * scenario.rate, scenario.rate),

@@ -36,19 +36,22 @@ MapGeometry::MapGeometry(const ltlmop::RegionMap& map) : map_(map), places_(prop
 bool MapGeometry::strictly_inside(Pose p, int region) const {
   if (region < 0) return false;
   BPoint q = to_bpoint(p);
-  if (!bg::within(q, polygon(region))) return false;
+  return bg::within(q, polygon(region)) && obstacle_at(p) < 0;
+}
+
+int MapGeometry::obstacle_at(Pose p) const {
+  BPoint q = to_bpoint(p);
   for (int o : obstacles_)
-    if (bg::covered_by(q, polygon(o))) return false;
-  return true;
+    if (bg::covered_by(q, polygon(o))) return o;
+  return -1;
 }
 
 int MapGeometry::locate(Pose p, int hint) const {
   if (strictly_inside(p, hint)) return hint;
   for (int r : places_)
     if (strictly_inside(p, r)) return r;
+  if (obstacle_at(p) >= 0) return -1;
   BPoint q = to_bpoint(p);
-  for (int o : obstacles_)
-    if (bg::covered_by(q, polygon(o))) return -1;
   if (hint >= 0 && bg::covered_by(q, polygon(hint))) return hint;
   for (int r : places_)
     if (bg::covered_by(q, polygon(r))) return r;

@@ -39,6 +39,7 @@ class MapGeometry {
   // `hint`), else -1. Points in an obstacle are in no region.
   int locate(Pose p, int hint = -1) const;
   bool strictly_inside(Pose p, int region) const;  // in the region's interior, outside every obstacle
+  int obstacle_at(Pose p) const;                   // an obstacle covering p (border included), else -1
   // A point well inside a region (Boost's point_on_surface, checked against obstacles).
   Pose interior_point(int region) const;
   // The length of the diagonal of the map's bounding box: the scale for every tolerance.

@@ -133,7 +133,7 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
   sc.start_where = SourceLocation::whole_file(path);
   if (top.contains("duration")) sc.duration = rd.number("/duration", top["duration"], 0, true);
   if (top.contains("rate")) sc.rate = rd.number("/rate", top["rate"], 0, true);
-  if (sc.duration * sc.rate > kMaxTicks)
+  if (!fits_one_run(sc.duration, sc.rate))
     rd.fail("/duration", "too many ticks for one run", {"expected duration * rate at most " + std::to_string(kMaxTicks)});
   if (top.contains("speed")) sc.speed = rd.number("/speed", top["speed"], 0, true);
   if (top.contains("seed")) {
@@ -214,22 +214,21 @@ Pose check_scenario(Scenario& sc, const ExecutionModel& model, const MapGeometry
     const int r = geo.locate(p);
     if (r >= 0 && geo.strictly_inside(p, r)) return p;
     // Which of the three ways it missed, so the user knows which way to move it.
-    const std::vector<std::string> expected = {"expected a point strictly inside one region, outside every obstacle"};
-    const BPoint q(p.x, p.y);
-    for (int o : geo.obstacles())
-      if (bg::covered_by(q, geo.polygon(o)))
-        throw InputError(sc.start_where,
-                         fmt::format("the start point ({:g}, {:g}) is in the obstacle '{}'", p.x, p.y,
-                                     map.regions[static_cast<std::size_t>(o)].name),
-                         expected);
+    const std::string expected = "expected a point strictly inside one region, outside every obstacle";
+    if (const int o = geo.obstacle_at(p); o >= 0)
+      throw InputError(sc.start_where,
+                       fmt::format("the start point ({:g}, {:g}) is in the obstacle '{}'", p.x, p.y,
+                                   map.regions[static_cast<std::size_t>(o)].name),
+                       {expected});
     if (r < 0)
       throw InputError(sc.start_where,
-                       fmt::format("the start point ({:g}, {:g}) is outside every region of the map", p.x, p.y), expected);
+                       fmt::format("the start point ({:g}, {:g}) is outside every region of the map", p.x, p.y),
+                       {expected});
     const Pose inside = geo.interior_point(r);
     throw InputError(sc.start_where,
                      fmt::format("the start point ({:g}, {:g}) is on the border of region '{}'", p.x, p.y,
                                  map.regions[static_cast<std::size_t>(r)].name),
-                     {expected[0], fmt::format("a point inside it: ({:g}, {:g})", inside.x, inside.y)});
+                     {expected, fmt::format("a point inside it: ({:g}, {:g})", inside.x, inside.y)});
   }
   if (geo.places().empty()) throw InputError(SourceLocation::whole_file(map.path), "the map has no regions");
   if (!sc.start_region) return geo.interior_point(geo.places().front());

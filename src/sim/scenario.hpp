@@ -43,6 +43,9 @@ struct SensorEvent {
 
 // The trace keeps every tick; a run longer than this (about 14 hours at 20 Hz) is refused.
 inline constexpr long long kMaxTicks = 1'000'000;
+// Whether `seconds` at `rate` ticks a second stays within kMaxTicks: the scenario's reader, the
+// command line's --duration and sim::simulate ask it alike.
+inline bool fits_one_run(double seconds, double rate) { return seconds * rate <= static_cast<double>(kMaxTicks); }
 
 struct Scenario {
   std::string path;

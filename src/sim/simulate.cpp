@@ -37,7 +37,7 @@ SimulationResult simulate(const Controller& controller, const ExecutionModel& mo
   result.model = model;
   result.seed = options.seed.value_or(scenario.seed);
   result.duration = options.duration.value_or(scenario.duration);
-  if (!(result.duration > 0) || result.duration * scenario.rate > static_cast<double>(kMaxTicks))
+  if (!(result.duration > 0) || !fits_one_run(result.duration, scenario.rate))
     throw InputError(SourceLocation::whole_file(scenario.path), "a run of " + std::to_string(result.duration) + " s is out of range",
                      {"expected a duration above 0 with duration * rate at most " + std::to_string(kMaxTicks) + " ticks"});
   const double dt = 1.0 / scenario.rate;

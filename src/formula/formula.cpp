@@ -135,6 +135,22 @@ Formula f_next(const Formula& f) {
   return image.at(f.get());
 }
 
+std::vector<Formula> top_level_conjuncts(const Formula& f) {
+  std::vector<Formula> out;
+  std::vector<const Formula*> stack{&f};
+  while (!stack.empty()) {
+    const Formula& g = *stack.back();
+    stack.pop_back();
+    if (g->op == Op::And) {
+      stack.push_back(&g->rhs);
+      stack.push_back(&g->lhs);
+    } else {
+      out.push_back(g);
+    }
+  }
+  return out;
+}
+
 void for_each_atom(const Formula& f, const std::function<void(int, bool)>& visit) {
   std::unordered_set<long long> seen;
   post_order(f, [&](const FormulaNode* n) {

@@ -48,6 +48,8 @@ Formula f_next(const Formula& f);
 
 bool has_primed(const Formula& f);
 bool has_unprimed(const Formula& f);
+// The leaves of f's top-level tree of conjunctions, left to right (f itself when it is no And).
+std::vector<Formula> top_level_conjuncts(const Formula& f);
 // Calls visit(var, primed) once for each distinct atom of f.
 void for_each_atom(const Formula& f, const std::function<void(int, bool)>& visit);
 

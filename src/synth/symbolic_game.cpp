@@ -7,21 +7,6 @@ namespace mnemo {
 
 namespace {
 
-// The top-level conjuncts of a formula (an And tree read as its leaves).
-void collect_conjuncts(const Formula& f, std::vector<Formula>& out) {
-  std::vector<const Formula*> stack{&f};
-  while (!stack.empty()) {
-    const Formula& g = *stack.back();
-    stack.pop_back();
-    if (g->op == Op::And) {
-      stack.push_back(&g->rhs);
-      stack.push_back(&g->lhs);
-    } else {
-      out.push_back(g);
-    }
-  }
-}
-
 // A balanced tree of conjunctions keeps the intermediate products small; conjoining thousands of
 // requirements one by one onto a growing relation costs more.
 bdd conjoin(std::vector<bdd> layer) {
@@ -64,8 +49,10 @@ SymbolicGame::SymbolicGame(const Gr1Spec& s) : spec(s) {
   // The relations are built from whole requirements, as before partitions existed: conjoining
   // the top-level conjuncts instead led the reorderings elsewhere (lift50: rho_e 431 -> 13 013 nodes,
   // 1.2 -> 2.5 s). The conjuncts are kept as formulas for partition_transitions.
-  for (const Requirement& q : spec[Part::EnvTrans]) collect_conjuncts(q.formula, env_conjuncts_);
-  for (const Requirement& q : spec[Part::SysTrans]) collect_conjuncts(q.formula, sys_conjuncts_);
+  for (const Requirement& q : spec[Part::EnvTrans])
+    for (Formula& f : top_level_conjuncts(q.formula)) env_conjuncts_.push_back(std::move(f));
+  for (const Requirement& q : spec[Part::SysTrans])
+    for (Formula& f : top_level_conjuncts(q.formula)) sys_conjuncts_.push_back(std::move(f));
   env_init = conjoin(requirements(Part::EnvInit));
   sys_init = conjoin(requirements(Part::SysInit));
   env_trans = conjoin(requirements(Part::EnvTrans));

@@ -41,7 +41,7 @@ double peak_mib(const mnemo::SynthesisResult& r) {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: mnemo-bench FILE.slugsin [--extract] [--robotics] [--stats] [--cluster-nodes N] [--reorder-once] [--jobs N]\n");
+  std::fprintf(stderr, "usage: mnemo-bench FILE.slugsin [--extract] [--robotics] [--stats] [--cluster-nodes N] [--reorder-once] [--force-order] [--jobs N]\n");
   return 2;
 }
 
@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[a], "--robotics")) options.semantics = mnemo::InitSemantics::Robotics;
     else if (!std::strcmp(argv[a], "--stats")) stats = true;
     else if (!std::strcmp(argv[a], "--reorder-once")) options.reorder_after_encoding = true;
+    else if (!std::strcmp(argv[a], "--force-order")) options.force_order = true;
     else if (!std::strcmp(argv[a], "--cluster-nodes") && a + 1 < argc) options.cluster_nodes = std::atoi(argv[++a]);
     else if (!std::strcmp(argv[a], "--jobs") && a + 1 < argc) jobs = std::atoi(argv[++a]);
     else if (argv[a][0] == '-' || !file.empty()) return usage();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <ctime>
+#include <stdexcept>
 #include <string>
 
 namespace mnemo {
@@ -44,9 +45,25 @@ constexpr int kCacheRatio = 2;
 constexpr int kMaxIncrease = 1 << 20;
 constexpr int kMinFreePercent = 50;
 
+// Each proposition's pair of levels where `order` puts it; variables past the propositions (BuDDy's
+// minimum of two) stay last.
+void set_initial_order(const std::vector<int>& order, int num_props) {
+  std::vector<char> placed(static_cast<std::size_t>(num_props), 0);
+  bool permutation = static_cast<int>(order.size()) == num_props;
+  for (int k : order) permutation = permutation && k >= 0 && k < num_props && !placed[static_cast<std::size_t>(k)]++;
+  if (!permutation) throw std::invalid_argument("BddManager: the order is not a permutation of the propositions");
+  std::vector<int> levels;
+  for (int k : order) {
+    levels.push_back(BddManager::unprimed(k));
+    levels.push_back(BddManager::primed(k));
+  }
+  while (static_cast<int>(levels.size()) < bdd_varnum()) levels.push_back(static_cast<int>(levels.size()));
+  bdd_setvarorder(levels.data());
+}
+
 }  // namespace
 
-BddManager::BddManager(int num_props) {
+BddManager::BddManager(int num_props, const std::vector<int>& order) {
   if (g_alive) throw std::logic_error("BddManager: BuDDy is already initialized");
   int rc = bdd_init(kInitialNodes, kCacheSize);
   if (rc < 0) throw BddError(std::string("BuDDy: ") + bdd_errstring(rc));
@@ -64,6 +81,8 @@ BddManager::BddManager(int num_props) {
     bdd_setcacheratio(kCacheRatio);
     // BuDDy needs at least one variable; unused ones are harmless.
     bdd_setvarnum(std::max(2, 2 * num_props));
+    // Before the blocks: BuDDy refuses a new order once there are any.
+    if (!order.empty()) set_initial_order(order, num_props);
     for (int k = 0; k < num_props; ++k) bdd_intaddvarblock(unprimed(k), primed(k), BDD_REORDER_FIXED);
     bdd_autoreorder(BDD_REORDER_SIFT);
   } catch (...) {

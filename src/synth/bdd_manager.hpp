@@ -13,6 +13,7 @@
 #pragma once
 
 #include <stdexcept>
+#include <vector>
 
 #include <bdd.h>
 
@@ -27,8 +28,10 @@ class BddError : public std::runtime_error {
 class BddManager {
  public:
   // Allocates 2 * num_props BuDDy variables: variable k of the specification is BuDDy variable 2k,
-  // its primed copy 2k+1, and each pair is one reordering block.
-  explicit BddManager(int num_props);
+  // its primed copy 2k+1, and each pair is one reordering block. The pairs start in the order of
+  // `order` (a permutation of 0 .. num_props-1, proposition at each level; empty: 0, 1, 2, ...),
+  // from which sifting goes on; the numbering stays the same whatever the order.
+  explicit BddManager(int num_props, const std::vector<int>& order = {});
   ~BddManager();
   BddManager(const BddManager&) = delete;
   BddManager& operator=(const BddManager&) = delete;

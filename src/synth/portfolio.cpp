@@ -119,15 +119,26 @@ double seconds_of(const timeval& t) { return static_cast<double>(t.tv_sec) + sta
 
 std::vector<SynthesisOptions> portfolio_configurations(const SynthesisOptions& base, int jobs) {
   std::vector<SynthesisOptions> configurations{base};
-  // In order of what they added to the base budget of 2000 on the specs slugs left undecided
-  // (synthesis.hpp): 1000 decides amba_09 and moving_obstacle_64x64_28, 500 amba_09 faster.
-  for (int budget : {1000, 500, 0}) {
-    if (static_cast<int>(configurations.size()) >= jobs) break;
-    if (budget == base.cluster_nodes) continue;
+  auto add = [&](const SynthesisOptions& other) {
+    if (static_cast<int>(configurations.size()) < jobs) configurations.push_back(other);
+  };
+  auto with_budget = [&](int budget) {
     SynthesisOptions other = base;
     other.cluster_nodes = budget;
-    configurations.push_back(other);
-  }
+    if (budget != base.cluster_nodes) add(other);
+  };
+  // In order of what they added to the base (budget 2000, declaration order) on the specs slugs
+  // left undecided (synthesis.hpp): the budget 1000 decides moving_obstacle_64x64_28 and speeds up
+  // factory 7x5_2_10; the other starting order (variable_order.hpp) decides cinderella n7c1_33,
+  // which no budget does; 500 takes amba_09 faster. Raced as the second of two processes on 2
+  // cores the other order lost more (factory 7x5_2_10, moving_obstacle_64x64_27: the two share
+  // the memory bandwidth, each about 1.3x slower) than it won.
+  with_budget(1000);
+  SynthesisOptions reordered = base;
+  reordered.force_order = !base.force_order;
+  add(reordered);
+  with_budget(500);
+  with_budget(0);
   return configurations;
 }
 

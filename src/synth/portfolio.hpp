@@ -2,7 +2,8 @@
 //
 // BuDDy's dynamic reordering makes the time one configuration takes erratic from one specification
 // to the next: with the cluster budget at 2000 nodes amba_09 takes over 60 s and at 1000 about 30 s,
-// while cinderella n7c1_33 goes the other way. Racing configurations gives, in wall time, the best
+// while cinderella n7c1_33 goes the other way; from FORCE's order cinderella n7c1_33 takes 52
+// against 84 s and amba_04 13 against 0.5 s. Racing configurations gives, in wall time, the best
 // of them on every specification (the idea of portfolio SAT solvers such as ManySAT), less what the
 // processes cost each other in memory bandwidth; the memory they hold adds up, so `mnemo synth`
 // races only when asked (README, `--jobs`, has the measurements).
@@ -28,8 +29,9 @@ struct PortfolioOptions {
   double stagger_seconds = 1.0;
 };
 
-// The configurations for `jobs` processes around `base`: base itself, then base with the other
-// cluster budgets measured to complement it (synthesis.hpp). jobs <= 1 gives base alone.
+// The configurations for `jobs` processes around `base`: base itself, then variations of it
+// measured to complement it: cluster budget 1000, the other starting variable order
+// (variable_order.hpp), budgets 500 and 0 (synthesis.hpp). jobs <= 1 gives base alone.
 std::vector<SynthesisOptions> portfolio_configurations(const SynthesisOptions& base, int jobs);
 
 // The first result of the raced configurations, with the stats of the run that gave it and

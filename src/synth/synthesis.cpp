@@ -7,6 +7,7 @@
 #include "synth/gr1_fixpoint.hpp"
 #include "synth/strategy_extraction.hpp"
 #include "synth/symbolic_game.hpp"
+#include "synth/variable_order.hpp"
 
 namespace mnemo {
 
@@ -32,7 +33,7 @@ SynthesisResult synthesize(const Gr1Spec& spec, const SynthesisOptions& options)
   SynthesisResult result;
   auto stat = [&](const char* name, double value) { result.stats.push_back({name, value}); };
 
-  BddManager manager(spec.num_vars());
+  BddManager manager(spec.num_vars(), options.force_order ? force_variable_order(spec) : std::vector<int>{});
   {
     auto start = Clock::now();
     SymbolicGame game(spec);

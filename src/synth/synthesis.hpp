@@ -36,6 +36,11 @@ struct SynthesisOptions {
   int cluster_nodes = 2000;
   // One explicit SIFT reordering once the relations are built (before they are partitioned).
   bool reorder_after_encoding = false;
+  // Start from FORCE's static variable order (variable_order.hpp) instead of the declaration order.
+  // Not the default: on the specs slugs left undecided it took cinderella n7c1_33 from over 60 to
+  // 52 s and factory 7x5_2_11 from 37 to 22 s, but amba_07, amba_10, factory 7x5_2_10 and
+  // moving_obstacle_64x64_27 past 60 s, and amba_04 from 0.5 to 13 s; the portfolio races it.
+  bool force_order = false;
   // Extraction stops with ControllerTooLarge past this many states and transitions together.
   // amba_03's controller has 1 016 393 states and 228 million transitions: 14 s, 5 GB at the peak
   // with its 2.1 GB .aut text; the default stops at under half of that. amba_04 and arbiter15 have

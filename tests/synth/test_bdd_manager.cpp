@@ -53,3 +53,22 @@ TEST(BddManager, ProducedNodesRepeatForTheSameWork) {
   EXPECT_EQ(work(12), once);
   EXPECT_GT(work(16), once);
 }
+
+// An initial order places each proposition's pair of levels, the primed copy right below; the
+// numbering of variables stays. An order that is not a permutation is refused, and BuDDy is left
+// free for the next manager.
+TEST(BddManager, StartsFromTheGivenOrder) {
+  {
+    BddManager m(3, {2, 0, 1});
+    EXPECT_EQ(bdd_var2level(BddManager::unprimed(2)), 0);
+    EXPECT_EQ(bdd_var2level(BddManager::primed(2)), 1);
+    EXPECT_EQ(bdd_var2level(BddManager::unprimed(0)), 2);
+    EXPECT_EQ(bdd_var2level(BddManager::primed(1)), 5);
+    bdd a = bdd_ithvar(BddManager::unprimed(0)), c = bdd_ithvar(BddManager::primed(2));
+    EXPECT_EQ(bdd_var(a & c), BddManager::primed(2));  // the topmost variable is now c's
+  }
+  for (const std::vector<int>& wrong : std::vector<std::vector<int>>{{0, 1}, {0, 1, 1}, {0, 1, 3}, {0, 1, 2, 0}})
+    EXPECT_THROW(BddManager m(3, wrong), std::invalid_argument);
+  BddManager after(3);
+  EXPECT_EQ(bdd_var2level(BddManager::unprimed(2)), 4);
+}

@@ -92,18 +92,22 @@ TEST(ResultCodec, RefusesTruncatedAndTrailingBytes) {
   EXPECT_THROW(decode_result(bytes + "x"), std::runtime_error);
 }
 
-TEST(Portfolio, ConfigurationsDifferInTheirClusterBudgets) {
+TEST(Portfolio, ConfigurationsDifferInClusterBudgetOrOrder) {
   SynthesisOptions base;
   EXPECT_EQ(portfolio_configurations(base, 1).size(), 1u);
-  std::vector<SynthesisOptions> three = portfolio_configurations(base, 3);
-  ASSERT_EQ(three.size(), 3u);
-  EXPECT_EQ(three[0].cluster_nodes, base.cluster_nodes);
-  EXPECT_NE(three[1].cluster_nodes, three[0].cluster_nodes);
-  EXPECT_NE(three[2].cluster_nodes, three[1].cluster_nodes);
+  std::vector<SynthesisOptions> five = portfolio_configurations(base, 5);
+  ASSERT_EQ(five.size(), 5u);
+  for (std::size_t a = 0; a < five.size(); ++a)
+    for (std::size_t b = a + 1; b < five.size(); ++b)
+      EXPECT_TRUE(five[a].cluster_nodes != five[b].cluster_nodes || five[a].force_order != five[b].force_order)
+          << a << " and " << b << " are the same configuration";
+  EXPECT_EQ(five[0].cluster_nodes, base.cluster_nodes);
+  EXPECT_EQ(five[0].force_order, base.force_order);
   base.cluster_nodes = 1000;  // a budget the portfolio would add is not raced twice
-  std::vector<SynthesisOptions> around = portfolio_configurations(base, 3);
-  EXPECT_NE(around[1].cluster_nodes, 1000);
-  EXPECT_NE(around[2].cluster_nodes, 1000);
+  std::vector<SynthesisOptions> around = portfolio_configurations(base, 5);
+  EXPECT_EQ(around.size(), 4u);
+  for (std::size_t k = 1; k < around.size(); ++k)
+    EXPECT_TRUE(around[k].cluster_nodes != 1000 || around[k].force_order) << k;
 }
 
 // Random small specifications, both semantics: the raced answer is synthesize()'s answer.

@@ -16,16 +16,23 @@
 
 namespace {
 
+// Every error the user sees goes through the one renderer: located ones as file:line:column, the
+// others as "mnemo: error: ...".
+void report(const mnemo::Diagnostic& d) { std::cerr << mnemo::render(d, "mnemo"); }
+
+void report_error(std::string message, std::vector<std::string> notes) {
+  report(mnemo::Diagnostic{mnemo::Severity::Error, {}, std::move(message), std::move(notes)});
+}
+
 int run_reporting_errors(const std::function<int()>& run) {
   using mnemo::ExitCode;
   try {
     return run();
   } catch (const mnemo::InputError& e) {
-    std::cerr << mnemo::render(e.diagnostic());
+    report(e.diagnostic());
     return static_cast<int>(ExitCode::BadInput);
   } catch (const mnemo::ControllerTooLarge& e) {
-    std::cerr << "mnemo: error: " << e.what() << "\n"
-              << "note: --max-controller-size raises the bound; --realizability-only decides realizability alone\n";
+    report_error(e.what(), {"--max-controller-size raises the bound; --realizability-only decides realizability alone"});
     return static_cast<int>(ExitCode::ControllerTooLarge);
   } catch (const std::bad_alloc&) {
     std::cerr << "mnemo: internal error: out of memory\n";
@@ -60,8 +67,8 @@ int main(int argc, char** argv) {
       std::string near = mnemo::closest_name(given, names);
       std::string known;
       for (const std::string& n : names) known += (known.empty() ? "'" : ", '") + n + "'";
-      std::cerr << "mnemo: error: unknown command '" << given << "'\nnote: "
-                << (near.empty() ? "the commands are " + known : "did you mean '" + near + "'?") << "\n";
+      report_error("unknown command '" + given + "'",
+                   {near.empty() ? "the commands are " + known : "did you mean '" + near + "'?"});
       return static_cast<int>(mnemo::ExitCode::BadInput);
     }
   }
@@ -70,7 +77,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);  // --help, --version
   } catch (const CLI::ParseError& e) {
-    std::cerr << "mnemo: error: " << e.what() << "\nnote: run 'mnemo --help' or 'mnemo <command> --help' for usage\n";
+    report_error(e.what(), {"run 'mnemo --help' or 'mnemo <command> --help' for usage"});
     return static_cast<int>(mnemo::ExitCode::BadInput);
   }
   for (const auto& command : commands)

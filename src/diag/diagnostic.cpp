@@ -35,10 +35,13 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-std::string render(const Diagnostic& d) {
+std::string render(const Diagnostic& d, std::string_view tool) {
   std::string out;
   const SourceLocation& w = d.where;
-  if (!w.file.empty()) {
+  if (w.file.empty() && !tool.empty()) {
+    out += tool;
+    out += ": ";
+  } else if (!w.file.empty()) {
     out += w.file;
     if (w.line > 0) {
       out += ':';

@@ -14,6 +14,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace mnemo {
@@ -46,8 +47,9 @@ struct Diagnostic {
   std::vector<std::string> notes;  // "did you mean ...", "expected one of ..."
 };
 
-// "file:line:column: error: message", then the line with a caret, then the notes.
-std::string render(const Diagnostic& d);
+// "file:line:column: error: message", then the line with a caret, then the notes. A diagnostic of
+// no file is "tool: error: message" when a tool is named (Clang's "clang: error: no input files").
+std::string render(const Diagnostic& d, std::string_view tool = {});
 
 // Bad input from the user: carries the diagnostic to the command line.
 class InputError : public std::runtime_error {

@@ -87,7 +87,8 @@ TEST_F(CliTest, BadUsageExitsTwo) {
   for (const std::string& args : {std::string(""), std::string("synth"), std::string("frobnicate"),
                                   "synth " + spec + " --no-such-option", "synth " + spec + " --semantics sloppy",
                                   "synth " + spec + " --aut c.aut --realizability-only", "verify " + spec,
-                                  "synth " + spec + " extra.slugsin"}) {
+                                  "synth " + spec + " extra.slugsin", "synth " + spec + " --aut - --json -",
+                                  "compile " + example("restaurant/restaurant.spec") + " --decomposed no-such-folder"}) {
     CliRun r = mnemo(args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(r.out, "") << args;
@@ -106,7 +107,7 @@ TEST_F(CliTest, SimulateRefusesATooLongDurationBeforeSynthesis) {
                    example("restaurant/story.json") + " --duration 1e12 --out run");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");  // no "RESULT:": nothing was synthesized
-  EXPECT_EQ(r.err.rfind("error: --duration 1e+12 is too long: 2e+13 ticks", 0), 0u) << r.err;
+  EXPECT_EQ(r.err.rfind("mnemo: error: --duration 1e+12 is too long: 2e+13 ticks", 0), 0u) << r.err;
   EXPECT_NE(r.err.find("note: expected at most"), std::string::npos) << r.err;
   EXPECT_EQ(file_count(), 0u);
 }

@@ -7,13 +7,7 @@ namespace mnemo::decompose {
 
 namespace {
 
-bg::model::ring<BPoint> to_ring(const std::vector<ltlmop::Point>& points) {
-  bg::model::ring<BPoint> ring;
-  for (const auto& p : points) ring.push_back({p.x, p.y});
-  return ring;
-}
-
-std::vector<ltlmop::Point> from_ring(const bg::model::ring<BPoint>& ring) {
+std::vector<ltlmop::Point> from_ring(const BRing& ring) {
   std::vector<ltlmop::Point> out;
   for (const auto& p : ring) out.push_back({p.x(), p.y()});
   if (out.size() > 1 && out.front().x == out.back().x && out.front().y == out.back().y) out.pop_back();
@@ -50,10 +44,7 @@ void remove_near_spikes(Ring& ring, double tolerance) {
 }  // namespace
 
 BMulti region_area(const ltlmop::Region& region) {
-  BPolygon poly;
-  poly.outer() = to_ring(region.outline);
-  for (const auto& h : region.holes) poly.inners().push_back(to_ring(h));
-  bg::correct(poly);
+  BPolygon poly = ltlmop::region_polygon(region);
   bg::unique(poly);
   bg::remove_spikes(poly);
   BMulti out;

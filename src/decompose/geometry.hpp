@@ -6,20 +6,19 @@
 // Boost's boolean operations assume valid input.
 #pragma once
 
-#include <boost/geometry.hpp>
 #include <boost/geometry/geometries/multi_polygon.hpp>
-#include <boost/geometry/geometries/point_xy.hpp>
-#include <boost/geometry/geometries/polygon.hpp>
 
 #include "ltlmop/region_map.hpp"
+#include "ltlmop/region_polygon.hpp"
 
 namespace mnemo::decompose {
 
 namespace bg = boost::geometry;
-using BPoint = bg::model::d2::point_xy<double>;
-using BPolygon = bg::model::polygon<BPoint>;
+using ltlmop::BBox;
+using ltlmop::BPoint;
+using ltlmop::BPolygon;
+using ltlmop::BRing;
 using BMulti = bg::model::multi_polygon<BPolygon>;
-using BBox = bg::model::box<BPoint>;
 
 // The region's area as drawn (outline minus holes), valid for Boost's boolean operations.
 BMulti region_area(const ltlmop::Region& region);

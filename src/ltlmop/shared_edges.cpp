@@ -3,21 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include <boost/geometry.hpp>
-#include <boost/geometry/geometries/box.hpp>
-#include <boost/geometry/geometries/point_xy.hpp>
-#include <boost/geometry/geometries/segment.hpp>
+#include "ltlmop/region_polygon.hpp"
 
 namespace mnemo::ltlmop {
 
 namespace {
 
 namespace bg = boost::geometry;
-using BgPoint = bg::model::d2::point_xy<double>;
-using BgSegment = bg::model::segment<BgPoint>;
-using BgBox = bg::model::box<BgPoint>;
-
-BgPoint bg_point(const Point& p) { return {p.x, p.y}; }
 
 // Every border edge of a region: its outline and its holes, each closed.
 std::vector<Face> edges_of(const Region& r) {
@@ -69,24 +61,24 @@ double default_tolerance(const std::vector<Region>& regions) {
 double face_length(const Face& f) { return std::hypot(f.b.x - f.a.x, f.b.y - f.a.y); }
 
 bool on_face(const Point& p, const Face& f, double tolerance) {
-  return bg::distance(bg_point(p), BgSegment(bg_point(f.a), bg_point(f.b))) <= tolerance;
+  return bg::distance(to_bpoint(p), BSegment(to_bpoint(f.a), to_bpoint(f.b))) <= tolerance;
 }
 
 std::vector<RegionMap::Adjacency> shared_edges(const std::vector<Region>& regions, double tolerance) {
   if (tolerance < 0) tolerance = default_tolerance(regions);
   std::vector<std::vector<Face>> edges;
-  std::vector<BgBox> boxes;  // regions whose boxes are apart cannot share an edge
+  std::vector<BBox> boxes;  // regions whose boxes are apart cannot share an edge
   for (const auto& r : regions) {
     edges.push_back(edges_of(r));
-    BgBox box = bg::make_inverse<BgBox>();
+    BBox box = bg::make_inverse<BBox>();
     for (const Face& e : edges.back()) {
-      bg::expand(box, bg_point(e.a));
-      bg::expand(box, bg_point(e.b));
+      bg::expand(box, to_bpoint(e.a));
+      bg::expand(box, to_bpoint(e.b));
     }
     boxes.push_back(box);
   }
   auto apart = [&](std::size_t a, std::size_t b) {
-    const BgBox &p = boxes[a], &q = boxes[b];
+    const BBox &p = boxes[a], &q = boxes[b];
     return p.min_corner().x() > q.max_corner().x() + tolerance || q.min_corner().x() > p.max_corner().x() + tolerance ||
            p.min_corner().y() > q.max_corner().y() + tolerance || q.min_corner().y() > p.max_corner().y() + tolerance;
   };

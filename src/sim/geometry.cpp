@@ -7,25 +7,12 @@
 
 namespace mnemo::sim {
 
-namespace {
-
-BRing to_ring(const std::vector<ltlmop::Point>& points) {
-  BRing ring;
-  for (const auto& p : points) ring.push_back({p.x, p.y});
-  return ring;
-}
-
-}  // namespace
-
 MapGeometry::MapGeometry(const ltlmop::RegionMap& map) : map_(map), places_(proposition_regions(map)) {
-  bg::model::box<BPoint> box;
+  ltlmop::BBox box;
   bg::assign_inverse(box);
   for (std::size_t i = 0; i < map.regions.size(); ++i) {
     const auto& r = map.regions[i];
-    BPolygon poly;
-    poly.outer() = to_ring(r.outline);
-    for (const auto& h : r.holes) poly.inners().push_back(to_ring(h));
-    bg::correct(poly);
+    BPolygon poly = ltlmop::region_polygon(r);
     for (const auto& p : poly.outer()) bg::expand(box, p);
     polygons_.push_back(std::move(poly));
     if (r.obstacle && static_cast<int>(i) != map.boundary) obstacles_.push_back(static_cast<int>(i));

@@ -5,23 +5,19 @@
 // solid: a point in an obstacle is in no region the robot may be in.
 #pragma once
 
-#include <boost/geometry.hpp>
-#include <boost/geometry/geometries/point_xy.hpp>
-#include <boost/geometry/geometries/polygon.hpp>
-#include <boost/geometry/geometries/segment.hpp>
-
 #include <vector>
 
 #include "exec/handlers.hpp"
 #include "ltlmop/region_map.hpp"
+#include "ltlmop/region_polygon.hpp"
 
 namespace mnemo::sim {
 
 namespace bg = boost::geometry;
-using BPoint = bg::model::d2::point_xy<double>;
-using BPolygon = bg::model::polygon<BPoint>;
-using BRing = bg::model::ring<BPoint>;
-using BSegment = bg::model::segment<BPoint>;
+using ltlmop::BPoint;
+using ltlmop::BPolygon;
+using ltlmop::BRing;
+using ltlmop::BSegment;
 
 inline BPoint to_bpoint(Pose p) { return {p.x, p.y}; }
 inline Pose to_pose(const BPoint& p) { return {p.x(), p.y()}; }

@@ -9,6 +9,7 @@
 #include "io/text_file.hpp"
 #include "ltlmop/lines.hpp"
 #include "ltlmop/region_map.hpp"
+#include "ltlmop/region_polygon.hpp"
 #include "ltlmop/shared_edges.hpp"
 
 namespace mnemo::ltlmop {
@@ -331,6 +332,22 @@ TEST(RegionMap, WrittenMapsReadBack) {
     EXPECT_EQ(pairs(m, m.adjacency), pairs(back, back.adjacency));
     ASSERT_EQ(back.adjacency.size(), m.adjacency.size());
     for (std::size_t i = 0; i < m.adjacency.size(); ++i) EXPECT_EQ(back.adjacency[i].faces.size(), m.adjacency[i].faces.size());
+  }
+}
+
+// Whichever way the file winds an outline and its holes, the polygon Boost computes with is the
+// region as drawn: a 10 x 10 square less a 2 x 2 hole (a wrongly wound ring would count negative).
+TEST(RegionPolygon, IsTheRegionAsDrawnWhateverTheWinding) {
+  Region clockwise, counter;
+  clockwise.outline = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  clockwise.holes = {{{4, 4}, {6, 4}, {6, 6}, {4, 6}}};
+  counter.outline = {{0, 0}, {0, 10}, {10, 10}, {10, 0}};
+  counter.holes = {{{4, 4}, {4, 6}, {6, 6}, {6, 4}}};
+  for (const Region* r : {&clockwise, &counter}) {
+    BPolygon p = region_polygon(*r);
+    EXPECT_DOUBLE_EQ(boost::geometry::area(p), 96.0);
+    EXPECT_TRUE(boost::geometry::within(BPoint(1, 1), p));
+    EXPECT_FALSE(boost::geometry::within(BPoint(5, 5), p));  // in the hole
   }
 }
 

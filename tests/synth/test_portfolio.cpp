@@ -15,6 +15,7 @@
 #include "same_controller.hpp"
 
 using namespace mnemo;
+using mnemo::testing::expect_same_result;
 namespace fs = std::filesystem;
 
 namespace {
@@ -24,12 +25,6 @@ double stat_of(const SynthesisResult& r, const std::string& name) {
     if (s.name == name) return s.value;
   ADD_FAILURE() << "no stat " << name;
   return -1;
-}
-
-void expect_same_result(const SynthesisResult& a, const SynthesisResult& b, const std::string& what) {
-  ASSERT_EQ(a.realizable, b.realizable) << what;
-  ASSERT_EQ(a.controller.has_value(), b.controller.has_value()) << what;
-  if (a.controller) mnemo::testing::expect_same_controller(*a.controller, *b.controller, what);
 }
 
 // Both configurations started at once (no stagger), so either may win.

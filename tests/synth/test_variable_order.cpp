@@ -66,10 +66,8 @@ TEST(VariableOrder, SameControllerAsTheDeclarationOrder) {
       SynthesisOptions declared, forced;
       declared.semantics = forced.semantics = semantics;
       forced.force_order = true;
-      SynthesisResult a = synthesize(spec, declared), b = synthesize(spec, forced);
-      ASSERT_EQ(a.realizable, b.realizable) << "round " << round;
-      ASSERT_EQ(a.controller.has_value(), b.controller.has_value()) << "round " << round;
-      if (a.controller) mnemo::testing::expect_same_controller(*a.controller, *b.controller, "round " + std::to_string(round));
+      mnemo::testing::expect_same_result(synthesize(spec, declared), synthesize(spec, forced),
+                                         "round " + std::to_string(round));
     }
   }
   fs::path dir = fs::path(MNEMO_SHARED_DIR) / "bench" / "slugsin";

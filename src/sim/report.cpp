@@ -16,6 +16,12 @@ std::string region_name(const ltlmop::RegionMap& map, int r) {
 
 json region_json(const ltlmop::RegionMap& map, int r) { return r < 0 ? json(nullptr) : json(region_name(map, r)); }
 
+std::size_t goal_only_commits(const SimulationResult& result) {
+  std::size_t n = 0;
+  for (const Commit& c : result.commits) n += c.goal_only ? 1 : 0;
+  return n;
+}
+
 struct Arrival {
   double time;
   int region;
@@ -116,6 +122,7 @@ std::string summary_json(const SimulationResult& result, const ltlmop::RegionMap
             {"duration", result.duration},
             {"ticks", result.trace.size()},
             {"commits", result.commits.size()},
+            {"commits_goal_only", goal_only_commits(result)},
             {"rechoices_during_motion", result.rechoices_during_motion},
             {"distance", result.distance},
             {"wall_seconds", result.wall_seconds},
@@ -130,9 +137,11 @@ std::string summary_json(const SimulationResult& result, const ltlmop::RegionMap
 }
 
 std::string summary_text(const SimulationResult& result, const ltlmop::RegionMap& map) {
-  std::string out = fmt::format("simulated {:.1f} s in {:.3f} s ({} ticks, {} steps committed, {} re-choices during motion)\n",
-                                result.duration, result.wall_seconds, result.trace.size(), result.commits.size(),
-                                result.rechoices_during_motion);
+  std::string out = fmt::format(
+      "simulated {:.1f} s in {:.3f} s ({} ticks, {} steps committed of which {} only moved on to the next goal, {} re-choices "
+      "during motion)\n",
+      result.duration, result.wall_seconds, result.trace.size(), result.commits.size(), goal_only_commits(result),
+      result.rechoices_during_motion);
   std::vector<int> count(result.num_goals, 0);
   for (const auto& g : result.goals) ++count[static_cast<std::size_t>(g.goal)];
   for (std::size_t g = 0; g < result.num_goals; ++g) out += fmt::format("goal {} reached {} times\n", g, count[g]);

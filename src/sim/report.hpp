@@ -6,7 +6,9 @@
 // holding there (result.places), the sensors as read that tick and the outputs of the current
 // state. Summary: the goals reached, each memory proposition's set and reset times, the actions'
 // switching times, the arrivals in pieces, per user name its arrivals and seconds inside
-// (`places`), the monitor's violations, warnings and run figures.
+// (`places`), the monitor's violations, warnings and run figures: among them the steps committed
+// (`commits`) and how many of those changed no proposition, only the goal pursued
+// (`commits_goal_only`).
 #pragma once
 
 #include <string>

@@ -104,7 +104,9 @@ SimulationResult simulate(const Controller& controller, const ExecutionModel& mo
     stuck = r.stuck;
     if (r.rechose) ++result.rechoices_during_motion;
     if (r.committed) {
-      result.commits.push_back({t, r.from, r.to});
+      result.commits.push_back({t, r.from, r.to,
+                                controller.states[static_cast<std::size_t>(r.from)].valuation ==
+                                    controller.states[static_cast<std::size_t>(r.to)].valuation});
       flush_actions(t);
       note_memory(r.from, r.to, t);
       note_goals(r.from, r.to, t);

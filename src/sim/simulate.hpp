@@ -44,6 +44,9 @@ struct TraceRow {
 struct Commit {
   double time = 0;
   int from = -1, to = -1;
+  // The two states have the same valuation: only the goal being pursued moved on. A controller whose
+  // goals all hold where the robot stands commits one such step a tick, as LTLMoP's executor does.
+  bool goal_only = false;
 };
 
 struct PropositionChange {  // of a memory proposition, or an action

@@ -1,9 +1,12 @@
 // The compiled restaurant (examples/restaurant) in the executor's terms: every column accounted for.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "english/compile.hpp"
 #include "exec/task_model.hpp"
 #include "ltlmop/region_map.hpp"
+#include "sim/report.hpp"
 #include "sim/simulate.hpp"
 #include "synth/synthesis.hpp"
 
@@ -51,6 +54,23 @@ TEST(TaskModel, TheSynthesizedRestaurantRunsTenMinutesWithoutAViolation) {
   EXPECT_TRUE(r.violations.empty()) << r.violations.front().requirement << " at " << r.violations.front().time;
   EXPECT_GT(r.goals.size(), 5u);
   EXPECT_GT(r.memory_changes.size(), 3u);
+  // A step that changes no proposition only moves on to the next goal; the summary counts them apart
+  // from the steps that move the robot, switch an action or set a memory.
+  std::size_t goal_only = 0;
+  for (const sim::Commit& c : r.commits) {
+    const bool same = synth.controller->states[static_cast<std::size_t>(c.from)].valuation ==
+                      synth.controller->states[static_cast<std::size_t>(c.to)].valuation;
+    EXPECT_EQ(c.goal_only, same) << "commit at " << c.time;
+    goal_only += same ? 1 : 0;
+    if (!c.goal_only) continue;
+    for (const auto& m : r.memory_changes) EXPECT_NE(m.time, c.time) << m.name << " changed in a goal-only step";
+    for (const auto& a : r.action_changes) EXPECT_NE(a.time, c.time) << a.name << " switched in a goal-only step";
+  }
+  EXPECT_GT(goal_only, 0u);
+  EXPECT_LT(goal_only, r.commits.size());
+  auto summary = nlohmann::json::parse(sim::summary_json(r, map));
+  EXPECT_EQ(summary.at("commits").get<std::size_t>(), r.commits.size());
+  EXPECT_EQ(summary.at("commits_goal_only").get<std::size_t>(), goal_only);
   std::cout << "[ restaurant ] 600 simulated s in " << r.wall_seconds << " s, " << r.commits.size() << " steps, "
             << r.memory_changes.size() << " memory changes, " << r.warnings.size() << " warnings\n";
 }

@@ -1,7 +1,7 @@
 # Map decomposition (issue #6): overlapping regions and locatives cut into pieces, with Boost.Geometry.
 mnemo_library(mnemo_decompose
-  SOURCES geometry.cpp locative.cpp decomposition.cpp mapping_text.cpp
-  DEPS mnemo_ltlmop mnemo_diag Boost::headers)
+  SOURCES geometry.cpp locative.cpp piece_check.cpp decomposition.cpp mapping_text.cpp
+  DEPS mnemo_ltlmop mnemo_diag Boost::headers fmt::fmt)
 # Boost 1.74's Geometry includes a deprecated header of its own; its pragma message is noise.
 # NO_ROBUSTNESS: Boost 1.74 rescales coordinates to integers inside every boolean operation, which
 # moves even the input's own vertices by ~1e-6, so areas no longer add up and pieces touching

@@ -4,10 +4,14 @@
 #include <cmath>
 #include <stdexcept>
 #include <map>
+#include <optional>
 #include <tuple>
+
+#include <fmt/format.h>
 
 #include "decompose/geometry.hpp"
 #include "decompose/locative_area.hpp"
+#include "decompose/piece_check.hpp"
 #include "ltlmop/shared_edges.hpp"
 
 namespace mnemo::decompose {
@@ -154,6 +158,16 @@ std::vector<Cell> arrangement(const BMulti& universe, const std::vector<BMulti>&
   return cells;
 }
 
+std::vector<BMulti> nudged(const std::vector<BMulti>& areas, double shift) {
+  std::vector<BMulti> out;
+  for (const BMulti& a : areas) {
+    BMulti moved;
+    bg::transform(a, moved, bg::strategy::transform::translate_transformer<double, 2, 2>(-0.382 * shift, shift));
+    out.push_back(std::move(moved));
+  }
+  return out;
+}
+
 BMulti union_of(const std::vector<BMulti>& areas) {
   BMulti out;
   for (const auto& a : areas) {
@@ -261,14 +275,35 @@ Decomposition decompose_map(const ltlmop::RegionMap& map, const std::vector<Loca
   Decomposition d;
   d.original = map;
   std::vector<Piece> pieces;
-  for (Cell& cell : arrangement(universe, areas, dust)) {
-    const double a = bg::area(cell.area);
-    if (dust(cell.area) || (cell.covered.empty() && a < sliver)) {
-      d.dropped_area += a;
-      continue;
+  // Boost's overlay can be wrong without saying so (piece_check.hpp): the pieces are checked by
+  // points, and when wrong cut again from the name areas moved by a few ten-millionths of the map.
+  const double diagonal = bg::distance(extent.min_corner(), extent.max_corner());
+  std::optional<PieceFault> fault;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    pieces.clear();
+    d.dropped_area = 0;
+    std::vector<BPolygon> slivers;
+    for (Cell& cell : arrangement(universe, attempt == 0 ? areas : nudged(areas, 3e-7 * attempt * diagonal), dust)) {
+      const double a = bg::area(cell.area);
+      if (dust(cell.area) || (cell.covered.empty() && a < sliver)) {
+        d.dropped_area += a;
+        slivers.push_back(std::move(cell.area));
+        continue;
+      }
+      BPoint corner = smallest_vertex(cell.area);
+      pieces.push_back({std::move(cell.area), std::move(cell.covered), corner});
     }
-    BPoint corner = smallest_vertex(cell.area);
-    pieces.push_back({std::move(cell.area), std::move(cell.covered), corner});
+    std::vector<CheckedPiece> checked;
+    for (const Piece& piece : pieces) checked.push_back({&piece.polygon, &piece.covered});
+    fault = misplaced_point(universe, areas, checked, slivers, 1e-4 * diagonal);
+    if (!fault) break;
+  }
+  if (fault) {
+    throw InputError(SourceLocation::whole_file(map.path),
+                     fmt::format("the map could not be cut into pieces: the point ({:.6g}, {:.6g}) {}", fault->where.x(),
+                                 fault->where.y(), fault->what),
+                     {"Boost.Geometry's overlay (1.74) can fail where regions share vertices exactly; moving a vertex near "
+                      "that point a little avoids it"});
   }
   std::sort(pieces.begin(), pieces.end(), [](const Piece& x, const Piece& y) {
     return std::make_tuple(x.covered.empty(), std::cref(x.covered), x.corner.x(), x.corner.y()) <

@@ -12,9 +12,11 @@ namespace {
 using test::random_map;
 using test::RandomMap;
 
-TEST(DecomposeRandom, PiecesAreTheArrangementOfTheNames) {
+// Decomposes the random map of `seed`, with and without its locatives, checks every decomposition
+// by the oracle, and returns how many there were (the others are the user's errors).
+int check_random_map(unsigned seed) {
   int decomposed = 0;
-  for (unsigned seed = 1; seed <= 24; ++seed) {
+  {
     SCOPED_TRACE(std::string("seed ").append(std::to_string(seed)));
     RandomMap m = random_map(seed);
     for (bool with_locatives : {false, true}) {
@@ -49,7 +51,19 @@ TEST(DecomposeRandom, PiecesAreTheArrangementOfTheNames) {
       EXPECT_EQ(decomposed_regions_text(again), decomposed_regions_text(d));
     }
   }
+  return decomposed;
+}
+
+TEST(DecomposeRandom, PiecesAreTheArrangementOfTheNames) {
+  int decomposed = 0;
+  for (unsigned seed = 1; seed <= 24; ++seed) decomposed += check_random_map(seed);
   EXPECT_GE(decomposed, 40);
+}
+
+// Maps on which Boost's overlay returned a piece whose outline crosses itself: the check by points
+// (decompose/piece_check.hpp) finds it, and the map cut again from areas moved a little is right.
+TEST(DecomposeRandom, PiecesBoostGotWrongAreCutAgain) {
+  for (unsigned seed : {116u, 245u}) EXPECT_EQ(check_random_map(seed), 2) << "seed " << seed;
 }
 
 }  // namespace

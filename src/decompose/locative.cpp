@@ -62,13 +62,17 @@ BMulti locative_area(const ltlmop::RegionMap& map, const Locative& locative) {
   if (locative.kind == Locative::Kind::Between) {
     BMulti a = region_area(named_region(map, locative, locative.a));
     BMulti b = region_area(named_region(map, locative, locative.b));
-    BMulti both;
-    bg::union_(a, b, both);
+    // The hull of the two outlines' points, less A, then less B: no union of A and B, which Boost
+    // 1.74's overlay gets wrong now and then where they share vertices (random maps 80 and 320
+    // of tests/decompose lost most of `between` that way).
+    BMulti both = a;
+    both.insert(both.end(), b.begin(), b.end());
     BPolygon hull;
     bg::convex_hull(both, hull);
-    BMulti hull_minus;
-    bg::difference(hull, both, hull_minus);
-    if (bg::area(hull_minus) <= 1e-9 * bg::area(both)) {
+    BMulti hull_minus_a, hull_minus;
+    bg::difference(hull, a, hull_minus_a);
+    bg::difference(hull_minus_a, b, hull_minus);
+    if (bg::area(hull_minus) <= 1e-9 * (bg::area(a) + bg::area(b))) {
       throw InputError(locative.where,
                        "the region between " + locative.a + " and " + locative.b + " is empty: " + locative.a +
                            " and " + locative.b + " touch or overlap so that their convex hull adds nothing",

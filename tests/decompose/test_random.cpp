@@ -60,10 +60,13 @@ TEST(DecomposeRandom, PiecesAreTheArrangementOfTheNames) {
   EXPECT_GE(decomposed, 40);
 }
 
-// Maps on which Boost's overlay returned a piece whose outline crosses itself: the check by points
-// (decompose/piece_check.hpp) finds it, and the map cut again from areas moved a little is right.
-TEST(DecomposeRandom, PiecesBoostGotWrongAreCutAgain) {
-  for (unsigned seed : {116u, 245u}) EXPECT_EQ(check_random_map(seed), 2) << "seed " << seed;
+// Maps on which Boost's overlay went wrong without throwing: 116 and 245 got a piece whose outline
+// crosses itself (found by decompose/piece_check.hpp, and right when cut again from areas moved a
+// little); 80 and 320 lost most of `between` to a failed union (locative.cpp no longer takes one);
+// on 76 the oracle's own overlap test failed (oracle.cpp now confirms an overlap by a point).
+// Seed 181 still gets two pieces that overlap by about 0.05 % of the map.
+TEST(DecomposeRandom, MapsBoostGotWrongAreRight) {
+  for (unsigned seed : {76u, 80u, 116u, 245u, 320u}) EXPECT_EQ(check_random_map(seed), 2) << "seed " << seed;
 }
 
 }  // namespace

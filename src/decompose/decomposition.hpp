@@ -10,8 +10,9 @@
 //
 // Computed with Boost.Geometry (intersection, difference, union, buffer, convex hull; holes kept).
 // Guarantees: pieces are disjoint, each lies in exactly the names `covered_by` says, and together
-// with the `dropped` slivers they tile the boundary minus the obstacles (areas add up). Pieces are
-// not made convex: the motion planner (sim/motion_planner.hpp) drives through non-convex pieces.
+// with the `dropped` slivers they tile the boundary minus the obstacles (areas add up); checked by
+// points after the cut (piece_check.hpp), since Boost 1.74's overlay can be wrong silently. Pieces
+// are not made convex: the motion planner (sim/motion_planner.hpp) drives through non-convex pieces.
 //
 // When no two regions overlap and there are no locatives, every named region is exactly one piece,
 // named as the region and in the map's order, so maps LTLMoP did not need to decompose keep their
@@ -70,7 +71,8 @@ struct Options {
 // Throws InputError: at the locative's phrase when it names an unknown region (with the closest
 // name) or when a `between` region is empty; at a region's definition when it has no piece left
 // (inside obstacles or outside the boundary); at the second of two overlapping regions when
-// options.decompose is false.
+// options.decompose is false; at the map file when Boost's overlay cuts the map wrongly three
+// times over (each from the name areas moved a little further).
 Decomposition decompose(const ltlmop::RegionMap& map, const std::vector<Locative>& locatives,
                         const Options& options = {});
 

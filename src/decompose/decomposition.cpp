@@ -295,6 +295,8 @@ Decomposition decompose_map(const ltlmop::RegionMap& map, const std::vector<Loca
     }
     std::vector<CheckedPiece> checked;
     for (const Piece& piece : pieces) checked.push_back({&piece.polygon, &piece.covered});
+    // Sample points this close to a border are not judged: far beyond the nudges and the dust,
+    // far below a place's width.
     fault = misplaced_point(universe, areas, checked, slivers, 1e-4 * diagonal);
     if (!fault) break;
   }

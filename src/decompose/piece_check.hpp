@@ -1,13 +1,12 @@
 // A check of the pieces by points, independent of the boolean operations that cut them.
 //
-// Boost 1.74's overlay now and then returns pieces that overlap, leave a hole, or lie in other
-// names than the cell they came from, without throwing, where polygons share vertices exactly
-// (about 1.5 % of the random maps of tests/decompose), or a piece whose outline crosses itself.
-// The areas of such pieces can still add up,
-// so decomposition.cpp's area checks do not see them. Sample points on a grid over the universe
-// do: each one clear of every border must lie in exactly one piece (or in a sliver left out) and
-// in exactly the names that piece says cover it. Only point-in-polygon tests and distances, which
-// do not go through the overlay.
+// Boost 1.74's overlay now and then returns, without throwing, pieces that overlap, leave a hole,
+// lie in other names than the cell they came from, or cross themselves, where polygons share
+// vertices exactly (2 of 400 random maps of tests/decompose, 116 and 245, before this check). The
+// areas of such pieces can still add up, so decomposition.cpp's area checks do not see them.
+// Validity and sample points on a grid over the universe do: each point clear of every border must
+// lie in exactly one piece (or in a sliver left out) and in exactly the names that piece says cover
+// it. Only point-in-polygon tests and distances, which do not go through the overlay.
 #pragma once
 
 #include <optional>
@@ -25,7 +24,7 @@ struct CheckedPiece {
 
 struct PieceFault {
   BPoint where;
-  std::string what;  // "in two pieces", ...
+  std::string what;  // "lies in two pieces", ...
 };
 
 // A vertex of the first piece that is not a valid polygon (its outline crossing itself, say), or

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -131,15 +130,17 @@ bool step(std::vector<Cell>& cells, const BMulti& area, int n, const Dust& dust,
 
 // The universe cut by each name area in turn: every cell C becomes the parts of C ∩ N and of
 // C − N. A side of dust is not split off, so that neighbouring cells keep the same border vertices.
-std::vector<Cell> arrangement(const BMulti& universe, const std::vector<BMulti>& areas, const Dust& dust) {
+// Nothing, with `why` said, when Boost cannot split a cell however N is moved.
+std::optional<std::vector<Cell>> arrangement(const BMulti& universe, const std::vector<BMulti>& areas, const Dust& dust,
+                                             std::string& why) {
   std::vector<Cell> cells;
   for (const auto& p : universe) cells.push_back({p, {}});
   for (std::size_t n = 0; n < areas.size(); ++n) {
     // Boost fails where a cell and N share vertices exactly or nearly; N moved by a few
     // ten-millionths of the map (far below shared_edges' tolerance) no longer does.
     std::vector<Cell> next;
-    std::string why;
-    for (int attempt = 0; attempt < 4; ++attempt) {
+    bool done = false;
+    for (int attempt = 0; attempt < 4 && !done; ++attempt) {
       BMulti area = areas[n];
       if (attempt > 0) {
         const double shift = 1e-7 * attempt * dust.width * 1e6;
@@ -147,11 +148,12 @@ std::vector<Cell> arrangement(const BMulti& universe, const std::vector<BMulti>&
         bg::transform(area, moved, bg::strategy::transform::translate_transformer<double, 2, 2>(shift, 0.618 * shift));
         area = std::move(moved);
       }
-      if (step(cells, area, static_cast<int>(n), dust, next, why)) break;
-      next.clear();
-      if (attempt == 3) {
-        throw std::runtime_error("Boost.Geometry could not split a piece of the map: its areas do not add up: " + why);
-      }
+      done = step(cells, area, static_cast<int>(n), dust, next, why);
+      if (!done) next.clear();
+    }
+    if (!done) {
+      why = "Boost.Geometry could not split a piece (its areas do not add up: " + why + ")";
+      return std::nullopt;
     }
     cells = std::move(next);
   }
@@ -278,12 +280,16 @@ Decomposition decompose_map(const ltlmop::RegionMap& map, const std::vector<Loca
   // Boost's overlay can be wrong without saying so (piece_check.hpp): the pieces are checked by
   // points, and when wrong cut again from the name areas moved by a few ten-millionths of the map.
   const double diagonal = bg::distance(extent.min_corner(), extent.max_corner());
-  std::optional<PieceFault> fault;
+  std::string failure;
   for (int attempt = 0; attempt < 3; ++attempt) {
     pieces.clear();
     d.dropped_area = 0;
+    failure.clear();
+    std::optional<std::vector<Cell>> cells =
+        arrangement(universe, attempt == 0 ? areas : nudged(areas, 3e-7 * attempt * diagonal), dust, failure);
+    if (!cells) continue;
     std::vector<BPolygon> slivers;
-    for (Cell& cell : arrangement(universe, attempt == 0 ? areas : nudged(areas, 3e-7 * attempt * diagonal), dust)) {
+    for (Cell& cell : *cells) {
       const double a = bg::area(cell.area);
       if (dust(cell.area) || (cell.covered.empty() && a < sliver)) {
         d.dropped_area += a;
@@ -297,15 +303,14 @@ Decomposition decompose_map(const ltlmop::RegionMap& map, const std::vector<Loca
     for (const Piece& piece : pieces) checked.push_back({&piece.polygon, &piece.covered});
     // Sample points this close to a border are not judged: far beyond the nudges and the dust,
     // far below a place's width.
-    fault = misplaced_point(universe, areas, checked, slivers, 1e-4 * diagonal);
-    if (!fault) break;
+    if (auto fault = misplaced_point(universe, areas, checked, slivers, 1e-4 * diagonal))
+      failure = fmt::format("the point ({:.6g}, {:.6g}) {}", fault->where.x(), fault->where.y(), fault->what);
+    if (failure.empty()) break;
   }
-  if (fault) {
-    throw InputError(SourceLocation::whole_file(map.path),
-                     fmt::format("the map could not be cut into pieces: the point ({:.6g}, {:.6g}) {}", fault->where.x(),
-                                 fault->where.y(), fault->what),
-                     {"Boost.Geometry's overlay (1.74) can fail where regions share vertices exactly; moving a vertex near "
-                      "that point a little avoids it"});
+  if (!failure.empty()) {
+    throw InputError(SourceLocation::whole_file(map.path), "the map could not be cut into pieces: " + failure,
+                     {"Boost.Geometry's overlay (1.74) can fail where regions share vertices exactly; moving one of "
+                      "those vertices a little avoids it"});
   }
   std::sort(pieces.begin(), pieces.end(), [](const Piece& x, const Piece& y) {
     return std::make_tuple(x.covered.empty(), std::cref(x.covered), x.corner.x(), x.corner.y()) <

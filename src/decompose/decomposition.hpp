@@ -71,8 +71,8 @@ struct Options {
 // Throws InputError: at the locative's phrase when it names an unknown region (with the closest
 // name) or when a `between` region is empty; at a region's definition when it has no piece left
 // (inside obstacles or outside the boundary); at the second of two overlapping regions when
-// options.decompose is false; at the map file when Boost's overlay cuts the map wrongly three
-// times over (each from the name areas moved a little further).
+// options.decompose is false; at the map file when Boost's overlay fails to cut the map right
+// three times over (each from the name areas moved a little further).
 Decomposition decompose(const ltlmop::RegionMap& map, const std::vector<Locative>& locatives,
                         const Options& options = {});
 

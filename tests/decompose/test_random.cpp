@@ -26,13 +26,10 @@ int check_random_map(unsigned seed) {
         d = decompose(m.map, locatives);
       } catch (const InputError& e) {
         // A region wholly under the pillar, or r0 and r2 so placed that nothing lies between them:
-        // the errors the user would see. Anything else is a failure.
+        // the errors the user would see. Anything else (a map Boost could not cut) is a failure.
         const std::string& message = e.diagnostic().message;
         EXPECT_TRUE(message.find("has no area") != std::string::npos || message.find("is empty") != std::string::npos)
             << message;
-        continue;
-      } catch (const std::runtime_error& e) {
-        ADD_FAILURE() << e.what();  // Boost's overlay could not split a piece
         continue;
       }
       ++decomposed;

@@ -157,6 +157,7 @@ std::optional<std::vector<Cell>> arrangement(const BMulti& universe, const std::
     }
     cells = std::move(next);
   }
+  why.clear();  // a split that failed before a move of N made it work is no failure
   return cells;
 }
 

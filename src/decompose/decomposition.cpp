@@ -128,6 +128,12 @@ bool step(std::vector<Cell>& cells, const BMulti& area, int n, const Dust& dust,
   return true;
 }
 
+BMulti translated(const BMulti& area, double dx, double dy) {
+  BMulti moved;
+  bg::transform(area, moved, bg::strategy::transform::translate_transformer<double, 2, 2>(dx, dy));
+  return moved;
+}
+
 // The universe cut by each name area in turn: every cell C becomes the parts of C ∩ N and of
 // C − N. A side of dust is not split off, so that neighbouring cells keep the same border vertices.
 // Nothing, with `why` said, when Boost cannot split a cell however N is moved.
@@ -141,13 +147,8 @@ std::optional<std::vector<Cell>> arrangement(const BMulti& universe, const std::
     std::vector<Cell> next;
     bool done = false;
     for (int attempt = 0; attempt < 4 && !done; ++attempt) {
-      BMulti area = areas[n];
-      if (attempt > 0) {
-        const double shift = 1e-7 * attempt * dust.width * 1e6;
-        BMulti moved;
-        bg::transform(area, moved, bg::strategy::transform::translate_transformer<double, 2, 2>(shift, 0.618 * shift));
-        area = std::move(moved);
-      }
+      const double shift = 1e-7 * attempt * dust.width * 1e6;
+      const BMulti area = attempt == 0 ? areas[n] : translated(areas[n], shift, 0.618 * shift);
       done = step(cells, area, static_cast<int>(n), dust, next, why);
       if (!done) next.clear();
     }
@@ -163,11 +164,7 @@ std::optional<std::vector<Cell>> arrangement(const BMulti& universe, const std::
 
 std::vector<BMulti> nudged(const std::vector<BMulti>& areas, double shift) {
   std::vector<BMulti> out;
-  for (const BMulti& a : areas) {
-    BMulti moved;
-    bg::transform(a, moved, bg::strategy::transform::translate_transformer<double, 2, 2>(-0.382 * shift, shift));
-    out.push_back(std::move(moved));
-  }
+  for (const BMulti& a : areas) out.push_back(translated(a, -0.382 * shift, shift));
   return out;
 }
 

@@ -37,8 +37,6 @@ Poly plain(const ltlmop::Region& r) {
   return p;
 }
 
-// Distance from a point to the polygon's border (outline and holes), as lines: Boost's distance
-// to a ring is 0 inside it.
 // Whether a point of a fine grid over the two envelopes' common box lies strictly inside both
 // polygons: point-in-polygon tests only, no overlay.
 bool point_in_both(const Poly& a, const Poly& b) {
@@ -55,6 +53,8 @@ bool point_in_both(const Poly& a, const Poly& b) {
   return false;
 }
 
+// Distance from a point to the polygon's border (outline and holes), as lines: Boost's distance
+// to a ring is 0 inside it.
 double border_distance(const P& p, const Poly& poly) {
   auto line = [](const auto& ring) { return bg::model::linestring<P>(ring.begin(), ring.end()); };
   double d = bg::distance(p, line(poly.outer()));

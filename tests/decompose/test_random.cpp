@@ -16,37 +16,35 @@ using test::RandomMap;
 // by the oracle, and returns how many there were (the others are the user's errors).
 int check_random_map(unsigned seed) {
   int decomposed = 0;
-  {
-    SCOPED_TRACE(std::string("seed ").append(std::to_string(seed)));
-    RandomMap m = random_map(seed);
-    for (bool with_locatives : {false, true}) {
-      std::vector<Locative> locatives = with_locatives ? m.locatives : std::vector<Locative>{};
-      Decomposition d;
-      try {
-        d = decompose(m.map, locatives);
-      } catch (const InputError& e) {
-        // A region wholly under the pillar, or r0 and r2 so placed that nothing lies between them:
-        // the errors the user would see. Anything else (a map Boost could not cut) is a failure.
-        const std::string& message = e.diagnostic().message;
-        EXPECT_TRUE(message.find("has no area") != std::string::npos || message.find("is empty") != std::string::npos)
-            << message;
-        continue;
-      }
-      ++decomposed;
-      test::check_decomposition(m.map, locatives, d, {5.0, 40});
-      // Every name is there, in the contract's order.
-      auto props = m.map.proposition_regions();
-      for (std::size_t i = 0; i < props.size(); ++i)
-        EXPECT_EQ(d.names[i].name, m.map.regions[static_cast<std::size_t>(props[i])].name);
-      for (std::size_t i = 0; i < locatives.size(); ++i)
-        EXPECT_EQ(d.names[props.size() + i].name, locatives[i].name());
-      // Codes follow the covering names: uncovered pieces (others) last.
-      for (int k = 0; k + 1 < d.piece_count(); ++k)
-        EXPECT_LE(d.covered_by[static_cast<std::size_t>(k)], d.covered_by[static_cast<std::size_t>(k + 1)]);
-      // Deterministic: the same input gives the same pieces.
-      Decomposition again = decompose(m.map, locatives);
-      EXPECT_EQ(decomposed_regions_text(again), decomposed_regions_text(d));
+  SCOPED_TRACE(std::string("seed ").append(std::to_string(seed)));
+  RandomMap m = random_map(seed);
+  for (bool with_locatives : {false, true}) {
+    std::vector<Locative> locatives = with_locatives ? m.locatives : std::vector<Locative>{};
+    Decomposition d;
+    try {
+      d = decompose(m.map, locatives);
+    } catch (const InputError& e) {
+      // A region wholly under the pillar, or r0 and r2 so placed that nothing lies between them:
+      // the errors the user would see. Anything else (a map Boost could not cut) is a failure.
+      const std::string& message = e.diagnostic().message;
+      EXPECT_TRUE(message.find("has no area") != std::string::npos || message.find("is empty") != std::string::npos)
+          << message;
+      continue;
     }
+    ++decomposed;
+    test::check_decomposition(m.map, locatives, d, {5.0, 40});
+    // Every name is there, in the contract's order.
+    auto props = m.map.proposition_regions();
+    for (std::size_t i = 0; i < props.size(); ++i)
+      EXPECT_EQ(d.names[i].name, m.map.regions[static_cast<std::size_t>(props[i])].name);
+    for (std::size_t i = 0; i < locatives.size(); ++i)
+      EXPECT_EQ(d.names[props.size() + i].name, locatives[i].name());
+    // Codes follow the covering names: uncovered pieces (others) last.
+    for (int k = 0; k + 1 < d.piece_count(); ++k)
+      EXPECT_LE(d.covered_by[static_cast<std::size_t>(k)], d.covered_by[static_cast<std::size_t>(k + 1)]);
+    // Deterministic: the same input gives the same pieces.
+    Decomposition again = decompose(m.map, locatives);
+    EXPECT_EQ(decomposed_regions_text(again), decomposed_regions_text(d));
   }
   return decomposed;
 }

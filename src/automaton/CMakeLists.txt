@@ -1,2 +1,3 @@
-add_library(mnemo_automaton INTERFACE)
-target_include_directories(mnemo_automaton INTERFACE ${CMAKE_SOURCE_DIR}/src)
+mnemo_library(mnemo_automaton
+  SOURCES explicit_strategy.cpp
+  DEPS)

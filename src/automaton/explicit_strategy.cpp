@@ -1,0 +1,62 @@
+#include "automaton/explicit_strategy.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace mnemo {
+
+ExplicitStrategy::ExplicitStrategy(const Controller& controller) : controller_(controller) {
+  const int n = static_cast<int>(controller.states.size());
+  for (const auto& st : controller.states) {
+    if (st.valuation.size() != controller.variables.size())
+      throw std::invalid_argument("a controller state has " + std::to_string(st.valuation.size()) + " values for " +
+                                  std::to_string(controller.variables.size()) + " columns");
+    for (int succ : st.successors)
+      if (succ < 0 || succ >= n) throw std::invalid_argument("a controller state has a successor out of range");
+  }
+  for (int s : controller.initial)
+    if (s < 0 || s >= n) throw std::invalid_argument("a controller's initial state is out of range");
+}
+
+const std::vector<bool>& ExplicitStrategy::valuation(int state) const {
+  return controller_.states.at(static_cast<std::size_t>(state)).valuation;
+}
+
+std::string ExplicitStrategy::rank(int state) const { return controller_.states.at(static_cast<std::size_t>(state)).rank; }
+
+std::optional<int> ExplicitStrategy::start(const std::vector<std::pair<int, bool>>& fixed,
+                                           const std::vector<int>& prefer_false) {
+  auto matches = [&](int state) {
+    const auto& v = valuation(state);
+    return std::all_of(fixed.begin(), fixed.end(),
+                       [&](const auto& f) { return v[static_cast<std::size_t>(f.first)] == f.second; });
+  };
+  // The initial states first; the others too, for a table read from a file that does not say which
+  // states are initial.
+  std::vector<int> order = controller_.initial;
+  for (int s = 0; s < static_cast<int>(controller_.states.size()); ++s)
+    if (std::find(controller_.initial.begin(), controller_.initial.end(), s) == controller_.initial.end())
+      order.push_back(s);
+  std::optional<int> found;
+  for (int s : order) {
+    if (!matches(s)) continue;
+    const auto& v = valuation(s);
+    if (std::none_of(prefer_false.begin(), prefer_false.end(), [&](int c) { return v[static_cast<std::size_t>(c)]; }))
+      return s;
+    if (!found) found = s;
+  }
+  return found;
+}
+
+std::vector<int> ExplicitStrategy::moves(int state, const std::vector<bool>& inputs) {
+  std::vector<int> out;
+  for (int succ : controller_.states.at(static_cast<std::size_t>(state)).successors) {
+    const auto& v = valuation(succ);
+    bool same = true;
+    for (std::size_t k = 0; k < controller_.num_inputs && same; ++k) same = v[k] == inputs[k];
+    if (same && std::find(out.begin(), out.end(), succ) == out.end()) out.push_back(succ);
+  }
+  return out;
+}
+
+}  // namespace mnemo

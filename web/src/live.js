@@ -1,0 +1,186 @@
+// The live run: POST /api/runs, then the WebSocket /api/runs/ID/live. Steps are queued as they arrive
+// and drawn once a frame (the server batches when fast), so a run at x50 does not redraw 1000 times a
+// second. Sensors are buttons: a click is a pulse of the set length, or, with the sensor's switch on,
+// toggles it. Memory events are lettered A, B, ... on the map and the timeline.
+import { api } from './api.js';
+import { Timeline } from './timeline.js';
+
+const $ = (id) => document.getElementById(id);
+
+export class LiveRun {
+  constructor({ map, request, status, metrics }) {
+    this.map = map;
+    this.request = request;   // () => the compile request of the task being edited
+    this.status = status;
+    this.metrics = metrics;
+    this.timeline = new Timeline($('timeline'));
+    this.id = null;
+    this.ws = null;
+    this.queue = [];
+    this.log = [];
+    this.letterCount = 0;
+    this.paused = false;
+    $('btn-run').onclick = () => this.start();
+    $('btn-stop').onclick = () => this.stop();
+    $('btn-pause').onclick = () => this.send({ type: this.paused ? 'resume' : 'pause' });
+    $('btn-step').onclick = () => this.send({ type: 'step' });
+    $('btn-restart').onclick = () => { this.resetDrawing(); this.send({ type: 'restart' }); };
+    $('speed').onchange = () => this.send({ type: 'speed', value: this.speed() });
+    $('stay-there').addEventListener('change', () => {
+      if (this.ws) { this.resetDrawing(); this.send({ type: 'stay_there', value: $('stay-there').checked }); }
+    });
+  }
+
+  speed() { return Math.min(50, Math.max(1, Math.round(Number($('speed').value) || 1))); }
+  pulseSeconds() { return Math.max(0.05, Number($('pulse-seconds').value) || 0.2); }
+
+  send(msg) {
+    if (this.ws?.readyState === WebSocket.OPEN) this.ws.send(JSON.stringify(msg));
+  }
+
+  setRunning(on) {
+    for (const id of ['btn-stop', 'btn-pause', 'btn-step', 'btn-restart']) $(id).disabled = !on;
+    $('btn-run').disabled = on;
+  }
+
+  resetDrawing() {
+    this.queue = [];
+    this.log.length = 0;
+    this.letterCount = 0;
+    this.map.clearRun();
+    this.timeline.reset(this.columns ?? []);
+    $('run-events').replaceChildren();
+  }
+
+  async start() {
+    await this.stop();
+    const scenario = $('scenario').value;
+    let res;
+    try {
+      res = await api.startRun({ ...this.request(), speed: this.speed(), pulse_seconds: this.pulseSeconds(),
+                                 ...(scenario ? { scenario } : {}) });
+    } catch (e) {
+      this.status(`run: ${e.message}`, 'error');
+      return;
+    }
+    this.id = res.run;
+    this.columns = res.columns ?? [];
+    this.resetDrawing();
+    this.sensorButtons(res.sensors ?? []);
+    this.downloads();
+    Object.assign(this.metrics.live, { messages: 0, steps: 0, frames: 0, started: performance.now() });
+    const ws = new WebSocket(api.liveUrl(this.id));
+    this.ws = ws;
+    ws.onmessage = (m) => this.receive(JSON.parse(m.data));
+    ws.onclose = () => { if (this.ws === ws) { this.ws = null; this.setRunning(false); } };
+    ws.onopen = () => this.setRunning(true);
+    $('run-state').textContent = 'running';
+    this.status(`run ${this.id} started`);
+    this.frame();
+  }
+
+  async stop() {
+    const id = this.id, ws = this.ws;
+    this.ws = null;
+    this.id = null;
+    ws?.close();
+    this.setRunning(false);
+    if (id) { try { await api.stopRun(id); } catch { /* it may have ended already */ } }
+  }
+
+  receive(msg) {
+    this.metrics.live.messages++;
+    if (msg.type === 'step') this.queue.push(msg);
+    else if (msg.type === 'status') {
+      this.paused = !!msg.paused;
+      $('btn-pause').textContent = this.paused ? 'Resume' : 'Pause';
+      $('run-state').textContent = msg.running ? (msg.paused ? 'paused' : `running x${msg.speed}`) : 'stopped';
+      $('run-state').dataset.state = msg.running ? (msg.paused ? 'paused' : 'running') : 'stopped';
+    } else if (msg.type === 'end') {
+      $('run-state').textContent = `ended: ${msg.reason}`;
+      $('run-state').dataset.state = 'ended';
+    }
+  }
+
+  frame() {
+    if (!this.id) return;
+    if (this.queue.length) {
+      const steps = this.queue;
+      this.queue = [];
+      for (const s of steps) this.draw(s);
+      this.show(steps[steps.length - 1]);
+      this.metrics.live.frames++;
+      this.metrics.live.steps += steps.length;
+      this.metrics.live.last = performance.now();
+    }
+    requestAnimationFrame(() => this.frame());
+  }
+
+  draw(s) {
+    this.log.push({ t: s.t, region: s.region, in: s.in, target: s.target, state: s.state, goal: s.goal, props: s.props,
+                    events: s.events ?? [] });
+    if (typeof s.x === 'number') this.map.moveRobot(s.x, s.y);
+    this.timeline.step(s.t, s.props ?? {});
+    for (const e of s.events ?? []) {
+      const li = document.createElement('div');
+      li.className = `event ${e.kind}`;
+      li.dataset.testid = 'run-event';
+      let tag = '';
+      if (e.kind === 'memory') {
+        tag = String.fromCharCode(65 + (this.letterCount++ % 26));
+        this.map.letter(s.x, s.y, tag, `${e.name} = ${e.value} at ${s.t.toFixed(2)} s: ${e.text ?? ''}`);
+        this.timeline.letter(s.t, e.name, tag, e.text ?? e.name);
+      }
+      li.textContent = `${s.t.toFixed(2)} s ${tag ? tag + ' ' : ''}${e.kind}: ${e.text ?? `${e.name} = ${e.value}`}`;
+      $('run-events').prepend(li);
+    }
+    for (const b of document.querySelectorAll('#sensor-buttons button[data-sensor]')) {
+      b.classList.toggle('on', !!s.props?.[b.dataset.sensor]);
+    }
+  }
+
+  show(s) {
+    const box = $('live-state');
+    box.dataset.region = s.region ?? '';
+    box.dataset.target = s.target ?? '';
+    box.textContent = `t ${s.t.toFixed(2)} s · in ${s.region} · going to ${s.target ?? '-'} · state ${s.state} · goal ${s.goal}`;
+  }
+
+  sensorButtons(sensors) {
+    const box = $('sensor-buttons');
+    box.replaceChildren();
+    for (const name of sensors) {
+      const row = document.createElement('div');
+      row.className = 'sensor';
+      const b = document.createElement('button');
+      b.textContent = name;
+      b.dataset.sensor = name;
+      b.dataset.testid = `sensor-${name}`;
+      const sw = document.createElement('input');
+      sw.type = 'checkbox';
+      sw.dataset.testid = `sensor-switch-${name}`;
+      sw.title = 'switch: a click toggles the sensor instead of a pulse';
+      b.onclick = () => {
+        if (sw.checked) this.send({ type: 'set', sensor: name, value: !b.classList.contains('on') });
+        else this.send({ type: 'pulse', sensor: name, seconds: this.pulseSeconds() });
+      };
+      const label = document.createElement('label');
+      label.append(sw, ' switch');
+      row.append(b, label);
+      box.appendChild(row);
+    }
+  }
+
+  downloads() {
+    const box = $('downloads');
+    box.replaceChildren();
+    for (const name of ['trace.jsonl', 'summary.json', 'map.svg', 'timeline.svg']) {
+      const a = document.createElement('a');
+      a.href = api.runFileUrl(this.id, name);
+      a.download = name;
+      a.textContent = name;
+      a.dataset.testid = `download-${name}`;
+      box.appendChild(a);
+    }
+  }
+}

@@ -1,0 +1,261 @@
+// mnemo studio's page: wires the task list, the editor with its forms and compiled view, the map and
+// region editor, synthesis and the live run to the server's API (docs/studio-api.md).
+import './style.css';
+import { api, ApiError, besideFile } from './api.js';
+import { createEditor, toLint, kDebounceMs } from './editor.js';
+import { settingsChanges, kNewTask } from './spec_text.js';
+import { SettingsForm } from './settings_form.js';
+import { renderSentence } from './compiled_view.js';
+import { MapView, regionsText } from './map.js';
+import { SynthPanel } from './synth_panel.js';
+import { LiveRun } from './live.js';
+
+const $ = (id) => document.getElementById(id);
+
+const metrics = { keystroke: null, diagnostics: [], live: {} };
+const task = {
+  path: null,            // the .spec being edited, relative to FOLDER (null: new, not saved yet)
+  savedText: '',
+  regionsPath: null,     // its .regions
+  regionsSaved: '[]',    // JSON of the regions as last read or saved
+  lastCompile: null,
+  cursorLine: 1,
+};
+
+function status(text, kind = 'info') {
+  const s = $('status');
+  s.textContent = text;
+  s.dataset.kind = kind;
+}
+
+const specDirty = () => editor.text() !== task.savedText;
+const regionsDirty = () => task.regionsPath !== null && JSON.stringify(map.regions) !== task.regionsSaved;
+function showDirty() {
+  $('dirty-mark').hidden = !specDirty();
+  $('regions-dirty').hidden = !regionsDirty();
+}
+
+function compileRequest() {
+  const req = { path: task.path ?? 'untitled.spec', text: editor.text(), stay_there: $('stay-there').checked };
+  if (regionsDirty()) req.regions_text = regionsText(map.regions);
+  return req;
+}
+
+// The lint source: one /api/compile per pause in typing; its answer also feeds the names, the map
+// and the compiled view.
+async function check(view) {
+  const doc = view.state.doc;
+  const typed = metrics.keystroke;
+  const t0 = performance.now();
+  let diags;
+  try {
+    const res = await api.compile(compileRequest());
+    task.lastCompile = res;
+    diags = res.diagnostics ?? [];
+    editor.setNames(res.names ?? {});
+    map.setOverlay(res.map);
+    showSentence();
+    $('diag-count').textContent = res.ok ? '✓ compiles' : `${diags.filter((d) => d.severity === 'error').length} error(s)`;
+    $('diag-count').dataset.ok = res.ok;
+  } catch (e) {
+    diags = e instanceof ApiError && e.diagnostics.length ? e.diagnostics : [{ severity: 'error', line: 0, message: e.message }];
+    $('diag-count').textContent = 'not compiled';
+    $('diag-count').dataset.ok = false;
+  }
+  const t1 = performance.now();
+  if (typed !== null) {
+    metrics.keystroke = null;
+    requestAnimationFrame(() => {
+      const t2 = performance.now();
+      metrics.diagnostics.push({ total: t2 - typed, after_debounce: t2 - typed - kDebounceMs, request: t1 - t0, render: t2 - t1 });
+    });
+  }
+  if (view.state.doc !== doc) return [];
+  return toLint(doc, diags, task.path);
+}
+
+function showSentence() {
+  const sentences = task.lastCompile?.sentences ?? [];
+  renderSentence($('compiled-view'), sentences.find((s) => s.line === task.cursorLine));
+}
+
+let writingSettings = false;
+const editor = createEditor($('editor'), {
+  check,
+  onDoc: () => {
+    metrics.keystroke ??= performance.now();
+    if (!writingSettings) form.fromText(editor.text());
+    showDirty();
+  },
+  onCursor: (line) => {
+    if (line !== task.cursorLine) { task.cursorLine = line; showSentence(); }
+  },
+});
+
+const form = new SettingsForm($('settings-form'), (settings) => {
+  const changes = settingsChanges(editor.text(), settings);
+  if (!changes.length) return;
+  const before = form.settings.region_file;
+  writingSettings = true;
+  editor.view.dispatch({ changes });
+  writingSettings = false;
+  form.settings = settings;
+  if (settings.region_file !== before) loadRegions();
+});
+
+const map = new MapView($('map'), {
+  onChange: () => { showDirty(); editor.recheck(); },
+  onSelect: (r) => {
+    $('region-props').hidden = !r;
+    if (r) {
+      $('region-name').value = r.name;
+      $('region-color').value = /^#[0-9a-f]{6}$/i.test(r.color) ? r.color : '#cccccc';
+    }
+  },
+});
+for (const tool of ['select', 'rect', 'poly']) {
+  $(`tool-${tool}`).onclick = () => {
+    map.setTool(tool);
+    document.querySelectorAll('.tool').forEach((b) => b.classList.toggle('active', b.id === `tool-${tool}`));
+  };
+}
+$('region-name').onchange = (e) => {
+  const err = map.renameSelected(e.target.value.trim());
+  if (err) { status(err, 'error'); e.target.value = map.regions[map.selected]?.name ?? ''; }
+};
+$('region-color').oninput = (e) => map.recolourSelected(e.target.value);
+$('btn-region-delete').onclick = () => map.deleteSelected();
+$('btn-regions-save').onclick = () => saveRegions();
+
+const synth = new SynthPanel({ request: compileRequest, editor, status });
+const live = new LiveRun({ map, request: compileRequest, status, metrics });
+
+const hex = (c) => (Array.isArray(c) ? `#${c.map((v) => Number(v).toString(16).padStart(2, '0')).join('')}` : c);
+
+async function loadRegions() {
+  const rf = form.settings?.region_file;
+  task.regionsPath = rf ? besideFile(task.path ?? '', rf) : null;
+  $('region-file').textContent = task.regionsPath ?? '(no region file)';
+  if (!task.regionsPath) { map.setRegions([]); return; }
+  try {
+    const res = await api.regions(task.regionsPath);
+    const regions = (res.regions ?? []).map((r) => ({ ...r, color: hex(r.color) }));
+    map.setRegions(regions);
+    task.regionsSaved = JSON.stringify(map.regions);
+  } catch (e) {
+    status(`map: ${e.message}`, 'error');
+    map.setRegions([]);
+    task.regionsSaved = '[]';
+  }
+  showDirty();
+}
+
+async function saveRegions() {
+  if (!task.regionsPath) { status('the task names no region file', 'error'); return; }
+  try {
+    await api.writeRegions(task.regionsPath, map.regions);
+    task.regionsSaved = JSON.stringify(map.regions);
+    status(`saved ${task.regionsPath}`);
+    $('btn-regions-save').dataset.saved = task.regionsSaved.length;
+  } catch (e) {
+    status(`map not saved: ${e.message}`, 'error');
+  }
+  showDirty();
+  editor.recheck();
+}
+
+const unsavedOk = () => (!specDirty() && !regionsDirty()) || confirm('Unsaved changes will be lost. Continue?');
+
+async function openSpec(path) {
+  if (!unsavedOk()) return;
+  try {
+    const res = await api.readFile(path);
+    await live.stop();
+    task.path = path;
+    task.savedText = res.text;
+    task.lastCompile = null;
+    editor.setText(res.text);
+    form.fromText(res.text);
+    $('file-name').textContent = path;
+    markCurrent();
+    await loadRegions();
+    status(`opened ${path}`);
+  } catch (e) {
+    status(`cannot open ${path}: ${e.message}`, 'error');
+  }
+  showDirty();
+}
+
+async function save(asPath = null) {
+  const path = asPath ?? task.path;
+  if (!path) return saveAs();
+  try {
+    await api.writeFile(path, editor.text(), asPath !== null);
+  } catch (e) {
+    if (!(e instanceof ApiError && e.status === 409 && confirm(`${path} exists. Replace it?`))) {
+      status(`not saved: ${e.message}`, 'error');
+      return;
+    }
+    await api.writeFile(path, editor.text(), false);
+  }
+  task.path = path;
+  task.savedText = editor.text();
+  $('file-name').textContent = path;
+  status(`saved ${path}`);
+  showDirty();
+  await refreshFiles();
+  if (asPath !== null) await loadRegions();
+}
+
+async function saveAs() {
+  const path = prompt('Save the task as (a path inside the folder, ending in .spec):', task.path ?? 'new_task.spec');
+  if (!path) return;
+  await save(path.endsWith('.spec') ? path : `${path}.spec`);
+}
+
+async function refreshFiles() {
+  const res = await api.files();
+  $('root-name').textContent = res.root ?? '';
+  const list = $('spec-list');
+  list.replaceChildren();
+  for (const p of res.specs ?? []) {
+    const li = document.createElement('li');
+    li.textContent = p;
+    li.dataset.path = p;
+    li.dataset.testid = `spec-${p}`;
+    li.onclick = () => openSpec(p);
+    list.appendChild(li);
+  }
+  const sel = $('scenario');
+  const chosen = sel.value;
+  sel.replaceChildren(new Option('sensors by hand', ''), ...(res.scenarios ?? []).map((s) => new Option(s, s)));
+  sel.value = chosen;
+  markCurrent();
+}
+
+function markCurrent() {
+  for (const li of $('spec-list').children) li.classList.toggle('current', li.dataset.path === task.path);
+}
+
+$('btn-new').onclick = () => {
+  if (!unsavedOk()) return;
+  task.path = null;
+  task.savedText = '';
+  editor.setText(kNewTask);
+  form.fromText(kNewTask);
+  $('file-name').textContent = 'new task (not saved)';
+  markCurrent();
+  loadRegions();
+};
+$('btn-save').onclick = () => save();
+$('btn-save-as').onclick = () => saveAs();
+window.addEventListener('beforeunload', (e) => {
+  if (specDirty() || regionsDirty()) { e.preventDefault(); e.returnValue = ''; }
+});
+
+window.__mnemo = { editor, map, live, synth, metrics, task, openSpec };
+
+refreshFiles().then(() => {
+  const want = new URLSearchParams(location.search).get('open');
+  if (want) openSpec(want);
+}).catch((e) => status(`cannot list the folder: ${e.message}`, 'error'));

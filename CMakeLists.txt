@@ -37,3 +37,4 @@ enable_testing()
 add_subdirectory(src)
 add_subdirectory(tests)
 add_subdirectory(bench)
+add_subdirectory(web)  # the studio's page (npm, Vite) into ${CMAKE_BINARY_DIR}/studio-web

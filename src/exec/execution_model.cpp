@@ -36,10 +36,17 @@ ExecutionModel default_execution_model(const Controller& controller, const ltlmo
 
 namespace {
 
-std::vector<int> columns(const std::vector<std::string>& names, const Controller& c, const char* what) {
+std::optional<int> column_of(const std::vector<std::string>& columns, const std::string& name) {
+  auto it = std::find(columns.begin(), columns.end(), name);
+  if (it == columns.end()) return std::nullopt;
+  return static_cast<int>(it - columns.begin());
+}
+
+std::vector<int> columns_of(const std::vector<std::string>& names, const std::vector<std::string>& columns,
+                            const char* what) {
   std::vector<int> out;
   for (const auto& n : names) {
-    auto col = c.column(n);
+    auto col = column_of(columns, n);
     if (!col) throw std::invalid_argument(std::string("the controller has no column for the ") + what + " '" + n + "'");
     out.push_back(*col);
   }
@@ -48,26 +55,42 @@ std::vector<int> columns(const std::vector<std::string>& names, const Controller
 
 }  // namespace
 
-ResolvedModel::ResolvedModel(const ExecutionModel& model, const Controller& controller)
-    : sensors(columns(model.sensors, controller, "sensor")),
-      actions(columns(model.actions, controller, "action")),
-      customs(columns(model.customs, controller, "custom proposition")),
-      memory(columns(model.memory, controller, "memory proposition")),
-      region_bits(columns(model.region_bits, controller, "region bit")),
+ResolvedModel::ResolvedModel(const ExecutionModel& model, const std::vector<std::string>& columns,
+                             std::size_t num_inputs)
+    : sensors(columns_of(model.sensors, columns, "sensor")),
+      actions(columns_of(model.actions, columns, "action")),
+      customs(columns_of(model.customs, columns, "custom proposition")),
+      memory(columns_of(model.memory, columns, "memory proposition")),
+      region_bits(columns_of(model.region_bits, columns, "region bit")),
       region_of_code(model.region_of_code), region_names(model.region_names) {
   for (const auto& [name, value] : model.initial_actions) {
-    auto col = controller.column(name);
+    auto col = column_of(columns, name);
     if (!col) throw std::invalid_argument("the controller has no column for the initial action '" + name + "'");
     initial_actions.emplace_back(*col, value);
   }
   // Every input must be read from a sensor, or successor matching would compare against garbage.
-  for (std::size_t i = 0; i < controller.num_inputs; ++i)
+  for (std::size_t i = 0; i < num_inputs; ++i)
     if (std::find(sensors.begin(), sensors.end(), static_cast<int>(i)) == sensors.end())
-      throw std::invalid_argument("the controller input '" + controller.variables[i] + "' is not a sensor of the model");
+      throw std::invalid_argument("the controller input '" + columns[i] + "' is not a sensor of the model");
   for (int s : sensors)
-    if (s >= static_cast<int>(controller.num_inputs))
-      throw std::invalid_argument("the sensor '" + controller.variables[static_cast<std::size_t>(s)] +
+    if (s >= static_cast<int>(num_inputs))
+      throw std::invalid_argument("the sensor '" + columns[static_cast<std::size_t>(s)] +
                                   "' is an output of the controller");
+}
+
+std::optional<std::vector<std::pair<int, bool>>> ResolvedModel::region_code(int wanted) const {
+  if (region_bits.empty()) {
+    if (region(std::vector<bool>{}) != wanted) return std::nullopt;
+    return std::vector<std::pair<int, bool>>{};
+  }
+  for (std::size_t code = 0; code < region_of_code.size(); ++code) {
+    if (region_of_code[code] != wanted) continue;
+    std::vector<std::pair<int, bool>> bits;
+    for (std::size_t b = 0; b < region_bits.size(); ++b)  // bit0 is the most significant
+      bits.emplace_back(region_bits[b], (code >> (region_bits.size() - 1 - b)) & 1);
+    return bits;
+  }
+  return std::nullopt;
 }
 
 int ResolvedModel::region(const std::vector<bool>& valuation) const {

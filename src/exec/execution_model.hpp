@@ -9,6 +9,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,7 +41,8 @@ ExecutionModel default_execution_model(const Controller& controller, const ltlmo
                                        const std::vector<std::string>& actions,
                                        const std::vector<std::string>& memory);
 
-// The model resolved against one controller's columns, for fast lookups each tick.
+// The model resolved against one controller's columns (inputs first, then outputs), for fast
+// lookups each tick.
 struct ResolvedModel {
   std::vector<int> sensors, actions, customs, memory, region_bits;  // column indices
   std::vector<int> region_of_code;
@@ -48,9 +50,14 @@ struct ResolvedModel {
   std::vector<std::string> region_names;
 
   // Throws std::invalid_argument when a named column is missing or an input is not a sensor.
-  ResolvedModel(const ExecutionModel& model, const Controller& controller);
+  ResolvedModel(const ExecutionModel& model, const std::vector<std::string>& columns, std::size_t num_inputs);
+  ResolvedModel(const ExecutionModel& model, const Controller& controller)
+      : ResolvedModel(model, controller.variables, controller.num_inputs) {}
   // The RegionMap index a valuation's region bits encode, or -1 (no bits, or an unused code).
   int region(const std::vector<bool>& valuation) const;
+  // The region bits' values (column, value) of a state in `region`; nullopt when no code stands for
+  // it. Empty when the model has no bits and its one region (or none) is `region`.
+  std::optional<std::vector<std::pair<int, bool>>> region_code(int wanted) const;
   std::string region_name(int region) const;  // "#3" when the model has no names
 };
 

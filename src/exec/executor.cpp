@@ -6,27 +6,15 @@
 
 namespace mnemo {
 
-Executor::Executor(const Controller& controller, const ExecutionModel& model, RobotHandlers handlers)
-    : controller_(controller), model_(model, controller), handlers_(handlers),
-      readings_(controller.variables.size(), false) {
-  // A malformed controller (from a hand-edited .aut, say) must fail here, not index out of range later.
-  const int n = static_cast<int>(controller.states.size());
-  for (const auto& st : controller.states) {
-    if (st.valuation.size() != controller.variables.size())
-      throw std::invalid_argument("a controller state has " + std::to_string(st.valuation.size()) + " values for " +
-                                  std::to_string(controller.variables.size()) + " columns");
-    for (int succ : st.successors)
-      if (succ < 0 || succ >= n) throw std::invalid_argument("a controller state has a successor out of range");
-  }
-}
+Executor::Executor(Strategy& strategy, const ExecutionModel& model, RobotHandlers handlers)
+    : strategy_(strategy), model_(model, strategy.variables(), strategy.num_inputs()), handlers_(handlers),
+      readings_(strategy.variables().size(), false) {}
 
-int Executor::current_region() const {
-  return current_ < 0 ? -1 : model_.region(controller_.states[static_cast<std::size_t>(current_)].valuation);
-}
+int Executor::current_region() const { return current_ < 0 ? -1 : model_.region(valuation(current_)); }
 
 void Executor::read_sensors() {
   for (int s : model_.sensors)
-    readings_[static_cast<std::size_t>(s)] = handlers_.sensors.read(controller_.variables[static_cast<std::size_t>(s)]);
+    readings_[static_cast<std::size_t>(s)] = handlers_.sensors.read(strategy_.variables()[static_cast<std::size_t>(s)]);
 }
 
 void Executor::start(const SourceLocation& where) {
@@ -35,55 +23,29 @@ void Executor::start(const SourceLocation& where) {
   std::vector<std::pair<int, bool>> fixed;  // column, value the start state must have
   for (int s : model_.sensors) fixed.emplace_back(s, readings_[static_cast<std::size_t>(s)]);
   for (auto fixed_action : model_.initial_actions) fixed.push_back(fixed_action);
-  auto matches = [&](int state) {
-    const auto& v = controller_.states[static_cast<std::size_t>(state)].valuation;
-    if (model_.region(v) != region) return false;
-    for (auto [col, value] : fixed)
-      if (v[static_cast<std::size_t>(col)] != value) return false;
-    return true;
-  };
-  std::vector<int> order = controller_.initial;
-  for (int s = 0; s < static_cast<int>(controller_.states.size()); ++s)
-    if (std::find(controller_.initial.begin(), controller_.initial.end(), s) == controller_.initial.end()) order.push_back(s);
-  int found = -1;
-  for (int s : order) {
-    if (!matches(s)) continue;
-    const auto& v = controller_.states[static_cast<std::size_t>(s)].valuation;
-    const bool fresh = std::none_of(model_.memory.begin(), model_.memory.end(),
-                                    [&](int m) { return v[static_cast<std::size_t>(m)]; });
-    if (found < 0) found = s;
-    if (fresh) {
-      found = s;
-      break;
-    }
+  std::optional<int> found;
+  if (auto code = model_.region_code(region)) {
+    std::vector<std::pair<int, bool>> with_region = fixed;
+    with_region.insert(with_region.end(), code->begin(), code->end());
+    found = strategy_.start(with_region, model_.memory);
   }
-  if (found < 0) {
+  if (!found) {
     std::string reads;
     for (auto [col, value] : fixed)
-      reads += (reads.empty() ? "" : ", ") + controller_.variables[static_cast<std::size_t>(col)] + "=" + (value ? "1" : "0");
+      reads += (reads.empty() ? "" : ", ") + strategy_.variables()[static_cast<std::size_t>(col)] + "=" + (value ? "1" : "0");
     std::vector<std::string> notes = {"the robot starts in region '" + model_.region_name(region) + "'" +
                                       (reads.empty() ? "" : " and reads " + reads)};
     notes.push_back("expected a start where the controller has a state with that region, those sensor readings "
                     "and the initial actions");
     throw InputError(where, "no state of the controller matches the robot's start", notes);
   }
-  current_ = found;
-  const auto& v = controller_.states[static_cast<std::size_t>(current_)].valuation;
+  current_ = *found;
+  const auto& v = valuation(current_);
   for (int a : model_.actions)
-    handlers_.actuators.set(controller_.variables[static_cast<std::size_t>(a)], v[static_cast<std::size_t>(a)]);
+    handlers_.actuators.set(strategy_.variables()[static_cast<std::size_t>(a)], v[static_cast<std::size_t>(a)]);
 }
 
-std::vector<int> Executor::candidates() const {
-  std::vector<int> out;
-  for (int succ : controller_.states[static_cast<std::size_t>(current_)].successors) {
-    const auto& v = controller_.states[static_cast<std::size_t>(succ)].valuation;
-    bool ok = std::all_of(model_.sensors.begin(), model_.sensors.end(), [&](int s) {
-      return v[static_cast<std::size_t>(s)] == readings_[static_cast<std::size_t>(s)];
-    });
-    if (ok && std::find(out.begin(), out.end(), succ) == out.end()) out.push_back(succ);
-  }
-  return out;
-}
+std::vector<int> Executor::candidates() const { return strategy_.moves(current_, readings_); }
 
 TickReport Executor::tick() {
   if (current_ < 0) throw std::logic_error("Executor::tick before start");
@@ -100,7 +62,7 @@ TickReport Executor::tick() {
     if (cands.size() > 1) std::erase(cands, current_);
     next_ = cands.front();
     report.rechose = pending >= 0 && next_ != pending;
-    next_region_ = model_.region(controller_.states[static_cast<std::size_t>(next_)].valuation);
+    next_region_ = model_.region(valuation(next_));
     arrived_ = false;
     report.chose = true;
   }
@@ -114,12 +76,22 @@ TickReport Executor::tick() {
   return report;
 }
 
+void Executor::halt() {
+  if (current_ < 0) return;
+  const int here = current_region();
+  handlers_.motion.goto_region(here, here);  // from == to stops the robot
+  next_ = -1;
+  next_region_ = -1;
+  arrived_ = false;
+  last_candidates_.clear();
+}
+
 void Executor::commit() {
-  const auto& old_v = controller_.states[static_cast<std::size_t>(current_)].valuation;
-  const auto& new_v = controller_.states[static_cast<std::size_t>(next_)].valuation;
+  const auto& old_v = valuation(current_);
+  const auto& new_v = valuation(next_);
   for (int a : model_.actions)
     if (old_v[static_cast<std::size_t>(a)] != new_v[static_cast<std::size_t>(a)])
-      handlers_.actuators.set(controller_.variables[static_cast<std::size_t>(a)], new_v[static_cast<std::size_t>(a)]);
+      handlers_.actuators.set(strategy_.variables()[static_cast<std::size_t>(a)], new_v[static_cast<std::size_t>(a)]);
   current_ = next_;
   last_candidates_.clear();  // LTLMoP: the next tick always chooses afresh
 }

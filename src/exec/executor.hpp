@@ -1,10 +1,13 @@
 // The executor: a synthesized controller run as a hybrid controller, by LTLMoP's rules exactly.
 //
+// The controller is any Strategy (automaton/strategy.hpp): an explicit table or a symbolic
+// controller computing each move when it is needed; the executor sees only states and moves.
+//
 // Start: the state matching the robot's region, the initial actions and the current sensor readings
 // (initial states of the controller first; among equals, one with every memory proposition false).
 // Each tick:
 //   1. read every sensor;
-//   2. the candidates are the successors of the CURRENT state whose inputs equal the readings;
+//   2. the candidates are the moves of the CURRENT state whose inputs equal the readings;
 //   3. when the candidates differ from last tick's, choose one again: the first in successor order,
 //      the current state itself only when it is the sole candidate (a real transition is preferred
 //      to the self-loop); this fixes the target region;
@@ -20,7 +23,7 @@
 
 #include <vector>
 
-#include "automaton/controller.hpp"
+#include "automaton/strategy.hpp"
 #include "diag/diagnostic.hpp"
 #include "exec/execution_model.hpp"
 #include "exec/handlers.hpp"
@@ -36,7 +39,7 @@ struct RobotHandlers {
 
 // What one tick did, for the trace and the summary.
 struct TickReport {
-  bool stuck = false;      // no successor accepts the readings (the environment broke its assumptions)
+  bool stuck = false;      // no move accepts the readings (the environment broke its assumptions)
   bool chose = false;      // a (new) successor was chosen this tick
   bool rechose = false;    // ... replacing a different earlier choice whose motion had not arrived
   bool committed = false;  // the chosen state became current this tick
@@ -45,7 +48,8 @@ struct TickReport {
 
 class Executor {
  public:
-  Executor(const Controller& controller, const ExecutionModel& model, RobotHandlers handlers);
+  // Throws std::invalid_argument when the model names a column the controller lacks.
+  Executor(Strategy& strategy, const ExecutionModel& model, RobotHandlers handlers);
 
   // Finds the start state and sets the initial actions. Throws InputError at `where` (the place that
   // chose the start: a scenario's `start`) when no state matches, listing what the robot reads.
@@ -58,13 +62,20 @@ class Executor {
   int target_region() const { return next_region_; }  // -1 when nothing is chosen
   const std::vector<bool>& readings() const { return readings_; }  // by column; outputs unused
   const ResolvedModel& model() const { return model_; }
+  const Strategy& strategy() const { return strategy_; }
+  // Stops the motion and drops the choice whose motion had not arrived (the current state, and with
+  // it every memory proposition, is kept): the next tick chooses afresh from the readings. For a
+  // robot that must stop (a lost link, a stale pose) without forgetting.
+  void halt();
 
  private:
   void read_sensors();
   std::vector<int> candidates() const;
   void commit();
 
-  const Controller& controller_;
+  const std::vector<bool>& valuation(int state) const { return strategy_.valuation(state); }
+
+  Strategy& strategy_;
   ResolvedModel model_;
   RobotHandlers handlers_;
   std::vector<bool> readings_;

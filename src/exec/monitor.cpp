@@ -1,21 +1,26 @@
 #include "exec/monitor.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace mnemo {
 
-RuntimeMonitor::RuntimeMonitor(const Gr1Spec& spec, const Controller& controller)
-    : controller_(controller), names_(spec.names()) {
+RuntimeMonitor::RuntimeMonitor(const Gr1Spec& spec, const Strategy& strategy)
+    : strategy_(strategy), names_(spec.names()) {
+  const auto& columns = strategy.variables();
   for (const auto& v : spec.variables) {
-    auto col = controller.column(v.name);
-    if (!col) throw std::invalid_argument("the controller has no column for the proposition '" + v.name + "'");
-    column_of_.push_back(*col);
+    auto col = std::find(columns.begin(), columns.end(), v.name);
+    if (col == columns.end())
+      throw std::invalid_argument("the controller has no column for the proposition '" + v.name + "'");
+    column_of_.push_back(static_cast<int>(col - columns.begin()));
   }
   auto add = [&](std::vector<Checked>& into, Part part) {
     for (const auto& r : spec[part]) into.push_back({CompiledFormula(r.formula), to_infix(r.formula, names_), r.where});
   };
   add(init_, Part::SysInit);
   add(env_trans_, Part::EnvTrans);
+  for (std::size_t k = 0; k < env_trans_.size(); ++k)
+    if (!spec[Part::EnvTrans][k].where.text.empty()) env_trans_[k].text = spec[Part::EnvTrans][k].where.text;
   add(sys_trans_, Part::SysTrans);
   add(goals_, Part::SysLiveness);
   for (const auto& r : spec[Part::SysLiveness]) {
@@ -24,8 +29,7 @@ RuntimeMonitor::RuntimeMonitor(const Gr1Spec& spec, const Controller& controller
   }
 }
 
-std::vector<bool> RuntimeMonitor::spec_valuation(int state) const {
-  const auto& v = controller_.states[static_cast<std::size_t>(state)].valuation;
+std::vector<bool> RuntimeMonitor::spec_valuation(const std::vector<bool>& v) const {
   std::vector<bool> out(column_of_.size());
   for (std::size_t i = 0; i < column_of_.size(); ++i) out[i] = v[static_cast<std::size_t>(column_of_[i])];
   return out;
@@ -62,6 +66,17 @@ std::vector<int> RuntimeMonitor::goals_satisfied(int from, int to) const {
     if (from < 0 && goal_primed_[i]) continue;  // a transition goal needs a transition
     if (goal_primed_[i] ? goals_[i].formula(a, b) : goals_[i].formula(b, b)) out.push_back(static_cast<int>(i));
   }
+  return out;
+}
+
+std::vector<BrokenAssumption> RuntimeMonitor::broken_assumptions(int state, const std::vector<bool>& inputs) const {
+  const std::vector<bool>& now = strategy_.valuation(state);
+  std::vector<bool> next = now;
+  for (std::size_t k = 0; k < strategy_.num_inputs(); ++k) next[k] = inputs[k];
+  const auto a = spec_valuation(now), b = spec_valuation(next);
+  std::vector<BrokenAssumption> out;
+  for (std::size_t k = 0; k < env_trans_.size(); ++k)
+    if (!env_trans_[k].formula(a, b)) out.push_back({env_trans_[k].text, env_trans_[k].where});
   return out;
 }
 

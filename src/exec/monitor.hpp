@@ -5,14 +5,15 @@
 // each sys_trans requirement of the Gr1Spec (formula/formula.hpp) on the two valuations of every
 // committed transition, and sys_init on the start state, and reports the first requirement violated
 // with the time and both states. Steps whose inputs break rho_e are not judged (GR(1) promises
-// nothing there). It also reports which system livenesses a step satisfies, for the goals reached.
+// nothing there). It also reports which system livenesses a step satisfies, for the goals reached,
+// and, when no move accepts the readings, which environment assumptions the readings break.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "automaton/controller.hpp"
+#include "automaton/strategy.hpp"
 #include "diag/diagnostic.hpp"
 #include "formula/formula.hpp"
 #include "gr1/spec.hpp"
@@ -28,25 +29,35 @@ struct Violation {
   std::string states;       // both valuations in words ("truck=1 m_truck=0 ...")
 };
 
+// An environment safety assumption that a reading breaks, in the user's words where it has them.
+struct BrokenAssumption {
+  std::string requirement;  // the sentence's text, else the formula in infix
+  SourceLocation where;
+};
+
 class RuntimeMonitor {
  public:
   // Columns are matched by name; throws std::invalid_argument when a proposition of the spec is not
   // a column of the controller.
-  RuntimeMonitor(const Gr1Spec& spec, const Controller& controller);
+  RuntimeMonitor(const Gr1Spec& spec, const Strategy& strategy);
 
   std::optional<Violation> check_start(int state, double time) const;
   std::optional<Violation> check_step(int from, int to, double time) const;
   // Indices of the system livenesses the step from -> to satisfies (from = -1: the start state alone).
   std::vector<int> goals_satisfied(int from, int to) const;
+  // The env_trans requirements that moving from `state` to next inputs `inputs` (by column) breaks;
+  // env_trans reads no next outputs (gr1/spec.hpp), so the inputs alone decide.
+  std::vector<BrokenAssumption> broken_assumptions(int state, const std::vector<bool>& inputs) const;
 
   std::size_t num_goals() const { return goals_.size(); }
   const std::string& goal_text(std::size_t i) const { return goal_text_[i]; }
 
  private:
-  std::vector<bool> spec_valuation(int state) const;
+  std::vector<bool> spec_valuation(const std::vector<bool>& columns) const;
+  std::vector<bool> spec_valuation(int state) const { return spec_valuation(strategy_.valuation(state)); }
   std::string describe(int state) const;
 
-  const Controller& controller_;
+  const Strategy& strategy_;
   std::vector<std::string> names_;
   std::vector<int> column_of_;  // spec variable -> controller column
   struct Checked {

@@ -62,27 +62,40 @@ std::vector<PlaceVisits> place_visits(const SimulationResult& result) {
 
 }  // namespace
 
+std::string trace_line(const TraceRow& row, const std::vector<std::string>& columns, const ltlmop::RegionMap& map,
+                       const std::vector<Place>& places) {
+  json props = json::object();
+  for (std::size_t c = 0; c < columns.size(); ++c) props[columns[c]] = static_cast<bool>(row.values[c]);
+  json in = json::array();
+  for (const auto& p : places)
+    if (p.contains(row.region)) in.push_back(p.text);
+  json line = {{"t", row.time},
+               {"x", row.pose.x},
+               {"y", row.pose.y},
+               {"region", region_json(map, row.region)},
+               {"in", in},
+               {"state", row.state},
+               {"chosen", row.chosen},
+               {"target", region_json(map, row.target_region)},
+               {"props", props}};
+  return line.dump() + '\n';
+}
+
 std::string trace_jsonl(const SimulationResult& result, const ltlmop::RegionMap& map) {
   std::string out;
-  for (const auto& row : result.trace) {
-    json props = json::object();
-    for (std::size_t c = 0; c < result.columns.size(); ++c) props[result.columns[c]] = static_cast<bool>(row.values[c]);
-    json in = json::array();
-    for (const auto& p : result.places)
-      if (p.contains(row.region)) in.push_back(p.text);
-    json line = {{"t", row.time},
-                 {"x", row.pose.x},
-                 {"y", row.pose.y},
-                 {"region", region_json(map, row.region)},
-                 {"in", in},
-                 {"state", row.state},
-                 {"chosen", row.chosen},
-                 {"target", region_json(map, row.target_region)},
-                 {"props", props}};
-    out += line.dump();
-    out += '\n';
-  }
+  for (const auto& row : result.trace) out += trace_line(row, result.columns, map, result.places);
   return out;
+}
+
+TraceStream::TraceStream(const std::string& path, const ltlmop::RegionMap& map, std::vector<Place> places)
+    : path_(path), map_(map), places_(std::move(places)), out_(path, std::ios::out | std::ios::trunc) {
+  if (!out_) throw InputError(SourceLocation::whole_file(path), "cannot write the trace");
+}
+
+void TraceStream::on_step(const Run& run, const RunStep& step) {
+  out_ << trace_line(step.row, run.columns(), map_, places_);
+  out_.flush();  // a run cut short leaves every tick so far, each line whole
+  if (!out_) throw InputError(SourceLocation::whole_file(path_), "cannot write the trace");
 }
 
 std::string summary_json(const SimulationResult& result, const ltlmop::RegionMap& map) {

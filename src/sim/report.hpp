@@ -11,12 +11,34 @@
 // (`commits_goal_only`).
 #pragma once
 
+#include <fstream>
 #include <string>
+#include <vector>
 
+#include "exec/run.hpp"
 #include "ltlmop/region_map.hpp"
+#include "sim/places.hpp"
 #include "sim/simulate.hpp"
 
 namespace mnemo::sim {
+
+// One trace line (with its newline) for one tick of a run over `map`, naming the user's places.
+std::string trace_line(const TraceRow& row, const std::vector<std::string>& columns, const ltlmop::RegionMap& map,
+                       const std::vector<Place>& places);
+
+// The trace written as the run goes, one line a tick, flushed: for runs on a real robot, whose trace
+// must be readable when the run is cut short. Throws InputError when the file cannot be written.
+class TraceStream : public RunSink {
+ public:
+  TraceStream(const std::string& path, const ltlmop::RegionMap& map, std::vector<Place> places);
+  void on_step(const Run& run, const RunStep& step) override;
+
+ private:
+  std::string path_;
+  const ltlmop::RegionMap& map_;
+  std::vector<Place> places_;
+  std::ofstream out_;
+};
 
 std::string trace_jsonl(const SimulationResult& result, const ltlmop::RegionMap& map);
 std::string summary_json(const SimulationResult& result, const ltlmop::RegionMap& map);

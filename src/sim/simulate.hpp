@@ -1,7 +1,8 @@
-// One run of a controller on the simulated robot: the executor (exec/executor.hpp) ticking at the
+// One run of a controller on the simulated robot: the run loop (exec/run.hpp) ticking at the
 // scenario's rate over simulated time, the robot (sim/robot.hpp) moving over the map, the sensors
 // from the scenario (sim/scenario.hpp), the runtime monitor (exec/monitor.hpp) on every committed
-// step when a specification is given. Runs as fast as it can unless `realtime`.
+// step when a specification is given. Runs as fast as it can unless `realtime`. RunRecorder is the
+// sink that keeps a run's records for the summary and the pictures, whatever drove the run.
 #pragma once
 
 #include <cstdint>
@@ -10,8 +11,10 @@
 #include <vector>
 
 #include "automaton/controller.hpp"
+#include "automaton/strategy.hpp"
 #include "exec/execution_model.hpp"
 #include "exec/monitor.hpp"
+#include "exec/run.hpp"
 #include "gr1/spec.hpp"
 #include "ltlmop/region_map.hpp"
 #include "sim/places.hpp"
@@ -29,17 +32,10 @@ struct SimulationOptions {
   const std::vector<Place>* places = nullptr;
 };
 
-// One tick, as the trace shows it. `values` holds every proposition by controller column: the
-// sensors as read this tick, the outputs of the current state.
-struct TraceRow {
-  double time = 0;
-  Pose pose;
-  int region = -1;         // where the robot is (RegionMap index)
-  int state = -1;          // the current controller state
-  int chosen = -1;         // the successor being executed toward (-1: none)
-  int target_region = -1;
-  std::vector<bool> values;
-};
+// The records of a run are the execution path's (exec/run.hpp).
+using mnemo::GoalReached;
+using mnemo::PropositionChange;
+using mnemo::TraceRow;
 
 struct Commit {
   double time = 0;
@@ -47,20 +43,6 @@ struct Commit {
   // The two states have the same valuation: only the goal being pursued moved on. A controller whose
   // goals all hold where the robot stands commits one such step a tick, as LTLMoP's executor does.
   bool goal_only = false;
-};
-
-struct PropositionChange {  // of a memory proposition, or an action
-  double time = 0;
-  std::string name;
-  bool value = false;
-  Pose pose;
-  int region = -1;  // where the robot was
-};
-
-struct GoalReached {
-  double time = 0;
-  int goal = -1;
-  std::string text;
 };
 
 struct SimulationResult {
@@ -82,8 +64,25 @@ struct SimulationResult {
   double wall_seconds = 0;
 };
 
+// Keeps what a run did, step by step, as a SimulationResult. The caller fills in what the run
+// loop does not know: places, seed, duration, distance, wall time.
+class RunRecorder : public RunSink {
+ public:
+  void on_start(const Run& run, double time, const RunEvents& events) override;
+  void on_step(const Run& run, const RunStep& step) override;
+  void on_hold(const Run& run, double time, const std::string& reason) override;
+  SimulationResult result;
+
+ private:
+  void keep(const RunEvents& events);
+};
+
 // Throws InputError for a scenario that does not fit the controller or the map (unknown names, no
-// matching start state, a move between regions with no shared face).
+// matching start state, a move between regions with no shared face); std::invalid_argument for a
+// model or controller that do not fit each other.
+SimulationResult simulate(Strategy& strategy, const ExecutionModel& model, const ltlmop::RegionMap& map,
+                          Scenario scenario, const SimulationOptions& options = {});
+// The same over an explicit controller's table.
 SimulationResult simulate(const Controller& controller, const ExecutionModel& model, const ltlmop::RegionMap& map,
                           Scenario scenario, const SimulationOptions& options = {});
 

@@ -3,6 +3,7 @@
 // start state, and the monitor on a controller that breaks its specification.
 #include <gtest/gtest.h>
 
+#include "automaton/explicit_strategy.hpp"
 #include "exec/monitor.hpp"
 #include "fixtures.hpp"
 #include "sim/simulate.hpp"
@@ -155,7 +156,8 @@ TEST(Monitor, AcceptsACorrectController) {
   opts.spec = &spec;
   auto r = simulate(c, test::order_model(), test::two_rooms(), short_order(), opts);
   EXPECT_TRUE(r.violations.empty());
-  RuntimeMonitor m(spec, c);
+  ExplicitStrategy strategy(c);
+  RuntimeMonitor m(spec, strategy);
   EXPECT_FALSE(m.check_step(0, 2, 0).has_value());
   EXPECT_TRUE(m.check_step(2, 1, 0).has_value());  // remembered, then forgotten
 }

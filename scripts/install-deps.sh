@@ -13,6 +13,7 @@ packages=(
   libbenchmark-dev     # Google Benchmark (bench/)
   libboost-dev         # Boost.Geometry (maps)
   time                 # /usr/bin/time for peak memory in bench/
+  ccache               # compiler cache: .ci/run builds twice (Release and sanitizers)
   chromium             # the browser the studio's page is tested in (tests/studio-web/)
 )
 

@@ -35,6 +35,6 @@ set(MNEMO_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared/ dat
 
 enable_testing()
 add_subdirectory(src)
+add_subdirectory(web)  # the studio's page (npm, Vite) into ${CMAKE_BINARY_DIR}/studio-web
 add_subdirectory(tests)
 add_subdirectory(bench)
-add_subdirectory(web)  # the studio's page (npm, Vite) into ${CMAKE_BINARY_DIR}/studio-web

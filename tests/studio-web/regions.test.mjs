@@ -1,0 +1,87 @@
+// The region editor: a rectangle drawn on the map, renamed and saved, is a region of the task: the
+// saved .regions reads back with the command line, a sentence using it compiles, the task is
+// realizable and the robot goes there.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import * as s from './studio.mjs';
+
+const why = s.missing() ?? false;
+let folder, studio, browser, page;
+
+before(async () => {
+  if (why) return;
+  folder = s.tempExamples();
+  studio = await s.startStudio(folder);
+  browser = await s.launchBrowser();
+  page = await s.openTask(browser.context, studio.url, 'restaurant/restaurant.spec');
+});
+after(async () => {
+  await browser?.close();
+  await studio?.stop();
+  if (folder) fs.rmSync(path.dirname(folder), { recursive: true, force: true });
+});
+
+// Screen coordinates of a point of the map.
+const screen = (x, y) => page.evaluate(([px, py]) => {
+  const svg = document.getElementById('map');
+  const p = svg.createSVGPoint();
+  p.x = px; p.y = py;
+  const q = p.matrixTransform(svg.getScreenCTM());
+  return { x: q.x, y: q.y };
+}, [x, y]);
+
+async function drag(from, to) {
+  const a = await screen(...from), b = await screen(...to);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move((a.x + b.x) / 2, (a.y + b.y) / 2, { steps: 4 });
+  await page.mouse.move(b.x, b.y, { steps: 4 });
+  await page.mouse.up();
+}
+
+test('draw a region, save the map, use it in a sentence: it compiles and the robot goes there', { skip: why }, async () => {
+  // The yard between the loading dock and the entrance: its edges are theirs and the kitchen's.
+  await page.getByTestId('tool-rect').click();
+  await drag([250, 280], [450, 400]);
+  const name = page.getByTestId('region-name');
+  await name.waitFor();
+  await name.fill('yard');
+  await name.press('Enter');
+  await page.getByTestId('region-yard').waitFor();
+  const drawn = await page.evaluate(() => window.__mnemo.map.regions.find((r) => r.name === 'yard').points);
+  assert.deepEqual(drawn, [[250, 280], [450, 280], [450, 400], [250, 400]]);
+
+  await page.getByTestId('btn-regions-save').click();
+  await page.waitForFunction(() => document.getElementById('regions-dirty').hidden);
+  const saved = path.join(folder, 'restaurant/restaurant.regions');
+  assert.match(fs.readFileSync(saved, 'utf8'), /"yard"/);
+
+  // A sentence using it, typed at the end of the task.
+  await page.evaluate(() => {
+    const v = window.__mnemo.editor.view;
+    v.dispatch({ selection: { anchor: v.state.doc.length } });
+    v.focus();
+  });
+  await page.keyboard.type('\nGo to yard.\n');
+  await page.waitForFunction(() => document.getElementById('diag-count').dataset.ok === 'true'
+    && window.__mnemo.task.lastCompile?.names?.regions?.includes('yard'));
+  await s.screenshot(page, 'panel-map', 'region-editor');
+
+  // The command line agrees: the saved map and the text compile.
+  const spec = path.join(folder, 'restaurant/with_yard.spec');
+  fs.writeFileSync(spec, await page.evaluate(() => window.__mnemo.editor.text()));
+  assert.equal(s.cliDiagnostic(spec).status, 0);
+
+  await page.getByTestId('btn-synth').click();
+  await page.waitForFunction(() => ['done', 'failed'].includes(document.getElementById('synth-result').dataset.state), null, { timeout: 60000 });
+  assert.equal(await page.getByTestId('synth-verdict').textContent(), 'realizable');
+
+  await page.getByTestId('speed').fill('20');
+  await page.getByTestId('btn-run').click();
+  await page.waitForFunction(() => window.__mnemo.live.log.some((r) => r.region === 'yard' || (r.in ?? []).includes('yard')),
+    null, { timeout: 60000 });
+  await page.getByTestId('btn-stop').click();
+  assert.deepEqual(browser.errors, []);
+});

@@ -1,0 +1,104 @@
+// Synthesis and the live run of the restaurant through the page: realizable; a click on `order`
+// while the robot is between two regions sends it to the kitchen with the stay-there conditions, and
+// is forgotten without them (the paper's point); the downloads hold the same story. Also measures the
+// live run's updates and frames per second.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import * as s from './studio.mjs';
+
+const why = s.missing() ?? false;
+let folder, studio, browser, page;
+
+before(async () => {
+  if (why) return;
+  folder = s.tempExamples();
+  studio = await s.startStudio(folder);
+  browser = await s.launchBrowser();
+  page = await s.openTask(browser.context, studio.url, 'restaurant/restaurant.spec');
+});
+after(async () => {
+  await browser?.close();
+  await studio?.stop();
+  if (folder) fs.rmSync(path.dirname(folder), { recursive: true, force: true });
+});
+
+const log = () => page.evaluate(() => window.__mnemo.live.log.map((r) => ({ t: r.t, region: r.region, in: r.in, target: r.target })));
+const lastT = () => page.evaluate(() => window.__mnemo.live.log.at(-1)?.t ?? -1);
+const inKitchen = (r) => r.region === 'kitchen' || (r.in ?? []).includes('kitchen');
+
+// Waits until the robot is on its way from one region to another, then clicks the sensor's button.
+async function clickWhileBetween(sensor) {
+  await page.waitForFunction(() => window.__mnemo.live.log.some((r) => r.target && r.target !== r.region), null, { timeout: 30000 });
+  const t = await lastT();
+  await page.getByTestId(`sensor-${sensor}`).click();
+  return t;
+}
+
+// Run time passes at `speed` times the wall clock; this waits for run time, bounded in wall time.
+async function waitRunTime(until) {
+  await page.waitForFunction((u) => (window.__mnemo.live.log.at(-1)?.t ?? 0) >= u, until, { timeout: 60000 });
+}
+
+test('synthesize: realizable, with the controller size', { skip: why }, async () => {
+  await page.getByTestId('btn-synth').click();
+  await page.waitForFunction(() => ['done', 'failed'].includes(document.getElementById('synth-result').dataset.state), null, { timeout: 60000 });
+  assert.equal(await page.getByTestId('synth-verdict').textContent(), 'realizable');
+  assert.match(await page.getByTestId('synth-result').textContent(), /\d+ states, \d+ transitions/);
+  await s.screenshot(page, 'panel-run', 'synthesize');
+});
+
+test('with stay-there, an order clicked while the robot is between regions takes it to the kitchen; the trace says so', { skip: why }, async () => {
+  assert.ok(await page.getByTestId('stay-there').isChecked());
+  await page.getByTestId('speed').fill('10');
+  await page.getByTestId('btn-run').click();
+  await page.getByTestId('sensor-order').waitFor();
+  const t0 = await clickWhileBetween('order');
+  await page.waitForFunction(() => window.__mnemo.live.log.some((r) => r.region === 'kitchen' || (r.in ?? []).includes('kitchen')),
+    null, { timeout: 60000 });
+  const rows = await log();
+  const arrival = rows.find(inKitchen);
+  assert.ok(arrival.t > t0);
+  assert.ok(await page.getByTestId('map-letter').count() >= 1, 'the memory event is lettered on the map');
+  assert.ok(await page.getByTestId('timeline-letter').count() >= 1, 'and on the timeline');
+  await s.screenshot(page, 'panel-map', 'map-live');
+  await s.screenshot(page, 'panel-run', 'simulate');
+
+  // The downloaded trace tells the same.
+  const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('download-trace.jsonl').click()]);
+  const trace = fs.readFileSync(await download.path(), 'utf8').trim().split('\n').map((l) => JSON.parse(l));
+  assert.ok(trace.some((r) => r.t > t0 && inKitchen(r)), 'the trace has the robot in the kitchen after the click');
+  for (const name of ['summary.json', 'map.svg', 'timeline.svg']) {
+    const [d] = await Promise.all([page.waitForEvent('download'), page.getByTestId(`download-${name}`).click()]);
+    assert.ok(fs.statSync(await d.path()).size > 0, `${name} downloads`);
+  }
+});
+
+test('without stay-there, the same click is forgotten', { skip: why }, async () => {
+  await page.getByTestId('stay-there').uncheck();   // the server recompiles and restarts the run
+  await page.waitForFunction(() => window.__mnemo.live.log.length > 0 && window.__mnemo.live.log[0].t < 1, null, { timeout: 60000 });
+  const t0 = await clickWhileBetween('order');
+  await waitRunTime(t0 + 60);
+  const rows = (await log()).filter((r) => r.t > t0);
+  assert.ok(rows.length > 0);
+  assert.equal(rows.filter(inKitchen).length, 0, 'the robot never went to the kitchen');
+  await page.getByTestId('stay-there').check();
+});
+
+test('live updates and frames per second (a figure, not a timed assertion)', { skip: why }, async () => {
+  await page.getByTestId('speed').fill('1');
+  await page.getByTestId('speed').dispatchEvent('change');
+  const a = await page.evaluate(() => ({ ...window.__mnemo.metrics.live, now: performance.now() }));
+  await page.waitForTimeout(3000);
+  const b = await page.evaluate(() => ({ ...window.__mnemo.metrics.live, now: performance.now() }));
+  const secs = (b.now - a.now) / 1000;
+  s.writeFigure('live-run-rates', {
+    seconds: +secs.toFixed(2), speed: 1,
+    messages_per_second: +((b.messages - a.messages) / secs).toFixed(1),
+    frames_per_second: +((b.frames - a.frames) / secs).toFixed(1),
+  });
+  assert.ok(b.frames > a.frames, 'the page kept drawing');
+  await page.getByTestId('btn-stop').click();
+  assert.deepEqual(browser.errors, []);
+});

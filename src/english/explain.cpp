@@ -30,7 +30,7 @@ const char* temporal(Part p) {
 
 }  // namespace
 
-std::string explain(const CompiledTask& task) {
+std::vector<std::string> shown_names(const CompiledTask& task) {
   // Locatives in the user's words, bracketed so that the phrase reads as one proposition.
   const decompose::Decomposition& d = task.decomposition;
   std::vector<std::string> shown = task.task_names;
@@ -38,28 +38,41 @@ std::string explain(const CompiledTask& task) {
     int i = d.find(name);
     if (i >= 0 && d.names[static_cast<std::size_t>(i)].locative) name = "[" + d.names[static_cast<std::size_t>(i)].text + "]";
   }
+  return shown;
+}
+
+std::string form_words(Form form) {
+  std::string words = form_name(form);
+  const char* type = memory_type(form);
+  if (*type) words += std::string(" (Table I type ") + type + ")";
+  return words;
+}
+
+std::string requirement_words(const CompiledRequirement& r, const std::vector<std::string>& shown) {
+  return std::string(temporal(r.part)) + "(" + to_infix(r.formula, shown) + ")";
+}
+
+std::string memory_words(const CompiledTask& task, const CompiledMemory& m) {
+  std::string words = "remembers " + m.remembers + " (from line " +
+                      std::to_string(task.sentences[static_cast<std::size_t>(m.sentence)].where.line) + ")";
+  if (m.stay) words += "; stays there when it turns true";
+  return words;
+}
+
+std::string explain(const CompiledTask& task) {
+  const decompose::Decomposition& d = task.decomposition;
+  const std::vector<std::string> shown = shown_names(task);
   std::ostringstream out;
   out << task.file.path << ": " << (task.grammar == Grammar::Memory ? "grammar with implicit memory" : "LTLMoP's structured English")
       << ", " << task.sentences.size() << " sentences\n";
   for (const auto& s : task.sentences) {
     out << "\n" << s.where.file << ":" << s.where.line << ":" << s.where.column << ": " << s.text << "\n";
-    const char* type = memory_type(s.form);
-    out << "  form: " << form_name(s.form);
-    if (*type) out << " (Table I type " << type << ")";
-    out << "\n";
-    for (const auto& r : s.requirements) {
-      out << "  " << part_description(r.part) << ": " << temporal(r.part) << "("
-          << to_infix(r.formula, shown) << ")\n";
-    }
+    out << "  form: " << form_words(s.form) << "\n";
+    for (const auto& r : s.requirements) out << "  " << part_description(r.part) << ": " << requirement_words(r, shown) << "\n";
   }
   if (!task.memories.empty()) {
     out << "\nmemory propositions:\n";
-    for (const auto& m : task.memories) {
-      out << "  " << m.name << ": remembers " << m.remembers << " (from line "
-          << task.sentences[static_cast<std::size_t>(m.sentence)].where.line << ")";
-      if (m.stay) out << "; stays there when it turns true";
-      out << "\n";
-    }
+    for (const auto& m : task.memories) out << "  " << m.name << ": " << memory_words(task, m) << "\n";
   }
   if (d.piece_count() > 0) {
     out << "\nregions on the map's " << d.piece_count() << " pieces (code and label):\n";

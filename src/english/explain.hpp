@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "english/compile.hpp"
 
@@ -13,5 +14,14 @@ namespace mnemo::english {
 
 std::string part_description(Part p);  // "system safety", "environment initial", ...
 std::string explain(const CompiledTask& task);
+
+// The pieces of explain()'s wording, for other faces that show one sentence at a time (the studio):
+// the task's names as formulas show them (locatives bracketed in words), a sentence's form
+// ("<form> (Table I type <t>)"), one requirement ("G (...)" over those names), and what a memory
+// proposition remembers ("remembers ... (from line N); stays there when it turns true").
+std::vector<std::string> shown_names(const CompiledTask& task);
+std::string form_words(Form form);
+std::string requirement_words(const CompiledRequirement& r, const std::vector<std::string>& shown);
+std::string memory_words(const CompiledTask& task, const CompiledMemory& m);
 
 }  // namespace mnemo::english

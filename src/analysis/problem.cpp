@@ -9,8 +9,6 @@
 
 namespace mnemo::analysis {
 
-namespace {
-
 Problem problem_from_task(english::CompiledTask task) {
   Problem p;
   p.semantics = InitSemantics::Robotics;  // LTLMoP's
@@ -35,8 +33,6 @@ Problem problem_from_task(english::CompiledTask task) {
   }
   return p;
 }
-
-}  // namespace
 
 std::string Problem::region_of(const std::vector<bool>& valuation) const {
   if (regions.empty() || region_bits.empty()) return "";

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "diag/diagnostic.hpp"
+#include "english/compile.hpp"
 #include "gr1/spec.hpp"
 
 namespace mnemo::analysis {
@@ -37,6 +38,9 @@ struct Problem {
 
 // Each formula line of a .slugsin specification becomes one sentence (its origin is overwritten).
 Problem problem_from_slugsin(Gr1Spec spec, InitSemantics semantics = InitSemantics::Standard);
+
+// A compiled LTLMoP task (robotics semantics): its sentences, in file order, are the Problem's.
+Problem problem_from_task(english::CompiledTask task);
 
 // Reads a .slugsin file (standard semantics) or an LTLMoP .spec task (robotics semantics, compiled
 // with the English compiler). Throws InputError for an unreadable file or an unknown format.

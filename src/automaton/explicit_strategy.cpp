@@ -31,12 +31,12 @@ std::optional<int> ExplicitStrategy::start(const std::vector<std::pair<int, bool
     return std::all_of(fixed.begin(), fixed.end(),
                        [&](const auto& f) { return v[static_cast<std::size_t>(f.first)] == f.second; });
   };
-  // The initial states first; the others too, for a table read from a file that does not say which
-  // states are initial.
+  // The initial states; every state, for a table read from a file that does not say which states
+  // are initial (strategy.hpp). Not the others after the initial ones: a preference must not move
+  // a run's start out of the initial states, and a symbolic controller could not follow it there.
   std::vector<int> order = controller_.initial;
-  for (int s = 0; s < static_cast<int>(controller_.states.size()); ++s)
-    if (std::find(controller_.initial.begin(), controller_.initial.end(), s) == controller_.initial.end())
-      order.push_back(s);
+  if (order.empty())
+    for (int s = 0; s < static_cast<int>(controller_.states.size()); ++s) order.push_back(s);
   std::optional<int> found;
   for (int s : order) {
     if (!matches(s)) continue;
@@ -57,6 +57,20 @@ std::vector<int> ExplicitStrategy::moves(int state, const std::vector<bool>& inp
     if (same && std::find(out.begin(), out.end(), succ) == out.end()) out.push_back(succ);
   }
   return out;
+}
+
+std::optional<std::vector<bool>> ExplicitStrategy::random_inputs(int state, std::mt19937_64& rng) {
+  // A successor per admissible input (several per input only in tables from other tools): the
+  // distinct inputs, each drawn with the same chance.
+  std::vector<std::vector<bool>> inputs;
+  for (int succ : controller_.states.at(static_cast<std::size_t>(state)).successors) {
+    const auto& v = valuation(succ);
+    std::vector<bool> in(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(controller_.num_inputs));
+    if (std::find(inputs.begin(), inputs.end(), in) == inputs.end()) inputs.push_back(std::move(in));
+  }
+  if (inputs.empty()) return std::nullopt;
+  std::uniform_int_distribution<std::size_t> pick(0, inputs.size() - 1);
+  return inputs[pick(rng)];
 }
 
 }  // namespace mnemo

@@ -20,6 +20,7 @@ class ExplicitStrategy : public Strategy {
   std::optional<int> start(const std::vector<std::pair<int, bool>>& fixed,
                            const std::vector<int>& prefer_false) override;
   std::vector<int> moves(int state, const std::vector<bool>& inputs) override;
+  std::optional<std::vector<bool>> random_inputs(int state, std::mt19937_64& rng) override;
   const char* kind() const override { return "explicit"; }
 
   const Controller& controller() const { return controller_; }

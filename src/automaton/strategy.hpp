@@ -13,11 +13,20 @@
 
 #include <cstddef>
 #include <optional>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace mnemo {
+
+// An environment safety requirement as a controller knows it (a symbolic controller's file keeps
+// them), to name the one an input breaks: where it came from and its text.
+struct StrategyAssumption {
+  std::string file;
+  int line = 0, column = 0;
+  std::string text;
+};
 
 class Strategy {
  public:
@@ -44,6 +53,18 @@ class Strategy {
   // entries are read; longer vectors are allowed), in the controller's order, without repeats.
   // Empty when no move accepts them: the environment broke its safety assumption.
   virtual std::vector<int> moves(int state, const std::vector<bool>& inputs) = 0;
+
+  // Next inputs drawn uniformly among those the environment's safety assumption allows from `state`
+  // (as the controller knows them: an explicit one by its successors' inputs, a symbolic one by
+  // counting rho_e's satisfying inputs, without enumerating them); nullopt when it allows none.
+  virtual std::optional<std::vector<bool>> random_inputs(int state, std::mt19937_64& rng) = 0;
+
+  // The environment safety requirements that next inputs `inputs` from `state` break, where the
+  // controller carries them (a symbolic one does; an explicit table does not: empty, and a caller
+  // with the specification asks exec/monitor.hpp instead).
+  virtual std::vector<StrategyAssumption> broken_assumptions(int /*state*/, const std::vector<bool>& /*inputs*/) const {
+    return {};
+  }
 
   // "explicit" or "symbolic", for messages and traces.
   virtual const char* kind() const = 0;

@@ -110,6 +110,85 @@ Controller get_controller(Reader& r) {
   return c;
 }
 
+void put_ids(Writer& w, const std::vector<std::uint32_t>& ids) {
+  w.put<std::uint64_t>(ids.size());
+  for (std::uint32_t id : ids) w.put(id);
+}
+
+std::vector<std::uint32_t> get_ids(Reader& r) {
+  std::vector<std::uint32_t> ids(r.count(sizeof(std::uint32_t)));
+  for (std::uint32_t& id : ids) id = r.get<std::uint32_t>();
+  return ids;
+}
+
+void put_symbolic(Writer& w, const SymbolicController& c) {
+  w.put<std::uint64_t>(c.variables.size());
+  for (const std::string& v : c.variables) w.put_string(v);
+  w.put<std::uint64_t>(c.num_inputs);
+  w.put<std::uint8_t>(c.robotics ? 1 : 0);
+  w.put<std::uint64_t>(c.order.size());
+  for (int p : c.order) w.put<std::int32_t>(p);
+  w.put<std::uint64_t>(c.nodes.size());
+  for (const SymbolicNode& n : c.nodes) {
+    w.put<std::int32_t>(n.var);
+    w.put(n.low);
+    w.put(n.high);
+  }
+  w.put(c.z);
+  w.put(c.env_init);
+  w.put(c.sys_init);
+  for (const auto* ids : {&c.env_trans, &c.sys_trans, &c.env_liveness, &c.sys_liveness}) put_ids(w, *ids);
+  w.put<std::uint64_t>(c.goals.size());
+  for (const SymbolicGoal& g : c.goals) {
+    put_ids(w, g.y);
+    w.put<std::uint64_t>(g.x.size());
+    for (const auto& layer : g.x) put_ids(w, layer);
+  }
+  w.put<std::uint64_t>(c.assumptions.size());
+  for (const SymbolicAssumption& a : c.assumptions) {
+    w.put(a.root);
+    w.put_string(a.file);
+    w.put<std::int32_t>(a.line);
+    w.put<std::int32_t>(a.column);
+    w.put_string(a.text);
+  }
+}
+
+SymbolicController get_symbolic(Reader& r) {
+  SymbolicController c;
+  c.variables.resize(r.count(sizeof(std::uint64_t)));
+  for (std::string& v : c.variables) v = r.get_string();
+  c.num_inputs = static_cast<std::size_t>(r.get<std::uint64_t>());
+  c.robotics = r.get<std::uint8_t>() == 1;
+  c.order.resize(r.count(sizeof(std::int32_t)));
+  for (int& p : c.order) p = r.get<std::int32_t>();
+  c.nodes.resize(r.count(3 * sizeof(std::uint32_t)));
+  for (SymbolicNode& n : c.nodes) {
+    n.var = r.get<std::int32_t>();
+    n.low = r.get<std::uint32_t>();
+    n.high = r.get<std::uint32_t>();
+  }
+  c.z = r.get<std::uint32_t>();
+  c.env_init = r.get<std::uint32_t>();
+  c.sys_init = r.get<std::uint32_t>();
+  for (auto* ids : {&c.env_trans, &c.sys_trans, &c.env_liveness, &c.sys_liveness}) *ids = get_ids(r);
+  c.goals.resize(r.count(2 * sizeof(std::uint64_t)));
+  for (SymbolicGoal& g : c.goals) {
+    g.y = get_ids(r);
+    g.x.resize(r.count(sizeof(std::uint64_t)));
+    for (auto& layer : g.x) layer = get_ids(r);
+  }
+  c.assumptions.resize(r.count(sizeof(std::uint32_t) + 2 * sizeof(std::uint64_t) + 2 * sizeof(std::int32_t)));
+  for (SymbolicAssumption& a : c.assumptions) {
+    a.root = r.get<std::uint32_t>();
+    a.file = r.get_string();
+    a.line = r.get<std::int32_t>();
+    a.column = r.get<std::int32_t>();
+    a.text = r.get_string();
+  }
+  return c;
+}
+
 }  // namespace
 
 std::string encode_result(const SynthesisResult& result) {
@@ -122,6 +201,8 @@ std::string encode_result(const SynthesisResult& result) {
   }
   w.put<std::uint8_t>(result.controller ? 1 : 0);
   if (result.controller) put_controller(w, *result.controller);
+  w.put<std::uint8_t>(result.symbolic ? 1 : 0);
+  if (result.symbolic) put_symbolic(w, *result.symbolic);
   return w.take();
 }
 
@@ -140,6 +221,7 @@ SynthesisResult decode_result(std::string_view bytes) {
     s.value = r.get<double>();
   }
   if (flag()) result.controller = get_controller(r);
+  if (flag()) result.symbolic = get_symbolic(r);
   r.expect_end();
   return result;
 }

@@ -1,5 +1,7 @@
 #include "synth/strategy_extraction.hpp"
 
+#include "synth/strategy_step.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -190,21 +192,8 @@ class Extractor {
     const Key at = valuations_[id];  // a copy: valuations_ grows below
     const Valuation v = unpack(at);
     const std::size_t j = goal_of_[id];
-    const GoalStrategy& g = region_.goals[j];
-    // The layers grow with r (Y_j^r is contained in Y_j^{r+1}): the least r with v in Y_j^{r+1} by
-    // bisection, since goals can have thousands of layers.
-    if (g.y.size() < 2 || !holds_at<Keys>(g.y.back(), at, false))
-      throw std::logic_error("strategy extraction: state outside Y_j");
-    std::size_t low = 1, high = g.y.size() - 1;  // v is in y[high], and not in y[low - 1]
-    while (low < high) {
-      const std::size_t mid = (low + high) / 2;
-      if (holds_at<Keys>(g.y[mid], at, false)) high = mid;
-      else low = mid + 1;
-    }
-    const std::size_t r = high - 1;
-    std::size_t i = 0;
-    while (i < g.x[r].size() && !holds_at<Keys>(g.x[r][i], at, false)) ++i;
-    if (i == g.x[r].size()) throw std::logic_error("strategy extraction: state outside every X_{j,r,i}");
+    const StrategyCell cell = locate_cell(region_.goals[j], [&](const bdd& set) { return holds_at<Keys>(set, at, false); });
+    const std::size_t r = cell.r, i = cell.i;
 
     // What the state's options read of it; states that agree on these have the same successors.
     const bdd here = cube_of(all_, v);
@@ -254,18 +243,10 @@ class Extractor {
   std::vector<Step> steps_of(const std::array<bdd, 4>& local, const bdd& next_lower,
                              const bdd& next_same) const {
     const auto& [moves, goal_here, unfair_here, env_here] = local;
-    const bdd to_goal = moves & goal_here & next_z_;
-    const bdd to_lower = moves & next_lower;
-    const bdd to_same = moves & unfair_here & next_same;
-    const bdd goal_possible = bdd_exist(to_goal, game_.next_outputs);
-    const bdd lower_possible = bdd_exist(to_lower, game_.next_outputs);
-    const bdd otherwise_same = bdd_apply(to_same, lower_possible, bddop_diff);
-    const bdd otherwise_lower = bdd_apply(to_lower | otherwise_same, goal_possible, bddop_diff);
-    bdd choice = env_here & (to_goal | otherwise_lower);
-    for (int y : next_outputs_) {
-      const bdd zero_possible = bdd_appex(choice, bdd_nithvar(y), bddop_and, game_.next_outputs);
-      choice &= bdd_imp(zero_possible, bdd_nithvar(y));
-    }
+    const CanonicalChoice c = canonical_choice({moves, goal_here, unfair_here, env_here}, {next_z_, next_lower, next_same},
+                                               game_.next_outputs, next_outputs_);
+    const bdd& choice = c.choice;
+    const bdd& goal_possible = c.goal_possible;
     std::vector<Key> next = next_states(choice);
     std::sort(next.begin(), next.end());
     std::vector<Step> steps;

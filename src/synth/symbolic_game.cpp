@@ -143,4 +143,12 @@ bdd SymbolicGame::env_trans_at(const bdd& state) const {
   return env_split() ? env_partition_.restricted_to(state) : bdd_restrict(env_trans, state);
 }
 
+std::vector<bdd> SymbolicGame::sys_trans_conjuncts() const {
+  return sys_split() ? sys_partition_.cluster_list() : std::vector<bdd>{sys_trans};
+}
+
+std::vector<bdd> SymbolicGame::env_trans_conjuncts() const {
+  return env_split() ? env_partition_.cluster_list() : std::vector<bdd>{env_trans};
+}
+
 }  // namespace mnemo

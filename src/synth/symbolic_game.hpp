@@ -62,6 +62,10 @@ class SymbolicGame {
   // next-state variables, whether or not the relation is partitioned.
   bdd sys_trans_at(const bdd& state) const;
   bdd env_trans_at(const bdd& state) const;
+  // The relations as the conjunctions they are read as: the clusters where split, else the one BDD
+  // (what a symbolic controller saves, symbolic_export.hpp).
+  std::vector<bdd> sys_trans_conjuncts() const;
+  std::vector<bdd> env_trans_conjuncts() const;
 
   const Gr1Spec& spec;
   bdd env_init, sys_init, env_trans, sys_trans;

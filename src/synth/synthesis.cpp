@@ -6,6 +6,7 @@
 #include "synth/bdd_manager.hpp"
 #include "synth/gr1_fixpoint.hpp"
 #include "synth/strategy_extraction.hpp"
+#include "synth/symbolic_export.hpp"
 #include "synth/symbolic_game.hpp"
 #include "synth/variable_order.hpp"
 
@@ -50,7 +51,7 @@ SynthesisResult synthesize(const Gr1Spec& spec, const SynthesisOptions& options)
 
     start = Clock::now();
     FixpointOptions fixpoint;
-    fixpoint.keep_strategy = options.extract_controller;
+    fixpoint.keep_strategy = options.extract_controller || options.symbolic_controller;
     fixpoint.still_winnable = [&](const bdd& z) { return initial_states_win(game, z, options.semantics); };
     WinningRegion region = winning_region(game, fixpoint);
     result.realizable = !region.stopped_early && initial_states_win(game, region.z, options.semantics);
@@ -60,6 +61,15 @@ SynthesisResult synthesize(const Gr1Spec& spec, const SynthesisOptions& options)
     stat("iterations.y", static_cast<double>(region.y_iterations));
     stat("iterations.x", static_cast<double>(region.x_iterations));
 
+    if (result.realizable && options.symbolic_controller) {
+      start = Clock::now();
+      result.symbolic = export_symbolic(game, region, options.semantics);
+      stat("time.symbolic_export", seconds_since(start));
+      const SymbolicSizes sizes = symbolic_sizes(region);
+      stat("symbolic.nodes", static_cast<double>(result.symbolic->nodes.size()));
+      stat("symbolic.y_layer_nodes", sizes.y_nodes);
+      stat("symbolic.strategy_nodes", sizes.strategy_nodes);
+    }
     if (result.realizable && options.extract_controller) {
       start = Clock::now();
       result.controller = extract_controller(game, region, options.semantics, options.max_controller_size);

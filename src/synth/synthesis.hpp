@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "automaton/controller.hpp"
+#include "automaton/symbolic_controller.hpp"
 #include "gr1/spec.hpp"
 
 namespace mnemo {
@@ -46,6 +47,9 @@ struct SynthesisOptions {
   // with its 2.1 GB .aut text; the default stops at under half of that. amba_04 and arbiter15 have
   // none that fits in 24 GB (2^15 successors a state on arbiter15).
   std::size_t max_controller_size = 100'000'000;
+  // Also keep the strategy symbolically (symbolic_export.hpp), for a controller whose moves are
+  // computed when a run needs them: every realizable specification has one, of the fixpoint's size.
+  bool symbolic_controller = false;
 };
 
 // Figures for `mnemo synth --stats`: one line each, in the order measured.
@@ -57,6 +61,7 @@ struct SynthesisStat {
 struct SynthesisResult {
   bool realizable = false;
   std::optional<Controller> controller;  // set when realizable and extract_controller
+  std::optional<SymbolicController> symbolic;  // set when realizable and symbolic_controller
   std::vector<SynthesisStat> stats;
 };
 

@@ -31,6 +31,7 @@ class TransitionPartition {
   // restrictions conjoined, each small, so the whole relation is never built.
   bdd restricted_to(const bdd& state) const;
   bdd whole() const;  // the conjunction of the clusters
+  const std::vector<bdd>& cluster_list() const { return clusters_; }
 
   std::size_t clusters() const { return clusters_.size(); }
   int largest_cluster_nodes() const;

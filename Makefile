@@ -9,6 +9,9 @@ JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_TYPE ?= Release
 # ccache (installed by deps) keeps the second and later builds short; plain g++ where it is missing.
 LAUNCHER   = $(if $(shell command -v ccache 2>/dev/null),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache,)
+# Paths relative to the clone, so that a fresh clone in another folder (CI's) still hits the cache.
+export CCACHE_BASEDIR := $(CURDIR)
+export CCACHE_NOHASHDIR := true
 
 .PHONY: all deps configure build run test sanitize bench clean
 

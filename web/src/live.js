@@ -131,7 +131,7 @@ export class LiveRun {
         this.map.letter(s.x, s.y, tag, `${e.name} = ${e.value} at ${s.t.toFixed(2)} s: ${e.text ?? ''}`);
         this.timeline.letter(s.t, e.name, tag, e.text ?? e.name);
       }
-      li.textContent = `${s.t.toFixed(2)} s ${tag ? tag + ' ' : ''}${e.kind}: ${e.text ?? `${e.name} = ${e.value}`}`;
+      li.textContent = `${s.t.toFixed(2)} s ${tag ? tag + ' ' : ''}${e.text ?? `${e.kind}: ${e.name} = ${e.value}`}`;
       $('run-events').prepend(li);
     }
     for (const b of document.querySelectorAll('#sensor-buttons button[data-sensor]')) {

@@ -67,7 +67,8 @@ async function check(view) {
     metrics.keystroke = null;
     requestAnimationFrame(() => {
       const t2 = performance.now();
-      metrics.diagnostics.push({ total: t2 - typed, after_debounce: t2 - typed - kDebounceMs, request: t1 - t0, render: t2 - t1 });
+      metrics.diagnostics.push({ total: t2 - typed, waited: t0 - typed, after_debounce: t2 - typed - kDebounceMs,
+                                 request: t1 - t0, render: t2 - t1 });
     });
   }
   if (view.state.doc !== doc) return [];
@@ -95,12 +96,11 @@ const editor = createEditor($('editor'), {
 const form = new SettingsForm($('settings-form'), (settings) => {
   const changes = settingsChanges(editor.text(), settings);
   if (!changes.length) return;
-  const before = form.settings.region_file;
   writingSettings = true;
   editor.view.dispatch({ changes });
   writingSettings = false;
-  form.settings = settings;
-  if (settings.region_file !== before) loadRegions();
+  const regionsPath = settings.region_file ? besideFile(task.path ?? '', settings.region_file) : null;
+  if (regionsPath !== task.regionsPath) loadRegions();
 });
 
 const map = new MapView($('map'), {
@@ -139,7 +139,12 @@ async function loadRegions() {
   if (!task.regionsPath) { map.setRegions([]); return; }
   try {
     const res = await api.regions(task.regionsPath);
-    const regions = (res.regions ?? []).map((r) => ({ ...r, color: hex(r.color) }));
+    // The editor holds the boundary and the obstacles as regions too, as the .regions file does.
+    const regions = [
+      ...(res.regions ?? []).map((r) => ({ ...r, color: hex(r.color) })),
+      ...(res.obstacles ?? []).map((r) => ({ ...r, color: hex(r.color), obstacle: true })),
+      ...(res.boundary?.length ? [{ name: 'boundary', color: '#c0c0c0', points: res.boundary }] : []),
+    ];
     map.setRegions(regions);
     task.regionsSaved = JSON.stringify(map.regions);
   } catch (e) {

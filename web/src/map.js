@@ -47,7 +47,8 @@ export class MapView {
   }
 
   setRegions(regions) {
-    this.regions = regions.map((r) => ({ name: r.name, color: r.color, points: r.points.map(([x, y]) => [x, y]) }));
+    this.regions = regions.map((r) => ({ name: r.name, color: r.color, points: r.points.map(([x, y]) => [x, y]),
+                                         ...(r.obstacle ? { obstacle: true } : {}) }));
     this.selected = -1;
     this.fit();
     this.draw();
@@ -82,7 +83,8 @@ export class MapView {
     this.regions.forEach((r, i) => {
       const boundary = r.name === 'boundary';
       const poly = el('polygon', {
-        points: pts(r.points), class: `${boundary ? 'boundary' : 'region'}${i === this.selected ? ' selected' : ''}`,
+        points: pts(r.points),
+        class: `${boundary ? 'boundary' : 'region'}${r.obstacle ? ' obstacle' : ''}${i === this.selected ? ' selected' : ''}`,
         'data-region': r.name, 'data-testid': `region-${r.name}`,
       }, regions);
       if (!boundary) poly.setAttribute('fill', r.color);
@@ -280,7 +282,8 @@ export function hslToHex(h, s, l) {
 }
 
 // The .regions text of an edited map, laid out as mnemo writes it (src/ltlmop/region_map_writer.cpp),
-// for /api/compile's regions_text while the map is not saved yet.
+// for /api/compile's regions_text while the map is not saved yet. No Transitions section: the reader
+// then finds the adjacency from the shared edges, as the server does when it saves the map.
 export function regionsText(regions) {
   const rgb = (hex) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16) || 0);
   const json = regions.map((r) => {
@@ -295,7 +298,6 @@ export function regionsText(regions) {
   return '# This is a region definition file for the LTLMoP toolkit.\n\n'
     + 'Background: # Relative path of background image file\nNone\n\n'
     + 'CalibrationPoints: # Vertices to use for map calibration: (vertex_region_name, vertex_index)\n\n'
-    + 'Obstacles: # Names of regions to treat as obstacles\n\n'
-    + `Regions: # Stored as JSON string\n${JSON.stringify(json, null, 4)}\n\n`
-    + 'Transitions: # Region 1 Name, Region 2 Name, Bidirectional transition faces (face1_x1, face1_y1, face1_x2, face1_y2, face2_x1, ...)\n';
+    + `Obstacles: # Names of regions to treat as obstacles\n${regions.filter((r) => r.obstacle).map((r) => `${r.name}\n`).join('')}\n`
+    + `Regions: # Stored as JSON string\n${JSON.stringify(json, null, 4)}\n`;
 }

@@ -1,0 +1,72 @@
+// `mnemo studio [FOLDER] [--port N] [--host H] [--web DIR]`: the local web studio over the tasks in
+// FOLDER (src/studio/). Prints one line, `studio: http://HOST:PORT/`, and serves until SIGINT or
+// SIGTERM, then ends its runs and synthesis processes and exits 0. Listens on 127.0.0.1 unless
+// --host says otherwise, and warns when it does: the API reads and writes the folder's files.
+//
+// Exit codes: 0 stopped by a signal, 2 bad usage (FOLDER not a folder, an address that cannot be
+// used).
+#include <signal.h>
+
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <system_error>
+
+#include "cli/commands.hpp"
+#include "diag/diagnostic.hpp"
+#include "studio/server.hpp"
+#include "studio/studio.hpp"
+
+namespace mnemo::cli {
+
+namespace {
+
+struct StudioArgs {
+  std::string folder = ".";
+  std::string host = "127.0.0.1";
+  unsigned short port = 0;
+  std::string web = MNEMO_STUDIO_WEB_DIR;
+};
+
+bool loopback(const std::string& host) { return host == "127.0.0.1" || host == "localhost" || host == "::1"; }
+
+int run_studio(const StudioArgs& args) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(args.folder, ec))
+    throw InputError(SourceLocation{}, "'" + args.folder + "' is not a folder", {"mnemo studio serves the tasks in a folder"});
+  ::signal(SIGPIPE, SIG_IGN);  // a page that goes away mid-answer is no reason to die
+  studio::StudioOptions options;
+  options.folder = args.folder;
+  options.web_dir = args.web;
+  studio::Studio studio(options);
+  std::string host = args.host == "localhost" ? "127.0.0.1" : args.host;
+  std::optional<studio::Server> server;
+  try {
+    server.emplace(studio, studio::ServerOptions{host, args.port});
+  } catch (const std::exception& e) {
+    throw InputError(SourceLocation{}, "cannot listen on " + args.host + ":" + std::to_string(args.port) + ": " + e.what(),
+                     {"choose another --port, or 0 to let the system choose"});
+  }
+  if (!loopback(args.host))
+    std::cerr << "mnemo: warning: the studio listens on " << args.host
+              << ", not only on this machine: whoever reaches it can read and write the files in " << args.folder << "\n";
+  std::string shown = host.find(':') != std::string::npos ? "[" + host + "]" : host;
+  std::cout << "studio: http://" << shown << ":" << server->port() << "/" << std::endl;
+  server->run(true);
+  return static_cast<int>(ExitCode::Ok);
+}
+
+}  // namespace
+
+Command add_studio_command(CLI::App& parent) {
+  auto args = std::make_shared<StudioArgs>();
+  CLI::App* app = parent.add_subcommand("studio", "serve the web studio over the tasks in FOLDER: edit, compile, "
+                                                  "synthesize and watch a run in the browser");
+  app->add_option("FOLDER", args->folder, "the folder of tasks (default: the current folder)");
+  app->add_option("--port", args->port, "the port (default 0: the system chooses)");
+  app->add_option("--host", args->host, "the address to listen on (default 127.0.0.1: this machine only)");
+  app->add_option("--web", args->web, "the folder of the built page (default: the build's studio-web)");
+  return {app, [args] { return run_studio(*args); }};
+}
+
+}  // namespace mnemo::cli

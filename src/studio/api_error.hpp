@@ -1,0 +1,35 @@
+// The studio's errors as its API answers them: an HTTP status and
+// {"error": {"message", "diagnostics": [Diagnostic...]}} (docs/studio-api.md).
+//
+// Bad input found by the library arrives as InputError and becomes 400 with its one located
+// diagnostic, rendered exactly as the command line prints it (diag/diagnostic.hpp's render).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "diag/diagnostic.hpp"
+
+namespace mnemo::studio {
+
+class ApiError : public std::runtime_error {
+ public:
+  ApiError(int status, std::string message, std::vector<Diagnostic> diagnostics = {})
+      : std::runtime_error(std::move(message)), status_(status), diagnostics_(std::move(diagnostics)) {}
+  int status() const { return status_; }
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  int status_;
+  std::vector<Diagnostic> diagnostics_;
+};
+
+// {"severity", "file", "line", "column", "length", "message", "notes", "rendered"}.
+nlohmann::json diagnostic_json(const Diagnostic& d);
+// The error body of every failed request.
+nlohmann::json error_json(const std::string& message, const std::vector<Diagnostic>& diagnostics = {});
+
+}  // namespace mnemo::studio

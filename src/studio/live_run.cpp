@@ -1,0 +1,363 @@
+#include "studio/live_run.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "automaton/explicit_strategy.hpp"
+#include "draw/map_svg.hpp"
+#include "draw/timeline_svg.hpp"
+#include "exec/run.hpp"
+#include "exec/task_model.hpp"
+#include "sim/geometry.hpp"
+#include "sim/manual_sensors.hpp"
+#include "sim/places.hpp"
+#include "sim/report.hpp"
+#include "sim/robot.hpp"
+#include "sim/simulate.hpp"
+#include "studio/api_error.hpp"
+
+namespace mnemo::studio {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr double kRate = 20;  // ticks a second of run time (LTLMoP's)
+constexpr auto kPeriod = std::chrono::milliseconds(50);
+
+class NoActuators : public ActuatorHandler {
+ public:
+  void set(const std::string&, bool) override {}
+};
+
+// The page's buttons, and the scenario's story when there is one: a sensor is on when either says so.
+class PageSensors : public SensorHandler {
+ public:
+  explicit PageSensors(sim::ManualSensors& manual) : manual_(manual) {}
+  void play(sim::ScenarioSensors* scenario) { scenario_ = scenario; }
+  bool read(const std::string& sensor) override {
+    bool by_hand = manual_.read(sensor);  // read in any case: a pulse waits for its first read
+    return (scenario_ && scenario_->read(sensor)) || by_hand;
+  }
+
+ private:
+  sim::ManualSensors& manual_;
+  sim::ScenarioSensors* scenario_ = nullptr;
+};
+
+// The place to start in when neither the request nor the scenario names one: where the
+// controller's first initial state is (its region bits decode to a piece; the first place over it).
+std::optional<std::string> default_start(const RunPlan& plan, const std::vector<sim::Place>& places) {
+  const Controller& c = plan.controller;
+  if (c.states.empty()) return std::nullopt;
+  const ControllerState& s = c.states[static_cast<std::size_t>(c.initial.empty() ? 0 : c.initial.front())];
+  std::size_t code = 0;
+  for (int b = 0;; ++b) {
+    auto column = c.column("bit" + std::to_string(b));
+    if (!column) break;
+    code = code * 2 + (s.valuation[static_cast<std::size_t>(*column)] ? 1 : 0);
+  }
+  const decompose::Decomposition& d = plan.task.decomposition;
+  if (code >= d.piece_region.size()) return std::nullopt;
+  int region = d.piece_region[code];
+  for (const auto& p : places)
+    if (!p.locative && p.contains(region)) return p.name;
+  return std::nullopt;
+}
+
+std::string event_text(const char* kind, const PropositionChange& c) {
+  return std::string(kind) + " " + c.name + (c.value ? " set" : " reset");
+}
+
+void add_events(json& out, const RunEvents& e) {
+  for (const auto& c : e.memory_changes)
+    out.push_back({{"kind", "memory"}, {"name", c.name}, {"value", c.value}, {"t", c.time}, {"text", event_text("memory", c)}});
+  for (const auto& c : e.action_changes)
+    out.push_back({{"kind", "action"}, {"name", c.name}, {"value", c.value}, {"t", c.time}, {"text", event_text("action", c)}});
+  for (const auto& g : e.goals)
+    out.push_back({{"kind", "goal"}, {"name", std::to_string(g.goal)}, {"value", true}, {"t", g.time}, {"text", g.text}});
+  if (e.violation)
+    out.push_back({{"kind", "violation"}, {"name", e.violation->requirement}, {"value", true}, {"t", e.violation->time},
+                   {"text", "line " + std::to_string(e.violation->where.line) + ": " + e.violation->requirement}});
+  if (!e.warning.empty()) out.push_back({{"kind", "warning"}, {"name", ""}, {"value", true}, {"text", e.warning}});
+  for (const auto& b : e.broken)
+    out.push_back({{"kind", "warning"}, {"name", ""}, {"value", true},
+                   {"text", "line " + std::to_string(b.where.line) + ": the readings break '" + b.requirement + "'"}});
+}
+
+}  // namespace
+
+// Everything one run is made of, built in dependency order; restart builds a new one.
+struct LiveRun::World {
+  std::shared_ptr<const RunPlan> plan;
+  ExecutionModel model;
+  std::vector<sim::Place> places;
+  sim::MapGeometry geometry;
+  sim::Scenario setup;  // the scenario, or an empty one carrying the start
+  Pose start;
+  ExplicitStrategy strategy;
+  std::optional<sim::SimulatedRobot> robot;
+  sim::ManualSensors manual;
+  std::optional<sim::ScenarioSensors> scenario_sensors;
+  PageSensors sensors;
+  NoActuators actuators;
+  std::optional<Run> run;
+  sim::RunRecorder recorder;
+  double time = 0;
+  long ticks = 0;
+  double duration = 0;  // a scenario's; 0: until kMaxTicks
+  json pending_events = json::array();
+  std::optional<RunStep> last;
+
+  World(std::shared_ptr<const RunPlan> p, const LiveRunOptions& options)
+      : plan(std::move(p)),
+        model(task_execution_model(plan->task)),
+        places(sim::places_of(plan->task.decomposition)),
+        geometry(plan->task.decomposition.pieces),
+        strategy(plan->controller),
+        manual(model.sensors),
+        sensors(manual) {
+    if (model.region_names.empty())
+      for (const auto& r : plan->task.decomposition.pieces.regions) model.region_names.push_back(r.name);
+    if (options.scenario) setup = *options.scenario;
+    if (options.start_region) setup.start_region = options.start_region, setup.start_point.reset();
+    if (options.start_point) setup.start_point = options.start_point, setup.start_region.reset();
+    if (!setup.start_region && !setup.start_point) setup.start_region = default_start(*plan, places);
+    for (const auto& [name, value] : setup.initial_actions) model.initial_actions[name] = value;
+    start = sim::check_scenario(setup, model, geometry, places);
+    robot.emplace(geometry, start, setup.speed.value_or(geometry.scale() / 30), 1.0 / kRate);
+    if (options.scenario) {
+      duration = setup.duration;
+      scenario_sensors.emplace(setup, setup.seed, setup.duration);
+      sensors.play(&*scenario_sensors);
+      scenario_sensors->advance(0, robot->region());
+    }
+    run.emplace(strategy, model, RobotHandlers{sensors, actuators, *robot, *robot}, &plan->task.spec);
+    RunEvents events = run->start(setup.start_where, 0);
+    recorder.on_start(*run, 0, events);
+    recorder.result.places = places;
+    add_events(pending_events, events);
+  }
+
+  sim::SimulationResult result_so_far() const {
+    sim::SimulationResult r = recorder.result;
+    r.duration = time;
+    r.distance = robot->distance();
+    return r;
+  }
+};
+
+std::unique_ptr<LiveRun::World> LiveRun::build(std::shared_ptr<const RunPlan> plan) const {
+  return std::make_unique<World>(std::move(plan), options_);
+}
+
+LiveRun::LiveRun(std::string id, PlanMaker maker, std::shared_ptr<const RunPlan> plan, LiveRunOptions options)
+    : id_(std::move(id)), maker_(std::move(maker)), options_(std::move(options)) {
+  world_ = build(std::move(plan));
+  speed_ = std::clamp(options_.speed, 1, 50);
+  thread_ = std::thread([this] { loop(); });
+}
+
+LiveRun::~LiveRun() { end("the run was deleted"); }
+
+void LiveRun::end(const std::string& reason) {
+  {
+    std::lock_guard lock(command_mutex_);
+    if (!ending_) {
+      ending_ = true;
+      end_reason_ = reason;
+    }
+  }
+  wake_.notify_all();
+  if (thread_.joinable() && thread_.get_id() != std::this_thread::get_id()) thread_.join();
+}
+
+json LiveRun::describe() const {
+  std::lock_guard lock(world_mutex_);
+  json memory = json::array();
+  for (const auto& m : world_->plan->task.memories) memory.push_back(m.name);
+  return {{"run", id_}, {"columns", world_->run->columns()}, {"sensors", world_->model.sensors},
+          {"actions", world_->model.actions}, {"memory", memory}};
+}
+
+std::string LiveRun::status_message() const {
+  return json{{"type", "status"}, {"running", true}, {"paused", paused_.load()}, {"speed", speed_.load()}}.dump();
+}
+
+int LiveRun::subscribe(std::function<void(const std::string&)> send) {
+  std::lock_guard lock(subscriber_mutex_);
+  int n = next_subscriber_++;
+  send(status_message());
+  if (!last_step_.empty()) send(last_step_);
+  subscribers_[n] = std::move(send);
+  return n;
+}
+
+void LiveRun::unsubscribe(int subscriber) {
+  std::lock_guard lock(subscriber_mutex_);
+  subscribers_.erase(subscriber);
+}
+
+void LiveRun::broadcast(const std::string& message) {
+  std::lock_guard lock(subscriber_mutex_);
+  for (auto& [n, send] : subscribers_) send(message);
+}
+
+std::optional<std::string> LiveRun::command(const std::string& text) {
+  auto error = [](const std::string& message) { return json{{"type", "error"}, {"message", message}}.dump(); };
+  json j = json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return error("malformed message: expected a JSON object");
+  auto type = j.find("type");
+  if (type == j.end() || !type->is_string()) return error("the message has no \"type\"");
+  const std::string t = *type;
+  if (t == "pulse" || t == "set") {
+    auto sensor = j.find("sensor");
+    if (sensor == j.end() || !sensor->is_string()) return error(t + ": \"sensor\" must be a sensor's name");
+    std::vector<std::string> sensors;
+    {
+      std::lock_guard lock(world_mutex_);
+      sensors = world_->model.sensors;
+    }
+    if (std::find(sensors.begin(), sensors.end(), sensor->get<std::string>()) == sensors.end()) {
+      std::string near = closest_name(*sensor, sensors);
+      return error("no sensor '" + sensor->get<std::string>() + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
+    }
+    if (t == "pulse" && j.contains("seconds") && (!j["seconds"].is_number() || j["seconds"].get<double>() < 0 || j["seconds"].get<double>() > 3600))
+      return error("pulse: \"seconds\" must be a number from 0 to 3600");
+    if (t == "set" && !(j.contains("value") && j["value"].is_boolean())) return error("set: \"value\" must be true or false");
+  } else if (t == "speed") {
+    if (!j.contains("value") || !j["value"].is_number() || j["value"].get<double>() < 1 || j["value"].get<double>() > 50)
+      return error("speed: \"value\" must be a number from 1 to 50");
+  } else if (t == "stay_there") {
+    if (!j.contains("value") || !j["value"].is_boolean()) return error("stay_there: \"value\" must be true or false");
+  } else if (t != "pause" && t != "resume" && t != "step" && t != "restart") {
+    return error("unknown message type '" + t + "' (expected pulse, set, speed, pause, resume, step, restart, stay_there)");
+  }
+  {
+    std::lock_guard lock(command_mutex_);
+    commands_.push_back(std::move(j));
+  }
+  wake_.notify_all();
+  return std::nullopt;
+}
+
+void LiveRun::apply(const json& c) {
+  const std::string t = c["type"];
+  if (t == "pulse") {
+    std::lock_guard lock(world_mutex_);
+    world_->manual.pulse(c["sensor"], c.value("seconds", options_.pulse_seconds));
+  } else if (t == "set") {
+    std::lock_guard lock(world_mutex_);
+    world_->manual.set(c["sensor"], c["value"].get<bool>());
+  } else if (t == "speed") {
+    speed_ = static_cast<int>(std::lround(c["value"].get<double>()));
+  } else if (t == "pause") {
+    paused_ = true;
+  } else if (t == "resume") {
+    paused_ = false;
+  } else if (t == "step") {
+    paused_ = true;
+    tick_batch(1);
+  } else if (t == "restart" || t == "stay_there") {
+    try {
+      std::shared_ptr<const RunPlan> plan;
+      {
+        std::lock_guard lock(world_mutex_);
+        plan = world_->plan;
+      }
+      if (t == "stay_there" && c["value"].get<bool>() != options_.stay_there) {
+        plan = maker_(c["value"].get<bool>());  // compiles and synthesizes: may take a while
+        options_.stay_there = c["value"].get<bool>();
+      }
+      std::unique_ptr<World> fresh = build(plan);
+      std::lock_guard lock(world_mutex_);
+      world_ = std::move(fresh);
+      paused_ = false;
+    } catch (const InputError& e) {
+      broadcast(json{{"type", "error"}, {"message", e.diagnostic().message}, {"rendered", render(e.diagnostic(), "mnemo")}}.dump());
+    } catch (const std::exception& e) {
+      broadcast(json{{"type", "error"}, {"message", e.what()}}.dump());
+    }
+  }
+  broadcast(status_message());
+}
+
+void LiveRun::tick_batch(int ticks) {
+  std::string message, ended;
+  {
+    std::lock_guard lock(world_mutex_);
+    World& w = *world_;
+    for (int k = 0; k < ticks; ++k) {
+      const bool over = w.duration > 0 ? w.time >= w.duration : !sim::fits_one_run(w.time + 1 / kRate, kRate);
+      if (over) {
+        ended = w.duration > 0 ? "the scenario's duration is over" : "the run reached its length limit";
+        break;
+      }
+      w.time = static_cast<double>(++w.ticks) / kRate;
+      w.manual.advance(w.time);
+      if (w.scenario_sensors) w.scenario_sensors->advance(w.time, w.robot->region());
+      RunStep step = w.run->tick(w.time);
+      w.recorder.on_step(*w.run, step);
+      add_events(w.pending_events, step.events);
+      w.last = std::move(step);
+    }
+    if (w.last) {
+      json line = json::parse(sim::trace_line(w.last->row, w.run->columns(), w.plan->task.decomposition.pieces, w.places));
+      line["type"] = "step";
+      line["goal"] = w.strategy.rank(w.last->row.state);
+      line["events"] = std::move(w.pending_events);
+      w.pending_events = json::array();
+      message = line.dump();
+    }
+  }
+  if (!message.empty()) {
+    {
+      std::lock_guard lock(subscriber_mutex_);
+      last_step_ = message;
+    }
+    broadcast(message);
+  }
+  if (!ended.empty()) {
+    paused_ = true;
+    broadcast(json{{"type", "end"}, {"reason", ended}}.dump());
+    broadcast(status_message());
+  }
+}
+
+void LiveRun::loop() {
+  auto next = std::chrono::steady_clock::now();
+  for (;;) {
+    std::deque<json> batch;
+    {
+      std::unique_lock lock(command_mutex_);
+      wake_.wait_until(lock, next, [&] { return ending_ || !commands_.empty(); });
+      if (ending_) break;
+      batch.swap(commands_);
+    }
+    for (const json& c : batch) apply(c);
+    auto now = std::chrono::steady_clock::now();
+    if (now < next) continue;  // woken by a command: the period is not over yet
+    if (!paused_) tick_batch(speed_);
+    next += kPeriod;
+    if (next < now) next = now + kPeriod;  // fell behind (a restart recompiled): do not rush to catch up
+  }
+  std::string reason;
+  {
+    std::lock_guard lock(command_mutex_);
+    reason = end_reason_;
+  }
+  broadcast(json{{"type", "end"}, {"reason", reason}}.dump());
+}
+
+Download LiveRun::download(const std::string& file) const {
+  std::lock_guard lock(world_mutex_);
+  const decompose::Decomposition& d = world_->plan->task.decomposition;
+  sim::SimulationResult r = world_->result_so_far();
+  if (file == "trace.jsonl") return {"application/x-ndjson", sim::trace_jsonl(r, d.pieces)};
+  if (file == "summary.json") return {"application/json", sim::summary_json(r, d.pieces)};
+  if (file == "map.svg") return {"image/svg+xml", draw::map_svg(d, r)};
+  if (file == "timeline.svg") return {"image/svg+xml", draw::timeline_svg(r, d.pieces)};
+  throw ApiError(404, "no download '" + file + "' (expected trace.jsonl, summary.json, map.svg or timeline.svg)");
+}
+
+}  // namespace mnemo::studio

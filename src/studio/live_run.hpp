@@ -1,0 +1,111 @@
+// A live run for the studio's page: the one run loop (exec/run.hpp) over an explicit controller
+// (ExplicitStrategy), the simulated robot (sim/robot.hpp) and sensors played by the page
+// (sim/manual_sensors.hpp) or by a scenario file (sim/scenario.hpp), on a thread of its own.
+//
+// Pacing: every 50 ms of wall time the run advances `speed` ticks of 1/20 s (so x1 is real time
+// and x50 is 2.5 s of run time per 50 ms), then sends ONE "step" message with the last tick's row
+// and every event of the batch: 20 updates a second at any speed. Commands from the page (pulse,
+// set, speed, pause, resume, step, restart, stay_there) queue up and are applied at the start of
+// the next period, on the run's thread, so the run's objects are never shared between threads;
+// downloads take the same lock the ticks hold. The run keeps every tick for the downloads; at
+// sim::kMaxTicks (or at a scenario's duration) it pauses with an "end" message until restarted.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "automaton/controller.hpp"
+#include "english/compile.hpp"
+#include "exec/handlers.hpp"
+#include "sim/scenario.hpp"
+
+namespace mnemo::studio {
+
+// A compiled task and its controller: what a run starts from.
+struct RunPlan {
+  english::CompiledTask task;
+  Controller controller;
+};
+// Compiles the task (with or without its stay-there conditions) and synthesizes it in a child
+// process; throws InputError or ApiError (unrealizable, failed).
+using PlanMaker = std::function<std::shared_ptr<const RunPlan>(bool stay_there)>;
+
+struct LiveRunOptions {
+  int speed = 1;               // 1..50
+  double pulse_seconds = 0.2;  // a pulse's length when the page gives none
+  bool stay_there = true;
+  std::optional<sim::Scenario> scenario;  // its sensors, start and duration
+  std::optional<std::string> start_region;
+  std::optional<Pose> start_point;
+};
+
+struct Download {
+  std::string content_type, text;
+};
+
+class LiveRun {
+ public:
+  // Builds the first run (InputError for a start the controller has no state for) and starts its
+  // thread, running at once.
+  LiveRun(std::string id, PlanMaker maker, std::shared_ptr<const RunPlan> plan, LiveRunOptions options);
+  ~LiveRun();  // ends the thread
+  LiveRun(const LiveRun&) = delete;
+  LiveRun& operator=(const LiveRun&) = delete;
+
+  // {"run", "columns", "sensors", "actions", "memory"}
+  nlohmann::json describe() const;
+  // `send` gets every message from now on (it must not block: the server queues it); a "status"
+  // message and the latest "step" come at once.
+  int subscribe(std::function<void(const std::string&)> send);
+  void unsubscribe(int subscriber);
+  // A message of the page; returns an {"type":"error","message"} text when it is malformed or
+  // names an unknown sensor (nothing is queued then).
+  std::optional<std::string> command(const std::string& text);
+  // trace.jsonl, summary.json, map.svg, timeline.svg of the run so far; ApiError 404 otherwise.
+  Download download(const std::string& file) const;
+  // Sends {"type":"end","reason"} and stops the thread.
+  void end(const std::string& reason);
+
+ private:
+  struct World;
+  std::unique_ptr<World> build(std::shared_ptr<const RunPlan> plan) const;
+  void loop();
+  void apply(const nlohmann::json& command);
+  void tick_batch(int ticks);
+  void broadcast(const std::string& message);
+  std::string status_message() const;
+
+  const std::string id_;
+  PlanMaker maker_;
+  LiveRunOptions options_;
+
+  mutable std::mutex world_mutex_;  // the run's objects: ticks, restarts, downloads
+  std::unique_ptr<World> world_;
+
+  std::mutex command_mutex_;
+  std::condition_variable wake_;
+  std::deque<nlohmann::json> commands_;
+  bool ending_ = false;
+  std::string end_reason_;
+
+  mutable std::mutex subscriber_mutex_;
+  std::map<int, std::function<void(const std::string&)>> subscribers_;
+  int next_subscriber_ = 1;
+  std::string last_step_;
+
+  std::atomic<int> speed_{1};
+  std::atomic<bool> paused_{false};
+  std::thread thread_;
+};
+
+}  // namespace mnemo::studio

@@ -1,0 +1,43 @@
+// The studio's network face: HTTP/1.1 and WebSocket on Boost.Beast (Boost 1.74), carrying each
+// request to Studio::handle (studio/studio.hpp) and each WebSocket /api/runs/ID/live to its LiveRun.
+//
+// Asynchronous Beast over one io_context run by a few threads, so a slow request (a compile, a
+// run's synthesis) never holds the others; synthesis itself happens in child processes. Each
+// connection is a strand. Bodies over `body_limit` are answered 413 (the rest of the upload is read
+// and dropped for a few seconds so that the client sees the answer), malformed HTTP 400, idle
+// connections time out after 60 s. stop() is safe from any thread and from a signal_set.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+
+namespace mnemo::studio {
+
+class Studio;
+
+struct ServerOptions {
+  std::string host = "127.0.0.1";
+  unsigned short port = 0;  // 0: the system chooses
+  int threads = 4;
+  std::size_t body_limit = std::size_t{4} << 20;
+};
+
+class Server {
+ public:
+  // Binds and listens; throws std::system_error when the address cannot be used.
+  Server(Studio& studio, const ServerOptions& options);
+  ~Server();
+
+  unsigned short port() const;
+  // Serves until stop() (or, with stop_on_signals, SIGINT/SIGTERM); then ends the studio's runs
+  // and jobs and returns once every thread has ended.
+  void run(bool stop_on_signals = false);
+  void stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mnemo::studio

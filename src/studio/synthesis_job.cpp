@@ -1,0 +1,79 @@
+#include "studio/synthesis_job.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "analysis/explain.hpp"
+#include "analysis/problem.hpp"
+#include "synth/result_codec.hpp"
+#include "synth/synthesis.hpp"
+
+namespace mnemo::studio {
+
+using nlohmann::json;
+
+namespace {
+
+std::size_t transitions_of(const Controller& c) {
+  std::size_t n = 0;
+  for (const auto& s : c.states) n += s.successors.size();
+  return n;
+}
+
+json explanation_fields(const analysis::Problem& problem, const analysis::Explanation& e) {
+  json core = json::array();
+  if (e.core)
+    for (int s : e.core->sentences) {
+      const analysis::UserSentence& u = problem.sentences[static_cast<std::size_t>(s)];
+      core.push_back({{"line", u.where.line}, {"column", u.where.column}, {"text", u.text}});
+    }
+  return {{"cause", analysis::cause_words(e.classification.cause)},
+          {"cause_id", analysis::cause_id(e.classification.cause)},
+          {"core", core},
+          {"play", e.play}};
+}
+
+}  // namespace
+
+std::function<std::string()> synthesis_work(english::CompiledTask task, bool with_controller) {
+  return [task = std::move(task), with_controller]() -> std::string {
+    auto begin = std::chrono::steady_clock::now();
+    SynthesisResult r = synthesize(task.spec, {InitSemantics::Robotics, true});
+    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    json result = {{"realizable", r.realizable}, {"seconds", seconds}, {"states", 0}, {"transitions", 0},
+                   {"cause", ""}, {"cause_id", "none"}, {"core", json::array()}, {"play", json::array()},
+                   {"diagnostics", json::array()}};
+    if (r.realizable && r.controller) {
+      result["states"] = r.controller->states.size();
+      result["transitions"] = transitions_of(*r.controller);
+    }
+    if (!r.realizable) {
+      analysis::Problem problem = analysis::problem_from_task(task);
+      analysis::Explanation e = analysis::explain(problem);
+      result.update(explanation_fields(problem, e));
+    }
+    std::string text = result.dump();
+    std::string out = std::to_string(text.size()) + "\n" + text;
+    if (with_controller && r.realizable) {
+      SynthesisResult controller_only;
+      controller_only.realizable = true;
+      controller_only.controller = std::move(r.controller);
+      out += encode_result(controller_only);
+    }
+    return out;
+  };
+}
+
+SynthesisAnswer read_synthesis_answer(const std::string& bytes) {
+  std::size_t newline = bytes.find('\n');
+  if (newline == std::string::npos) throw std::runtime_error("a synthesis answer without its length");
+  std::size_t length = std::stoul(bytes.substr(0, newline));
+  if (bytes.size() < newline + 1 + length) throw std::runtime_error("a truncated synthesis answer");
+  SynthesisAnswer answer;
+  answer.result = json::parse(bytes.substr(newline + 1, length));
+  std::string_view rest = std::string_view(bytes).substr(newline + 1 + length);
+  if (!rest.empty()) answer.controller = std::move(decode_result(rest).controller);
+  return answer;
+}
+
+}  // namespace mnemo::studio

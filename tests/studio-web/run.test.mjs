@@ -64,6 +64,11 @@ test('with stay-there, an order clicked while the robot is between regions takes
   assert.ok(await page.getByTestId('timeline-letter').count() >= 1, 'and on the timeline');
   await s.screenshot(page, 'panel-map', 'map-live');
   await s.screenshot(page, 'panel-run', 'simulate');
+  // The whole studio, with the cursor on the sentence the click is about (for the README).
+  const text = fs.readFileSync(path.join(folder, 'restaurant/restaurant.spec'), 'utf8');
+  await s.select(page, s.lineOf(text, 'After each time you have sensed order'), 1);
+  await page.getByTestId('compiled-view').getByTestId('memory').first().waitFor();
+  await s.screenshot(page, null, 'studio-live');
 
   // The downloaded trace tells the same.
   const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('download-trace.jsonl').click()]);

@@ -45,7 +45,11 @@ fi
 # The page's npm packages, exactly as web/package-lock.json pins them (npm writes
 # node_modules/.package-lock.json on each install, so a newer lock file means a stale install).
 web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/web"
-if [ ! -f "$web/node_modules/.package-lock.json" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; then
+# Vite 8 and playwright-core need Node.js 20.19 or newer (this machine kind has 20; Debian 12's own is
+# 18): with an older one the page is not built and its browser tests are left out, the rest builds.
+if ! node -e 'const [a, b] = process.versions.node.split(".").map(Number); process.exit(a > 20 || (a === 20 && b >= 19) ? 0 : 1)'; then
+  echo "install-deps: Node.js $(node --version) is older than 20.19: the studio's page will not be built" >&2
+elif [ ! -f "$web/node_modules/.package-lock.json" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; then
   echo "install-deps: npm ci in web/"
   (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
 fi

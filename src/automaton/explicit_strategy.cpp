@@ -60,8 +60,9 @@ std::vector<int> ExplicitStrategy::moves(int state, const std::vector<bool>& inp
 }
 
 std::optional<std::vector<bool>> ExplicitStrategy::random_inputs(int state, std::mt19937_64& rng) {
-  // A successor per admissible input (several per input only in tables from other tools): the
-  // distinct inputs, each drawn with the same chance.
+  // The distinct inputs of the successors (several successors per input only in tables from other
+  // tools), drawn bit by bit as a symbolic controller draws them (each value with the share of
+  // admissible inputs it leaves), so that one seed gives both kinds of controller the same run.
   std::vector<std::vector<bool>> inputs;
   for (int succ : controller_.states.at(static_cast<std::size_t>(state)).successors) {
     const auto& v = valuation(succ);
@@ -69,8 +70,14 @@ std::optional<std::vector<bool>> ExplicitStrategy::random_inputs(int state, std:
     if (std::find(inputs.begin(), inputs.end(), in) == inputs.end()) inputs.push_back(std::move(in));
   }
   if (inputs.empty()) return std::nullopt;
-  std::uniform_int_distribution<std::size_t> pick(0, inputs.size() - 1);
-  return inputs[pick(rng)];
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<bool> drawn(controller_.num_inputs, false);
+  for (std::size_t k = 0; k < controller_.num_inputs; ++k) {
+    const auto zeros = static_cast<double>(std::count_if(inputs.begin(), inputs.end(), [&](const auto& in) { return !in[k]; }));
+    drawn[k] = unit(rng) * static_cast<double>(inputs.size()) >= zeros;
+    inputs.erase(std::remove_if(inputs.begin(), inputs.end(), [&](const auto& in) { return in[k] != drawn[k]; }), inputs.end());
+  }
+  return drawn;
 }
 
 }  // namespace mnemo

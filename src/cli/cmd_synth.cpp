@@ -18,6 +18,7 @@
 #include "io/aut.hpp"
 #include "io/controller_json.hpp"
 #include "io/dot.hpp"
+#include "io/symbolic_file.hpp"
 #include "io/text_file.hpp"
 #include "synth/portfolio.hpp"
 #include "synth/synthesis.hpp"
@@ -28,7 +29,7 @@ namespace {
 
 struct SynthArgs {
   std::string spec;
-  std::string aut, json, dot;
+  std::string aut, json, dot, symbolic;
   std::string semantics;
   bool realizability_only = false;
   bool stats = false;
@@ -42,11 +43,12 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 int run_synth(const SynthArgs& args) {
   using Clock = std::chrono::steady_clock;
-  int to_stdout = (args.aut == "-") + (args.json == "-") + (args.dot == "-");
+  int to_stdout = (args.aut == "-") + (args.json == "-") + (args.dot == "-") + (args.symbolic == "-");
   if (to_stdout > 1)
-    throw InputError(SourceLocation{}, "only one of --aut, --json, --dot can be '-' (standard output)");
+    throw InputError(SourceLocation{}, "only one of --aut, --json, --dot, --symbolic can be '-' (standard output)");
   bool want_controller = !args.aut.empty() || !args.json.empty() || !args.dot.empty();
-  for (const std::string* path : {&args.aut, &args.json, &args.dot}) check_writable(*path);
+  bool want_symbolic = !args.symbolic.empty();
+  for (const std::string* path : {&args.aut, &args.json, &args.dot, &args.symbolic}) check_writable(*path);
   // With a file on stdout, stdout holds that file alone and the result line moves to stderr.
   std::ostream& report = to_stdout ? std::cerr : std::cout;
 
@@ -57,6 +59,7 @@ int run_synth(const SynthArgs& args) {
   SynthesisOptions options;
   options.semantics = chosen_semantics(args.semantics, loaded.default_semantics);
   options.extract_controller = want_controller;
+  options.symbolic_controller = want_symbolic;
   options.max_controller_size = args.max_controller_size;
   PortfolioOptions portfolio;
   portfolio.configurations = portfolio_configurations(options, args.jobs);
@@ -70,12 +73,14 @@ int run_synth(const SynthArgs& args) {
   }
   double synthesis_time = seconds_since(start);
 
+  std::size_t symbolic_bytes = 0;
   auto print_stats = [&](double write_time) {
     if (!args.stats) return;
     std::cerr << fmt::format("stat time.parse {:.6f}\nstat time.synthesis {:.6f}\n", parse_time, synthesis_time);
     if (write_time >= 0) std::cerr << fmt::format("stat time.write {:.6f}\n", write_time);
     std::cerr << fmt::format("stat spec.inputs {}\nstat spec.outputs {}\n", loaded.spec.inputs().size(),
                              loaded.spec.outputs().size());
+    if (result.symbolic) std::cerr << fmt::format("stat symbolic.file_bytes {}\n", symbolic_bytes);
     if (result.controller) {
       std::size_t transitions = 0;
       for (const ControllerState& s : result.controller->states) transitions += s.successors.size();
@@ -96,21 +101,29 @@ int run_synth(const SynthArgs& args) {
     print_stats(-1);
     return static_cast<int>(ExitCode::Unrealizable);
   }
-  if (!want_controller) {
+  if (!want_controller && !want_symbolic) {
     report << "RESULT: realizable\n";
     print_stats(-1);
     return static_cast<int>(ExitCode::Ok);
   }
-  if (!result.controller) throw std::logic_error("synthesis found the specification realizable but returned no controller");
+  if (want_controller && !result.controller)
+    throw std::logic_error("synthesis found the specification realizable but returned no controller");
+  if (want_symbolic && !result.symbolic)
+    throw std::logic_error("synthesis found the specification realizable but returned no symbolic controller");
 
   start = Clock::now();
-  Controller& controller = *result.controller;
+  Controller empty;
+  Controller& controller = result.controller ? *result.controller : empty;
   if (controller.num_inputs == 0 && controller.variables == loaded.spec.names())
     controller.num_inputs = loaded.spec.inputs().size();
   std::vector<Output> outputs;
   if (!args.aut.empty()) outputs.push_back({args.aut, write_aut(controller)});
   if (!args.json.empty()) outputs.push_back({args.json, write_controller_json(controller)});
   if (!args.dot.empty()) outputs.push_back({args.dot, write_dot(controller)});
+  if (want_symbolic) {
+    outputs.push_back({args.symbolic, write_symbolic_file(*result.symbolic)});
+    symbolic_bytes = outputs.back().content.size();
+  }
   write_all(outputs);
   std::string stdout_content;
   for (const Output& out : outputs)
@@ -120,9 +133,14 @@ int run_synth(const SynthArgs& args) {
   report << "RESULT: realizable\n";
   std::size_t transitions = 0;
   for (const ControllerState& s : controller.states) transitions += s.successors.size();
-  for (const Output& out : outputs)
-    if (out.path != "-")
+  for (const Output& out : outputs) {
+    if (out.path == "-") continue;
+    if (want_symbolic && out.path == args.symbolic)
+      std::cerr << fmt::format("wrote {} (symbolic: {} BDD nodes, {} goals, {} bytes)\n", out.path,
+                               result.symbolic->nodes.size(), result.symbolic->goals.size(), out.content.size());
+    else
       std::cerr << fmt::format("wrote {} ({} states, {} transitions)\n", out.path, controller.states.size(), transitions);
+  }
   std::cout << stdout_content << std::flush;
   print_stats(write_time);
   return static_cast<int>(ExitCode::Ok);
@@ -140,12 +158,16 @@ Command add_synth_command(CLI::App& parent) {
   auto* aut = app->add_option("--aut", args->aut, "write the controller in .aut format ('-': standard output)");
   auto* json = app->add_option("--json", args->json, "write the controller as JSON, slugs' --jsonOutput shape ('-': stdout)");
   auto* dot = app->add_option("--dot", args->dot, "write the controller as a Graphviz graph ('-': stdout)");
+  auto* symbolic = app->add_option("--symbolic", args->symbolic,
+                                   "write the controller symbolically (BDDs, docs/symbolic.md), for 'mnemo execute', "
+                                   "'verify' and 'simulate --symbolic'; every realizable specification has one ('-': stdout)");
   add_semantics_option(app, args->semantics);
   app->add_flag("--realizability-only", args->realizability_only,
                 "decide realizability only (the default without output options)")
       ->excludes(aut)
       ->excludes(json)
-      ->excludes(dot);
+      ->excludes(dot)
+      ->excludes(symbolic);
   app->add_option("--jobs", args->jobs,
                   "processes racing different engine configurations, the first answer kept (a second starts "
                   "after 1 s without an answer); default 1")

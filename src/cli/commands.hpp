@@ -24,6 +24,7 @@ Command add_verify_command(CLI::App& parent);
 Command add_compile_command(CLI::App& parent);
 Command add_explain_command(CLI::App& parent);
 Command add_simulate_command(CLI::App& parent);
+Command add_execute_command(CLI::App& parent);
 Command add_studio_command(CLI::App& parent);
 
 // `--semantics standard|robotics`; the chosen value, or the input format's default when absent.

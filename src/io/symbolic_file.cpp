@@ -27,10 +27,10 @@ std::uint64_t checksum(std::string_view bytes) {
   return h;
 }
 
-nlohmann::json header_of(const SymbolicController& c) {
-  nlohmann::json goals = nlohmann::json::array();
+nlohmann::ordered_json header_of(const SymbolicController& c) {
+  nlohmann::ordered_json goals = nlohmann::ordered_json::array();
   for (const SymbolicGoal& g : c.goals) goals.push_back({{"y", g.y}, {"x", g.x}});
-  nlohmann::json assumptions = nlohmann::json::array();
+  nlohmann::ordered_json assumptions = nlohmann::ordered_json::array();
   for (const SymbolicAssumption& a : c.assumptions)
     assumptions.push_back({{"root", a.root}, {"file", a.file}, {"line", a.line}, {"column", a.column}, {"text", a.text}});
   return {{"variables", c.variables},

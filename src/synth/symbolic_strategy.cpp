@@ -198,11 +198,13 @@ std::optional<std::vector<bool>> SymbolicStrategy::random_inputs(int state, std:
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   // Bit by bit, each value with the share of admissible inputs it leaves: uniform over them all.
   for (std::size_t k = 0; k < num_inputs_; ++k) {
-    const bdd low = bdd_restrict(f, bdd_nithvar(next_input_vars_[k]));
+    // Both counts over all the primed inputs: the ones already drawn double both alike, so the
+    // share is exact (and the same as an explicit table's, ExplicitStrategy::random_inputs).
+    const bdd low = f & bdd_nithvar(next_input_vars_[k]);
     const double total = bdd_satcountset(f, next_inputs_);
     const double zeros = bdd_satcountset(low, next_inputs_);
     inputs[k] = unit(rng) * total >= zeros;
-    f = inputs[k] ? bdd_restrict(f, bdd_ithvar(next_input_vars_[k])) : low;
+    f = inputs[k] ? f & bdd_ithvar(next_input_vars_[k]) : low;
   }
   return inputs;
 }

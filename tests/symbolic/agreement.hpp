@@ -56,6 +56,9 @@ inline std::string compare_moves(const Controller& controller, SymbolicStrategy&
                                 expl.rank(e) + ") on inputs " + bits(inputs) + ": ";
       if (em.size() != sm.size()) return where + std::to_string(em.size()) + " explicit moves, " + std::to_string(sm.size()) + " symbolic";
       if (em.empty()) continue;
+      // The same draw of admissible inputs from the same seed.
+      std::mt19937_64 rng_e(code * 7919 + static_cast<std::size_t>(e)), rng_s = rng_e;
+      if (expl.random_inputs(e, rng_e) != symbolic.random_inputs(s, rng_s)) return where + "different random inputs";
       if (!same(em[0], sm[0]))
         return where + "explicit goes to " + bits(expl.valuation(em[0])) + " goal " + expl.rank(em[0]) + ", symbolic to " +
                bits(symbolic.valuation(sm[0])) + " goal " + symbolic.rank(sm[0]);

@@ -1,0 +1,19 @@
+// The robot ROBOT.json names, over the map the controller runs on (its pieces).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "robot/robot.hpp"
+#include "robot/robot_config.hpp"
+#include "sim/geometry.hpp"
+#include "sim/places.hpp"
+
+namespace mnemo::robot {
+
+// `config` and `geometry` must outlive the robot. Throws InputError for a sim transport's scenario
+// that does not fit the task.
+std::unique_ptr<Robot> make_robot(const RobotConfig& config, const sim::MapGeometry& geometry, const ExecutionModel& model,
+                                  const std::vector<sim::Place>& places);
+
+}  // namespace mnemo::robot

@@ -1,0 +1,332 @@
+#include "robot/robot_config.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "io/text_file.hpp"
+#include "sim/located_json.hpp"
+
+namespace mnemo::robot {
+
+namespace {
+
+using nlohmann::json;
+
+// The JSON pointer of a member (RFC 6901 escaping), as the located reader keys its places. Built
+// with += because GCC 12 sees a false -Wrestrict in "/" + std::string.
+std::string member(std::string ptr, const std::string& key) {
+  ptr += '/';
+  for (char ch : key) {
+    if (ch == '~') ptr += "~0";
+    else if (ch == '/') ptr += "~1";
+    else ptr += ch;
+  }
+  return ptr;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string all;
+  for (const auto& k : names) all += (all.empty() ? "" : ", ") + k;
+  return all;
+}
+
+[[noreturn]] void unknown_name(const SourceLocation& where, const std::string& what, const std::string& name,
+                               const std::vector<std::string>& known, std::vector<std::string> extra = {}) {
+  std::vector<std::string> notes = std::move(extra);
+  const std::string near = closest_name(name, known);
+  if (!near.empty()) notes.insert(notes.begin(), "did you mean '" + near + "'?");
+  notes.push_back(known.empty() ? "there is no " + what + " here" : "expected one of: " + joined(known));
+  throw InputError(where, "unknown " + what + " '" + name + "'", notes);
+}
+
+// Typed access to the document, every failure located at the value (or key) at fault.
+class Reader {
+ public:
+  explicit Reader(const sim::LocatedJson& doc) : doc_(doc) {}
+
+  [[noreturn]] void fail(const std::string& ptr, const std::string& message, std::vector<std::string> notes = {}) const {
+    throw InputError(doc_.at(ptr), message, std::move(notes));
+  }
+  const json& object(const std::string& ptr, const json& v, const std::vector<std::string>& keys) const {
+    if (!v.is_object()) fail(ptr, "expected an object here");
+    for (auto it = v.begin(); it != v.end(); ++it)
+      if (std::find(keys.begin(), keys.end(), it.key()) == keys.end())
+        unknown_name(doc_.key_at(member(ptr, it.key())), "key", it.key(), keys);
+    return v;
+  }
+  double number(const std::string& ptr, const json& v, double min, bool strictly_above) const {
+    if (!v.is_number()) fail(ptr, "expected a number");
+    const double d = v.get<double>();
+    if (d < min || (strictly_above && d <= min))
+      fail(ptr, "value " + v.dump() + " out of range",
+           {fmt::format("expected a number {} {:g}", strictly_above ? "above" : "at least", min)});
+    return d;
+  }
+  double any_number(const std::string& ptr, const json& v) const {
+    if (!v.is_number()) fail(ptr, "expected a number");
+    return v.get<double>();
+  }
+  bool boolean(const std::string& ptr, const json& v) const {
+    if (!v.is_boolean()) fail(ptr, "expected true or false");
+    return v.get<bool>();
+  }
+  std::string string(const std::string& ptr, const json& v) const {
+    if (!v.is_string() || v.get<std::string>().empty()) fail(ptr, "expected a non-empty string");
+    return v.get<std::string>();
+  }
+  std::string topic(const std::string& ptr, const json& v) const {
+    std::string t = string(ptr, v);
+    if (t.find_first_of(" \t\n") != std::string::npos) fail(ptr, "'" + t + "' is not a ROS name", {"expected e.g. \"/order\""});
+    return t;
+  }
+  std::string one_of(const std::string& ptr, const json& v, const std::vector<std::string>& allowed) const {
+    std::string s = string(ptr, v);
+    if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) unknown_name(doc_.at(ptr), "value", s, allowed);
+    return s;
+  }
+  Pose point(const std::string& ptr, const json& v) const {
+    if (!v.is_array() || v.size() != 2) fail(ptr, "expected a point [x, y]");
+    return {any_number(ptr + "/0", v[0]), any_number(ptr + "/1", v[1])};
+  }
+  SourceLocation at(const std::string& ptr) const { return doc_.at(ptr); }
+  SourceLocation key_at(const std::string& ptr) const { return doc_.key_at(ptr); }
+
+ private:
+  const sim::LocatedJson& doc_;
+};
+
+
+SensorTopic read_sensor(const Reader& rd, const std::string& ptr, const std::string& name, const json& v) {
+  SensorTopic s;
+  s.name = name;
+  s.where = rd.key_at(ptr);
+  rd.object(ptr, v, {"topic", "type", "field", "op", "value", "timeout_s"});
+  if (!v.contains("topic")) rd.fail(ptr, "sensor '" + name + "' without a \"topic\"", {"expected e.g. {\"topic\": \"/" + name + "\"}"});
+  s.topic = rd.topic(ptr + "/topic", v["topic"]);
+  if (v.contains("type")) s.type = rd.string(ptr + "/type", v["type"]);
+  if (v.contains("field")) s.field = rd.string(ptr + "/field", v["field"]);
+  if (v.contains("op")) {
+    s.op = rd.one_of(ptr + "/op", v["op"], {"==", "!=", "<", "<=", ">", ">="});
+    if (!v.contains("value")) rd.fail(ptr, "a comparison \"op\" needs a \"value\"");
+  }
+  if (v.contains("value")) {
+    if (s.op.empty()) rd.fail(ptr + "/value", "a \"value\" needs a comparison \"op\"", {"expected e.g. \"op\": \"<\""});
+    s.value = v["value"];
+    if (!s.value.is_primitive() || s.value.is_null()) rd.fail(ptr + "/value", "expected a number, a string or true/false");
+    if (s.op != "==" && s.op != "!=" && !s.value.is_number())
+      rd.fail(ptr + "/value", "'" + s.op + "' compares numbers", {"expected a number"});
+  }
+  if (v.contains("timeout_s")) s.timeout_s = rd.number(ptr + "/timeout_s", v["timeout_s"], 0, false);
+  return s;
+}
+
+ActionTopic read_action(const Reader& rd, const std::string& ptr, const std::string& name, const json& v) {
+  ActionTopic a;
+  a.name = name;
+  a.where = rd.key_at(ptr);
+  rd.object(ptr, v, {"topic", "type", "field", "service", "safe"});
+  if (v.contains("topic") == v.contains("service"))
+    rd.fail(ptr, "action '" + name + "' needs a \"topic\" or a \"service\" (one of them)");
+  if (v.contains("topic")) a.topic = rd.topic(ptr + "/topic", v["topic"]);
+  if (v.contains("type")) a.type = rd.string(ptr + "/type", v["type"]);
+  if (v.contains("field")) a.field = rd.string(ptr + "/field", v["field"]);
+  if (v.contains("service")) {
+    const std::string sp = ptr + "/service";
+    if (v["service"].is_string()) {
+      a.service = rd.topic(sp, v["service"]);
+    } else {
+      const json& s = rd.object(sp, v["service"], {"name", "type", "field"});
+      if (!s.contains("name")) rd.fail(sp, "a service without a \"name\"");
+      a.service = rd.topic(sp + "/name", s["name"]);
+      if (s.contains("type")) a.service_type = rd.string(sp + "/type", s["type"]);
+      if (s.contains("field")) a.service_field = rd.string(sp + "/field", s["field"]);
+    }
+  }
+  if (v.contains("safe")) a.safe = rd.boolean(ptr + "/safe", v["safe"]);
+  return a;
+}
+
+Affine2 read_calibration(const Reader& rd, const json& v) {
+  const std::string ptr = "/calibration";
+  rd.object(ptr, v, {"matrix", "points"});
+  if (v.contains("matrix") == v.contains("points"))
+    rd.fail(ptr, "give the calibration as a \"matrix\" or as \"points\" (one of them)");
+  if (v.contains("matrix")) {
+    const json& m = v["matrix"];
+    const std::string mp = ptr + "/matrix";
+    if (!m.is_array() || m.size() != 2 || !m[0].is_array() || !m[1].is_array() || m[0].size() != 3 || m[1].size() != 3)
+      rd.fail(mp, "expected a 2x3 matrix [[a, b, tx], [c, d, ty]] (robot = [a b; c d] map + [tx; ty])");
+    Affine2 t{rd.any_number(mp + "/0/0", m[0][0]), rd.any_number(mp + "/0/1", m[0][1]), rd.any_number(mp + "/0/2", m[0][2]),
+              rd.any_number(mp + "/1/0", m[1][0]), rd.any_number(mp + "/1/1", m[1][1]), rd.any_number(mp + "/1/2", m[1][2])};
+    if (!t.inverse()) rd.fail(mp, "the matrix is singular: the map would be flattened onto a line");
+    return t;
+  }
+  const json& pts = v["points"];
+  const std::string pp = ptr + "/points";
+  if (!pts.is_array()) rd.fail(pp, "expected an array of {\"map\": [x, y], \"robot\": [x, y]}");
+  std::vector<std::pair<Pose, Pose>> pairs;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const std::string ip = pp + "/" + std::to_string(i);
+    const json& p = rd.object(ip, pts[i], {"map", "robot"});
+    if (!p.contains("map") || !p.contains("robot")) rd.fail(ip, "a point pair needs \"map\" and \"robot\"");
+    pairs.emplace_back(rd.point(ip + "/map", p["map"]), rd.point(ip + "/robot", p["robot"]));
+  }
+  if (pairs.size() < 3) rd.fail(pp, fmt::format("{} point pairs cannot fix a calibration", pairs.size()), {"expected at least 3"});
+  auto t = fit_affine(pairs);
+  if (!t) rd.fail(pp, "the map points are all on one line", {"expected three or more points not on one line"});
+  return *t;
+}
+
+}  // namespace
+
+const SensorTopic* RobotConfig::sensor(const std::string& name) const {
+  for (const auto& s : sensors)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+const ActionTopic* RobotConfig::action(const std::string& name) const {
+  for (const auto& a : actions)
+    if (a.name == name) return &a;
+  return nullptr;
+}
+
+RobotConfig parse_robot_config(const std::string& text, const std::string& path) {
+  sim::LocatedJson doc(text, path);
+  Reader rd(doc);
+  const json& top = rd.object("", doc.value(),
+                              {"transport", "url", "sensors", "actions", "pose", "motion", "calibration", "frame_id",
+                               "address", "command", "scenario", "time_scale", "speed", "timeout_s", "rate"});
+  RobotConfig c;
+  c.path = path;
+  for (auto it = top.begin(); it != top.end(); ++it) c.where[it.key()] = rd.key_at(member("", it.key()));
+  if (!top.contains("transport"))
+    throw InputError(SourceLocation::whole_file(path), "no \"transport\"", {"expected \"transport\": \"rosbridge\", \"jsonl\" or \"sim\""});
+  const std::string transport = rd.one_of("/transport", top["transport"], {"rosbridge", "jsonl", "sim"});
+  c.transport = transport == "rosbridge" ? Transport::Rosbridge : transport == "jsonl" ? Transport::Jsonl : Transport::Sim;
+
+  // Keys that belong to another transport are mistakes, said as such rather than silently unused.
+  const std::map<std::string, std::vector<Transport>> owner = {
+      {"url", {Transport::Rosbridge}},          {"sensors", {Transport::Rosbridge}},
+      {"actions", {Transport::Rosbridge}},      {"pose", {Transport::Rosbridge}},
+      {"motion", {Transport::Rosbridge}},       {"calibration", {Transport::Rosbridge, Transport::Jsonl}},
+      {"frame_id", {Transport::Rosbridge}},     {"address", {Transport::Jsonl}},
+      {"command", {Transport::Jsonl}},          {"scenario", {Transport::Sim}},
+      {"time_scale", {Transport::Sim}},         {"speed", {Transport::Sim, Transport::Jsonl}}};
+  for (const auto& [key, transports] : owner)
+    if (top.contains(key) && std::find(transports.begin(), transports.end(), c.transport) == transports.end())
+      throw InputError(rd.key_at(member("", key)), "\"" + key + "\" is not used by the " + transport + " transport");
+
+  if (top.contains("url")) {
+    c.url = rd.string("/url", top["url"]);
+    if (c.url.rfind("ws://", 0) != 0) rd.fail("/url", "'" + c.url + "' is not a WebSocket address", {"expected e.g. \"ws://127.0.0.1:9090\" (wss is not supported)"});
+  }
+  for (const char* key : {"sensors", "actions"}) {
+    if (!top.contains(key)) continue;
+    const std::string ptr = std::string("/") + key;
+    const json& m = top[key];
+    if (!m.is_object()) rd.fail(ptr, "expected an object naming each proposition");
+    for (auto it = m.begin(); it != m.end(); ++it) {
+      const std::string p = member(ptr, it.key());
+      if (std::string(key) == "sensors")
+        c.sensors.push_back(read_sensor(rd, p, it.key(), it.value()));
+      else
+        c.actions.push_back(read_action(rd, p, it.key(), it.value()));
+    }
+  }
+  if (top.contains("pose")) {
+    const json& p = rd.object("/pose", top["pose"], {"topic", "type"});
+    if (p.contains("topic")) c.pose.topic = rd.topic("/pose/topic", p["topic"]);
+    if (p.contains("type"))
+      c.pose.type = rd.one_of("/pose/type", p["type"],
+                              {"geometry_msgs/PoseWithCovarianceStamped", "geometry_msgs/PoseStamped", "nav_msgs/Odometry"});
+  }
+  if (top.contains("motion")) {
+    const json& m = rd.object("/motion", top["motion"],
+                              {"goal_topic", "cancel_service", "tolerance", "cmd_vel", "max_linear", "max_angular"});
+    if (m.contains("goal_topic") == m.contains("cmd_vel"))
+      rd.fail("/motion", "the motion needs a \"goal_topic\" (Nav2) or a \"cmd_vel\" (mnemo steers), one of them");
+    const bool goal = m.contains("goal_topic");
+    c.motion.kind = goal ? Motion::Kind::Goal : Motion::Kind::CmdVel;
+    c.motion.topic = rd.topic(goal ? "/motion/goal_topic" : "/motion/cmd_vel", m[goal ? "goal_topic" : "cmd_vel"]);
+    for (const char* k : goal ? std::vector<const char*>{"max_linear", "max_angular"}
+                              : std::vector<const char*>{"cancel_service", "tolerance"})
+      if (m.contains(k)) throw InputError(rd.key_at(std::string("/motion/") + k),
+                                          fmt::format("\"{}\" does not go with \"{}\"", k, goal ? "goal_topic" : "cmd_vel"));
+    if (m.contains("cancel_service"))
+      c.motion.cancel_service = m["cancel_service"].is_string() && m["cancel_service"].get<std::string>().empty()
+                                    ? std::string()
+                                    : rd.topic("/motion/cancel_service", m["cancel_service"]);
+    if (m.contains("tolerance")) c.motion.tolerance = rd.number("/motion/tolerance", m["tolerance"], 0, true);
+    if (m.contains("max_linear")) c.motion.max_linear = rd.number("/motion/max_linear", m["max_linear"], 0, true);
+    if (m.contains("max_angular")) c.motion.max_angular = rd.number("/motion/max_angular", m["max_angular"], 0, true);
+  }
+  if (top.contains("calibration")) c.calibration = read_calibration(rd, top["calibration"]);
+  if (top.contains("frame_id")) c.frame_id = rd.string("/frame_id", top["frame_id"]);
+  if (top.contains("address")) {
+    c.address = rd.string("/address", top["address"]);
+    const auto colon = c.address.rfind(':');
+    if (colon == std::string::npos || colon + 1 == c.address.size() ||
+        c.address.find_first_not_of("0123456789", colon + 1) != std::string::npos)
+      rd.fail("/address", "'" + c.address + "' is not host:port", {"expected e.g. \"127.0.0.1:7000\""});
+  }
+  if (top.contains("command")) {
+    const json& cmd = top["command"];
+    if (!cmd.is_array() || cmd.empty()) rd.fail("/command", "expected the program and its arguments, e.g. [\"python3\", \"robot.py\"]");
+    for (std::size_t i = 0; i < cmd.size(); ++i) c.command.push_back(rd.string("/command/" + std::to_string(i), cmd[i]));
+  }
+  if (c.transport == Transport::Jsonl && c.address.empty() == c.command.empty())
+    throw InputError(SourceLocation::whole_file(path), "the jsonl transport needs an \"address\" or a \"command\" (one of them)");
+  if (top.contains("scenario")) {
+    c.scenario = rd.string("/scenario", top["scenario"]);
+    const std::filesystem::path p(c.scenario);
+    if (p.is_relative()) c.scenario = (std::filesystem::path(path).parent_path() / p).string();
+  }
+  if (c.transport == Transport::Sim && c.scenario.empty())
+    throw InputError(SourceLocation::whole_file(path), "the sim transport needs a \"scenario\"",
+                     {"expected \"scenario\": a scenario file (docs/scenario.md), relative to this file"});
+  if (top.contains("time_scale")) c.time_scale = rd.number("/time_scale", top["time_scale"], 0, true);
+  if (top.contains("speed")) c.speed = rd.number("/speed", top["speed"], 0, true);
+  if (top.contains("timeout_s")) c.timeout_s = rd.number("/timeout_s", top["timeout_s"], 0, true);
+  if (top.contains("rate")) {
+    c.rate = rd.number("/rate", top["rate"], 0, true);
+    if (c.rate > 1000) rd.fail("/rate", "a rate above 1000 ticks a second", {"expected at most 1000"});
+  }
+  if (c.transport == Transport::Rosbridge && !top.contains("motion"))
+    throw InputError(SourceLocation::whole_file(path), "a rosbridge robot needs a \"motion\"",
+                     {"expected \"motion\": {\"goal_topic\": \"/goal_pose\"} (Nav2) or {\"cmd_vel\": \"/cmd_vel\"}"});
+  return c;
+}
+
+RobotConfig read_robot_config(const std::string& path) { return parse_robot_config(read_text_file(path), path); }
+
+void check_robot_config(const RobotConfig& c, const ExecutionModel& model) {
+  auto is = [](const std::vector<std::string>& v, const std::string& n) { return std::find(v.begin(), v.end(), n) != v.end(); };
+  for (const auto& s : c.sensors)
+    if (!is(model.sensors, s.name))
+      unknown_name(s.where, "sensor", s.name, model.sensors,
+                   is(model.actions, s.name) ? std::vector<std::string>{"'" + s.name + "' is an action of the task"}
+                                             : std::vector<std::string>{});
+  for (const auto& a : c.actions)
+    if (!is(model.actions, a.name))
+      unknown_name(a.where, "action", a.name, model.actions,
+                   is(model.sensors, a.name) ? std::vector<std::string>{"'" + a.name + "' is a sensor of the task"}
+                                             : std::vector<std::string>{});
+  if (c.transport != Transport::Rosbridge) return;
+  // Every sensor must be read and every action reach the robot: a task run with a proposition
+  // silently unmapped would not be the task that was synthesized.
+  auto missing = [&](const std::string& what, const std::string& key, const std::string& name) {
+    const auto at = c.where.find(key);
+    throw InputError(at != c.where.end() ? at->second : SourceLocation::whole_file(c.path),
+                     "the task's " + what + " '" + name + "' has no topic here",
+                     {"expected \"" + key + "\": {\"" + name + "\": {\"topic\": \"/" + name + "\", \"type\": \"std_msgs/Bool\"}, ...}"});
+  };
+  for (const auto& name : model.sensors)
+    if (!c.sensor(name)) missing("sensor", "sensors", name);
+  for (const auto& name : model.actions)
+    if (!c.action(name)) missing("action", "actions", name);
+}
+
+}  // namespace mnemo::robot

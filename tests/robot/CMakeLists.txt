@@ -1,0 +1,8 @@
+# Issue #17: the robot bridge. The stand-in robot (stand_in.*) is a real rosbridge v2 server on
+# 127.0.0.1 with point-robot physics; every loop in these tests is bounded by a deadline.
+add_library(mnemo_stand_in STATIC stand_in.cpp)
+target_include_directories(mnemo_stand_in PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mnemo_stand_in PUBLIC Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+
+mnemo_test(robot_config_tests SOURCES test_robot_config.cpp DEPS mnemo_robot)
+mnemo_test(robot_rosbridge_tests SOURCES test_rosbridge_client.cpp DEPS mnemo_robot mnemo_stand_in)

@@ -2,6 +2,9 @@
 //  --out DIR`: compile, synthesize (robotics semantics, as LTLMoP) and run the controller as a hybrid
 // controller on the simulated robot, writing the trace, the summary and both pictures into DIR.
 //
+// The controller is explicit unless --symbolic asks for the symbolic one, or the explicit one would
+// be over --max-controller-size (then the symbolic one runs, and standard error says so).
+//
 // Exit codes: 0 the run finished without a safety violation, 1 the task is unrealizable or the
 // runtime monitor saw a violation, 2 bad input (spec, map or scenario).
 #include <iostream>
@@ -9,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/controllers.hpp"
 #include "draw/outputs.hpp"
 #include "english/compile.hpp"
 #include "exec/task_model.hpp"
@@ -29,6 +33,8 @@ struct SimulateArgs {
   std::optional<double> duration;
   bool no_stay_there = false;
   bool realtime = false;
+  bool symbolic = false;
+  std::size_t max_controller_size = SynthesisOptions{}.max_controller_size;
 };
 
 int run_simulate(const SimulateArgs& args) {
@@ -56,13 +62,19 @@ int run_simulate(const SimulateArgs& args) {
     sim::check_scenario(probe, model, geometry, places);
   }
 
-  SynthesisResult synthesis = synthesize(task.spec, {InitSemantics::Robotics, true});
-  if (!synthesis.realizable) {
+  RunnableOptions runnable;
+  runnable.semantics = InitSemantics::Robotics;
+  runnable.symbolic = args.symbolic;
+  runnable.max_controller_size = args.max_controller_size;
+  RunnableController controller = runnable_controller(task.spec, runnable);
+  if (!controller.strategy) {
     std::cout << "RESULT: unrealizable\n";
     std::cerr << "mnemo: the task cannot be done; 'mnemo explain " << args.spec << "' says why\n";
     return static_cast<int>(ExitCode::Unrealizable);
   }
-  std::cout << "RESULT: realizable (" << synthesis.controller->states.size() << " controller states)\n";
+  if (!controller.note.empty()) std::cerr << "mnemo: " << controller.note << "\n";
+  if (controller.table) std::cout << "RESULT: realizable (" << controller.table->states.size() << " controller states)\n";
+  else std::cout << "RESULT: realizable (symbolic controller)\n";
 
   sim::SimulationOptions options;
   options.seed = args.seed;
@@ -71,7 +83,7 @@ int run_simulate(const SimulateArgs& args) {
   options.spec = &task.spec;
   options.places = &places;
   sim::SimulationResult run =
-      sim::simulate(*synthesis.controller, model, d.pieces, std::move(scenario), options);
+      sim::simulate(*controller.strategy, model, d.pieces, std::move(scenario), options);
 
   std::cout << sim::summary_text(run, d.pieces);
   for (const std::string& file : draw::write_simulation_outputs(args.out, run, d)) std::cout << "wrote " << file << "\n";
@@ -93,6 +105,12 @@ Command add_simulate_command(CLI::App& parent) {
   app->add_flag("--no-stay-there", args->no_stay_there,
                 "leave out the stay-there conditions, to show how memory is forgotten during motion");
   app->add_flag("--realtime", args->realtime, "run at the speed of the wall clock, for watching");
+  app->add_flag("--symbolic", args->symbolic,
+                "run the symbolic controller (moves computed as they are needed) instead of the explicit one");
+  app->add_option("--max-controller-size", args->max_controller_size,
+                  "past this many explicit states and transitions, run the symbolic controller instead; default " +
+                      std::to_string(args->max_controller_size))
+      ->check(CLI::PositiveNumber);
   return {app, [args] { return run_simulate(*args); }};
 }
 

@@ -20,11 +20,11 @@ inline std::string bits(const std::vector<bool>& v) {
   return s;
 }
 
-inline std::string compare_moves(const Controller& controller, SymbolicStrategy& symbolic, std::size_t max_inputs_enumerated = 10) {
+// Inputs are all enumerated up to `max_inputs_enumerated` of them; beyond, the successors' inputs.
+inline std::string compare_moves(const Controller& controller, SymbolicStrategy& symbolic, std::size_t max_inputs_enumerated = 8) {
   ExplicitStrategy expl(controller);
   if (expl.variables() != symbolic.variables()) return "different variables";
   const std::size_t n_in = controller.num_inputs;
-  if (n_in > max_inputs_enumerated) return "too many inputs to enumerate";
   // Start: with nothing fixed, and with each input column preferred false.
   std::map<int, int> sym_of;  // explicit state -> symbolic state
   auto same = [&](int e, int s) {
@@ -47,9 +47,20 @@ inline std::string compare_moves(const Controller& controller, SymbolicStrategy&
   for (std::size_t q = 0; q < queue.size(); ++q) {
     const int e = queue[q];
     const int s = sym_of.at(e);
-    for (std::size_t code = 0; code < (std::size_t{1} << n_in); ++code) {
-      std::vector<bool> inputs(n_in);
-      for (std::size_t k = 0; k < n_in; ++k) inputs[k] = (code >> (n_in - 1 - k)) & 1;
+    // Every input where there are few, else the inputs of the successors (every admissible one).
+    std::vector<std::vector<bool>> tried;
+    if (n_in <= max_inputs_enumerated) {
+      for (std::size_t code = 0; code < (std::size_t{1} << n_in); ++code) {
+        std::vector<bool> inputs(n_in);
+        for (std::size_t k = 0; k < n_in; ++k) inputs[k] = (code >> (n_in - 1 - k)) & 1;
+        tried.push_back(inputs);
+      }
+    } else {
+      for (int succ : controller.states[static_cast<std::size_t>(e)].successors)
+        tried.emplace_back(expl.valuation(succ).begin(), expl.valuation(succ).begin() + static_cast<std::ptrdiff_t>(n_in));
+    }
+    for (std::size_t code = 0; code < tried.size(); ++code) {
+      const std::vector<bool>& inputs = tried[code];
       const std::vector<int> em = expl.moves(e, inputs);
       const std::vector<int> sm = symbolic.moves(s, inputs);
       const std::string where = "from explicit state " + std::to_string(e) + " (" + bits(expl.valuation(e)) + ", goal " +

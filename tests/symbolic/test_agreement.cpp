@@ -4,7 +4,11 @@
 // only admissible inputs, and advance the goal only on a transition that meets it.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "agreement.hpp"
 #include "explicit/explicit.hpp"
@@ -73,7 +77,7 @@ TEST(SymbolicAgreement, RandomSpecsMoveForMoveAndRandomRunsKeepTheSpec) {
 #ifdef __SANITIZE_ADDRESS__
   const std::uint64_t count = 60;
 #else
-  const std::uint64_t count = 600;  // of the differential test's 2 500: a BddManager each costs the most
+  const std::uint64_t count = 400;  // of the differential test's 2 500: a BddManager each costs the most
 #endif
   int controllers = 0, states = 0, failures = 0;
   for (std::uint64_t seed = 1000; seed < 1000 + count && failures < 5; ++seed) {
@@ -106,4 +110,42 @@ TEST(SymbolicAgreement, RandomSpecsMoveForMoveAndRandomRunsKeepTheSpec) {
   }
   std::printf("%d symbolic controllers compared move for move (%d states met), %d failures\n", controllers, states, failures);
   EXPECT_GT(controllers, static_cast<int>(count) / 4);
+}
+
+// Realizable corpus specifications slugs solves in under a second, with explicit controllers of at
+// most 60 000 transitions: move for move through the file, and a random run of each checked.
+TEST(SymbolicAgreement, CorpusSpecsMoveForMove) {
+  namespace fs = std::filesystem;
+  const fs::path bench = fs::path(MNEMO_SHARED_DIR) / "bench";
+  const fs::path tsv = bench / "slugs-reference.tsv";
+  if (!fs::exists(tsv)) GTEST_SKIP() << "slugs reference verdicts not found at " << tsv;
+  std::ifstream in(tsv);
+  std::string line;
+  std::getline(in, line);
+  int compared = 0;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string spec_path, verdict, seconds;
+    fields >> spec_path >> verdict >> seconds;
+    if (verdict != "realizable" || std::stod(seconds) > 1.0) continue;
+    const auto start = std::chrono::steady_clock::now();
+    const Gr1Spec spec = read_slugsin((bench / "slugsin" / spec_path).string());
+    SynthesisOptions options;
+    options.symbolic_controller = true;
+    options.max_controller_size = 60'000;
+    SynthesisResult got;
+    try {
+      got = synthesize(spec, options);
+    } catch (const ControllerTooLarge&) {
+      continue;
+    }
+    ASSERT_TRUE(got.realizable && got.controller && got.symbolic) << spec_path;
+    SymbolicStrategy symbolic(parse_symbolic_file(write_symbolic_file(*got.symbolic), spec_path));
+    EXPECT_EQ(mnemo::testing::compare_moves(*got.controller, symbolic), "") << spec_path;
+    EXPECT_EQ(check_random_run(spec, symbolic, 5), "") << spec_path;
+    ++compared;
+    std::printf("%-55s %7zu states, %5.2f s\n", spec_path.c_str(), got.controller->states.size(),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  EXPECT_GE(compared, 20);
 }

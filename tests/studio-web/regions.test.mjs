@@ -85,3 +85,32 @@ test('draw a region, save the map, use it in a sentence: it compiles and the rob
   await page.getByTestId('btn-stop').click();
   assert.deepEqual(browser.errors, []);
 });
+
+test('a polygon drawn, a vertex dragged, the region moved, recoloured and deleted', { skip: why }, async () => {
+  await page.getByTestId('tool-poly').click();
+  for (const [x, y] of [[500, 300], [560, 300], [530, 360]]) {
+    const p = await screen(x, y);
+    await page.mouse.click(p.x, p.y);
+  }
+  const first = await screen(500, 300);
+  await page.mouse.click(first.x, first.y);   // on the first vertex: closes the polygon
+  const regions = () => page.evaluate(() => window.__mnemo.map.regions.map((r) => ({ ...r, points: r.points.map((q) => [...q]) })));
+  let drawn = (await regions()).at(-1);
+  assert.deepEqual(drawn.points, [[500, 300], [560, 300], [530, 360]]);
+  assert.match(drawn.name, /^region\d+$/);
+  assert.equal(await page.getByTestId('regions-dirty').isHidden(), false, 'the map is marked unsaved');
+
+  await drag([560, 300], [580, 310]);                        // vertex 1
+  assert.deepEqual((await regions()).at(-1).points[1], [580, 310]);
+  await drag([540, 320], [540, 340]);                        // inside: moves the whole region by (0, 20)
+  assert.deepEqual((await regions()).at(-1).points, [[500, 320], [580, 330], [530, 380]]);
+
+  await page.getByTestId('region-color').evaluate((e) => { e.value = '#123456'; e.dispatchEvent(new Event('input')); });
+  assert.equal((await regions()).at(-1).color, '#123456');
+  assert.equal(await page.getByTestId(`region-${drawn.name}`).getAttribute('fill'), '#123456');
+
+  await page.getByTestId('btn-region-delete').click();
+  assert.equal((await regions()).some((r) => r.name === drawn.name), false);
+  await page.waitForFunction(() => document.getElementById('regions-dirty').hidden, null, { timeout: 2000 });
+  assert.deepEqual(browser.errors, []);
+});

@@ -91,6 +91,51 @@ test('without stay-there, the same click is forgotten', { skip: why }, async () 
   await page.getByTestId('stay-there').check();
 });
 
+test('pause, single step, restart, a sensor switched on and off', { skip: why }, async () => {
+  const state = () => page.getByTestId('run-state').getAttribute('data-state');
+  await page.getByTestId('btn-pause').click();
+  await page.waitForFunction(() => document.getElementById('run-state').dataset.state === 'paused');
+  const t = await lastT();
+  await page.waitForTimeout(300);
+  assert.equal(await lastT(), t, 'a paused run stands still');
+  await page.getByTestId('btn-step').click();
+  await page.waitForFunction((t0) => (window.__mnemo.live.log.at(-1)?.t ?? 0) > t0, t);
+  assert.equal(await state(), 'paused', 'a single step leaves it paused');
+  await page.getByTestId('btn-pause').click();   // now "Resume"
+  await page.waitForFunction(() => document.getElementById('run-state').dataset.state === 'running');
+
+  await page.getByTestId('btn-restart').click();
+  await page.waitForFunction(() => window.__mnemo.live.log.length > 0 && window.__mnemo.live.log[0].t < 1);
+
+  // A switch makes the button toggle the sensor, where a click is otherwise a 0.2 s pulse.
+  await page.getByTestId('sensor-switch-truck').check();
+  await page.getByTestId('sensor-truck').click();
+  await page.waitForFunction(() => window.__mnemo.live.log.at(-1)?.props?.truck === true);
+  const on = await lastT();
+  await waitRunTime(on + 2);
+  assert.equal(await page.evaluate(() => window.__mnemo.live.log.at(-1).props.truck), true, 'still on 2 s later');
+  await page.getByTestId('sensor-truck').click();
+  await page.waitForFunction(() => window.__mnemo.live.log.at(-1)?.props?.truck === false);
+  await page.getByTestId('sensor-switch-truck').uncheck();
+});
+
+test('a scenario file plays the sensors instead of the buttons', { skip: why }, async () => {
+  await page.getByTestId('btn-stop').click();
+  await page.getByTestId('scenario').selectOption('restaurant/order_pulse.json');
+  await page.getByTestId('speed').fill('50');
+  await page.getByTestId('btn-run').click();
+  // order_pulse.json: a customer at 10 s, then an order on entering room2, so the robot ends in the kitchen.
+  await page.waitForFunction(() => {
+    const rows = window.__mnemo.live.log;
+    const room2 = rows.findIndex((r) => r.region === 'room2');
+    return room2 >= 0 && rows.slice(room2).some((r) => r.region === 'kitchen');
+  }, null, { timeout: 60000 }).catch(async (e) => {
+    const visits = (await log()).map((r) => r.region).filter((r, i, all) => r !== all[i - 1]);
+    throw new Error(`${e.message}; regions visited: ${visits.join(' ')}`);
+  });
+  await page.getByTestId('scenario').selectOption('');
+});
+
 test('live updates and frames per second (a figure, not a timed assertion)', { skip: why }, async () => {
   await page.getByTestId('speed').fill('1');
   await page.getByTestId('speed').dispatchEvent('change');

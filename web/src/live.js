@@ -20,14 +20,15 @@ export class LiveRun {
     this.log = [];
     this.letterCount = 0;
     this.paused = false;
+    this.restarting = false;
     $('btn-run').onclick = () => this.start();
     $('btn-stop').onclick = () => this.stop();
     $('btn-pause').onclick = () => this.send({ type: this.paused ? 'resume' : 'pause' });
     $('btn-step').onclick = () => this.send({ type: 'step' });
-    $('btn-restart').onclick = () => { this.resetDrawing(); this.send({ type: 'restart' }); };
+    $('btn-restart').onclick = () => this.restart({ type: 'restart' });
     $('speed').onchange = () => this.send({ type: 'speed', value: this.speed() });
     $('stay-there').addEventListener('change', () => {
-      if (this.ws) { this.resetDrawing(); this.send({ type: 'stay_there', value: $('stay-there').checked }); }
+      if (this.ws) this.restart({ type: 'stay_there', value: $('stay-there').checked });
     });
   }
 
@@ -36,6 +37,14 @@ export class LiveRun {
 
   send(msg) {
     if (this.ws?.readyState === WebSocket.OPEN) this.ws.send(JSON.stringify(msg));
+  }
+
+  // The server restarts the run from time 0 and then sends a status (it answers every command with
+  // one, in order with the steps): the old run's steps still on the way are dropped until then.
+  restart(msg) {
+    this.restarting = true;
+    this.resetDrawing();
+    this.send(msg);
   }
 
   setRunning(on) {
@@ -64,6 +73,7 @@ export class LiveRun {
       return;
     }
     this.id = res.run;
+    this.restarting = false;
     this.columns = res.columns ?? [];
     this.resetDrawing();
     this.sensorButtons(res.sensors ?? []);
@@ -90,8 +100,14 @@ export class LiveRun {
 
   receive(msg) {
     this.metrics.live.messages++;
-    if (msg.type === 'step') this.queue.push(msg);
-    else if (msg.type === 'status') {
+    if (msg.type === 'step') {
+      if (!this.restarting) this.queue.push(msg);
+    } else if (msg.type === 'error') {
+      this.restarting = false;
+      this.status(`run: ${msg.message}`, 'error');
+      $('run-state').textContent = `error: ${msg.message}`;
+    } else if (msg.type === 'status') {
+      this.restarting = false;
       this.paused = !!msg.paused;
       $('btn-pause').textContent = this.paused ? 'Resume' : 'Pause';
       $('run-state').textContent = msg.running ? (msg.paused ? 'paused' : `running x${msg.speed}`) : 'stopped';

@@ -111,3 +111,46 @@ test('a second tab works while the first synthesizes; the synthesis can be cance
   await second.close();
   assert.deepEqual(browser.errors, []);
 });
+
+test('a task with locatives: the map draws the pieces faintly and outlines the locative areas', { skip: why }, async () => {
+  const page = await s.openTask(browser.context, studio.url, 'locatives/locatives.spec');
+  const compiled = await page.evaluate(() => window.__mnemo.task.lastCompile.map);
+  assert.ok(compiled.locatives.length >= 2, 'between A and B, within 30 of pond');
+  assert.equal(await page.getByTestId('locative').count(), compiled.locatives.length);
+  assert.equal(await page.locator('#map .piece').count(), compiled.pieces.length);
+  assert.ok(compiled.pieces.length > compiled.regions.length, 'the decomposition cut the map');
+  assert.equal(await page.getByTestId('settings-parser').inputValue(), 'structured');
+  await s.screenshot(page, 'panel-map', 'map-locatives');
+  await page.close();
+});
+
+test('new, then save: the file is created with the text of the editor; a second save overwrites it', { skip: why }, async () => {
+  const page = await s.openTask(browser.context, studio.url, 'restaurant/restaurant.spec');
+  await page.getByTestId('btn-new').click();
+  await page.waitForFunction(() => window.__mnemo.task.path === null);
+  // The forms fill in the new task's settings.
+  await page.getByTestId('settings-region-file').fill('restaurant.regions');
+  await page.getByTestId('settings-region-file').press('Enter');
+  await page.getByTestId('add-sensors').fill('order');
+  await page.getByTestId('add-sensors').press('Enter');
+  await page.evaluate(() => { const v = window.__mnemo.editor.view; v.dispatch({ selection: { anchor: v.state.doc.length } }); v.focus(); });
+  await page.keyboard.type('Robot starts in entrance.\nAfter each time you have sensed order, go to kitchen.\n');
+  page.removeAllListeners('dialog');
+  page.once('dialog', (d) => d.accept('restaurant/fresh.spec'));
+  await page.getByTestId('btn-save').click();   // no name yet: asks for one
+  await page.waitForFunction(() => window.__mnemo.task.path === 'restaurant/fresh.spec' && document.getElementById('dirty-mark').hidden);
+  const file = path.join(folder, 'restaurant/fresh.spec');
+  const text = fs.readFileSync(file, 'utf8');
+  assert.match(text, /^RegionFile:.*\nrestaurant\.regions$/m);
+  assert.match(text, /^Sensors:.*\norder, 1$/m);
+  assert.equal(s.cliDiagnostic(file).status, 0, 'what the page saved compiles on the command line');
+  await page.waitForFunction(() => document.getElementById('diag-count').dataset.ok === 'true');
+
+  await page.evaluate(() => { const v = window.__mnemo.editor.view; v.dispatch({ selection: { anchor: v.state.doc.length } }); v.focus(); });
+  await page.keyboard.type('Go to room1.\n');
+  await page.getByTestId('dirty-mark').waitFor();
+  await page.getByTestId('btn-save').click();
+  await page.waitForFunction(() => document.getElementById('dirty-mark').hidden);
+  assert.match(fs.readFileSync(file, 'utf8'), /Go to room1\.\n$/);
+  await page.close();
+});

@@ -209,7 +209,11 @@ async function save(asPath = null) {
   status(`saved ${path}`);
   showDirty();
   await refreshFiles();
-  if (asPath !== null) await loadRegions();
+  if (asPath !== null) {
+    // A new place: the region file and the diagnostics' file name are relative to it.
+    await loadRegions();
+    editor.recheck();
+  }
 }
 
 async function saveAs() {

@@ -1,0 +1,13 @@
+# tests of src/studio (see tests/CMakeLists.txt for mnemo_test): the server in process on 127.0.0.1
+# at a port the system chooses, and `mnemo studio` itself as a child process.
+set(studio_test_deps mnemo_studio Boost::headers nlohmann_json::nlohmann_json fmt::fmt)
+mnemo_test(test_studio_files SOURCES test_studio_files.cpp test_static_files.cpp DEPS ${studio_test_deps})
+mnemo_test(test_studio_compile SOURCES test_studio_compile.cpp DEPS ${studio_test_deps})
+mnemo_test(test_studio_jobs SOURCES test_studio_jobs.cpp DEPS ${studio_test_deps})
+mnemo_test(test_studio_live SOURCES test_studio_live.cpp DEPS ${studio_test_deps})
+mnemo_test(test_studio_cli SOURCES test_studio_cli.cpp DEPS ${studio_test_deps})
+mnemo_test(test_manual_sensors SOURCES test_manual_sensors.cpp DEPS mnemo_sim)
+# They compare with, or run, the built command.
+add_dependencies(test_studio_compile mnemo)
+add_dependencies(test_studio_jobs mnemo)
+add_dependencies(test_studio_cli mnemo)

@@ -1,0 +1,202 @@
+// The studio's tests: a studio over a fresh copy of the examples in a temporary folder, served on
+// 127.0.0.1 at a port the system chooses, and a small Beast client for HTTP and the live WebSocket.
+// Every socket has send and receive timeouts, so no test can hang on a silent server.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/socket.h>
+#include <sys/time.h>
+
+#include <boost/asio/connect.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "studio/server.hpp"
+#include "studio/studio.hpp"
+
+namespace mnemo::testing {
+
+namespace fs = std::filesystem;
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace net = boost::asio;
+using tcp = net::ip::tcp;
+using nlohmann::json;
+
+inline std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline void spit(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+// A fresh temporary folder holding a copy of the repository's examples/.
+class TempFolder {
+ public:
+  TempFolder() {
+    std::random_device seed;
+    path_ = fs::temp_directory_path() / ("mnemo-studio-test-" + std::to_string(seed()) + std::to_string(::getpid()));
+    fs::create_directories(path_ / "tasks");
+    fs::copy(fs::path(MNEMO_SOURCE_DIR) / "examples", path_ / "tasks", fs::copy_options::recursive);
+  }
+  ~TempFolder() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  fs::path tasks() const { return path_ / "tasks"; }
+  fs::path outside() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+inline void set_timeouts(tcp::socket& socket, int seconds) {
+  timeval tv{seconds, 0};
+  setsockopt(socket.native_handle(), SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  setsockopt(socket.native_handle(), SOL_SOCKET, SO_SNDTIMEO, &tv, sizeof tv);
+}
+
+struct Reply {
+  int status = 0;
+  std::string body;
+  std::string content_type;
+  json j() const { return json::parse(body); }
+};
+
+// An in-process studio with its server on a thread.
+class StudioFixture : public ::testing::Test {
+ public:
+  void SetUp() override {
+    studio::StudioOptions options;
+    options.folder = folder_.tasks();
+    options.web_dir = folder_.outside() / "no-web";
+    options.limits.seconds = 120;
+    studio_ = std::make_unique<studio::Studio>(options);
+    server_ = std::make_unique<studio::Server>(*studio_, studio::ServerOptions{});
+    thread_ = std::thread([this] { server_->run(); });
+  }
+  void TearDown() override {
+    server_->stop();
+    thread_.join();
+    server_.reset();
+    studio_.reset();
+  }
+
+  unsigned short port() const { return server_->port(); }
+
+  tcp::socket connect() {
+    net::io_context& io = io_;
+    tcp::socket socket(io);
+    socket.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port()));
+    set_timeouts(socket, 30);
+    return socket;
+  }
+
+  Reply call(const std::string& method, const std::string& target, const std::string& body = "") {
+    tcp::socket socket = connect();
+    http::request<http::string_body> request(http::string_to_verb(method), target, 11);
+    request.set(http::field::host, "127.0.0.1");
+    request.set(http::field::content_type, "application/json");
+    request.body() = body;
+    request.prepare_payload();
+    http::write(socket, request);
+    beast::flat_buffer buffer;
+    http::response_parser<http::string_body> parser;
+    parser.body_limit(64 << 20);
+    http::read(socket, buffer, parser);
+    auto response = parser.release();
+    return {static_cast<int>(response.result_int()), response.body(), std::string(response[http::field::content_type])};
+  }
+  Reply call(const std::string& method, const std::string& target, const json& body) { return call(method, target, body.dump()); }
+
+  std::string spec_text(const std::string& path = "restaurant/restaurant.spec") { return slurp(folder_.tasks() / path); }
+
+  // Polls a job until it has ended (at most `seconds`).
+  json wait_job(const std::string& id, double seconds = 120) {
+    auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    json j;
+    while (std::chrono::steady_clock::now() < end) {
+      j = call("GET", "/api/jobs/" + id).j();
+      if (j["state"] != "running") return j;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return j;
+  }
+
+  TempFolder folder_;
+  net::io_context io_;
+  std::unique_ptr<studio::Studio> studio_;
+  std::unique_ptr<studio::Server> server_;
+  std::thread thread_;
+};
+
+// The live run's WebSocket, read with a deadline.
+class LiveClient {
+ public:
+  LiveClient(unsigned short port, const std::string& run) : ws_(io_) {
+    tcp::socket& socket = ws_.next_layer();
+    socket.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
+    set_timeouts(socket, 10);
+    ws_.handshake("127.0.0.1", "/api/runs/" + run + "/live");
+  }
+  ~LiveClient() {
+    beast::error_code ignored;
+    ws_.next_layer().close(ignored);
+  }
+  json next() {
+    beast::flat_buffer buffer;
+    ws_.read(buffer);
+    return json::parse(beast::buffers_to_string(buffer.data()));
+  }
+  void send(const json& message) { send_text(message.dump()); }
+  void send_text(const std::string& text) {
+    ws_.text(true);
+    ws_.write(net::buffer(text));
+  }
+  // Reads messages until `until` holds for one (returned) or `seconds` pass (nullopt).
+  template <class F>
+  std::optional<json> read_until(F until, double seconds) {
+    auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+      json m = next();
+      if (until(m)) return m;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  net::io_context io_;
+  beast::websocket::stream<tcp::socket> ws_;
+};
+
+// Runs a shell command, returning its standard output and error together.
+inline std::string shell(const std::string& command, int* status = nullptr) {
+  std::string out;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return out;
+  char chunk[4096];
+  while (std::size_t n = std::fread(chunk, 1, sizeof chunk, pipe)) out.append(chunk, n);
+  int s = ::pclose(pipe);
+  if (status) *status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  return out;
+}
+
+}  // namespace mnemo::testing

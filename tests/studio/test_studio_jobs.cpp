@@ -1,0 +1,119 @@
+// Synthesis in child processes: realizable and unrealizable answers (the core as `mnemo explain`
+// gives it), cancelling, the deadline, and the server answering while a synthesis runs.
+#include <fmt/format.h>
+#include <signal.h>
+
+#include "studio/child_job.hpp"
+#include "studio_client.hpp"
+
+namespace mnemo::testing {
+namespace {
+
+using Jobs = StudioFixture;
+
+// A task whose synthesis takes seconds (about 3 s in a Release build, far more under the
+// sanitizers): a 6x6 grid, six sensors, each order remembered until its region is reached.
+std::string slow_task(StudioFixture& f) {
+  // (fmt::format rather than operator+: GCC 12 warns falsely of overlapping memcpy in "r" + ...)
+  json regions = json::array();
+  regions.push_back({{"name", "boundary"}, {"points", {{0, 0}, {600, 0}, {600, 600}, {0, 600}}}});
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      regions.push_back({{"name", fmt::format("r{}_{}", i, j)},
+                         {"points", {{i * 100, j * 100}, {i * 100 + 100, j * 100}, {i * 100 + 100, j * 100 + 100}, {i * 100, j * 100 + 100}}}});
+  EXPECT_EQ(f.call("PUT", "/api/regions", json{{"path", "grid/grid.regions"}, {"regions", regions}}).status, 200);
+  std::string sensors, sentences;
+  for (int k = 0; k < 6; ++k) {
+    sensors += fmt::format("s{}, 1\n", k);
+    sentences += fmt::format("After each time you have sensed s{}, go to r{}_{}.\nInfinitely often not s{}.\n", k, k * 7 % 6, k * 3 % 6, k);
+  }
+  return fmt::format("======== SETTINGS ========\n\nCompileOptions:\nparser: memory\ndecompose: False\n\nRegionFile:\ngrid.regions\n\n"
+                     "Sensors:\n{}\n======== SPECIFICATION ========\n\nSpec:\nRobot starts in r0_0.\nGo to r5_5.\n{}",
+                     sensors, sentences);
+}
+
+TEST_F(Jobs, TheRestaurantIsRealizable) {
+  Reply r = call("POST", "/api/synthesize", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}});
+  ASSERT_EQ(r.status, 200) << r.body;
+  json job = wait_job(r.j()["job"]);
+  ASSERT_EQ(job["state"], "done") << job;
+  EXPECT_TRUE(job["result"]["realizable"]);
+  EXPECT_GT(job["result"]["states"].get<int>(), 0);
+  EXPECT_GT(job["result"]["transitions"].get<int>(), 0);
+  EXPECT_TRUE(job["result"]["core"].empty());
+}
+
+TEST_F(Jobs, AnUnrealizableTaskGivesTheCauseCoreAndPlayOfMnemoExplain) {
+  std::string text = spec_text();
+  text += "\nAlways not kitchen.\n";
+  spit(folder_.tasks() / "restaurant" / "never_kitchen.spec", text);
+  Reply r = call("POST", "/api/synthesize", json{{"path", "restaurant/never_kitchen.spec"}, {"text", text}});
+  ASSERT_EQ(r.status, 200) << r.body;
+  json job = wait_job(r.j()["job"]);
+  ASSERT_EQ(job["state"], "done") << job;
+  json result = job["result"];
+  EXPECT_FALSE(result["realizable"]);
+  json cli = json::parse(shell("cd '" + folder_.tasks().string() + "' && '" MNEMO_BINARY "' explain restaurant/never_kitchen.spec --json 2>/dev/null"));
+  EXPECT_EQ(result["cause"], cli["cause_words"]);
+  ASSERT_EQ(result["core"].size(), cli["core"].size());
+  for (std::size_t i = 0; i < cli["core"].size(); ++i) {
+    EXPECT_EQ(result["core"][i]["line"], cli["core"][i]["line"]);
+    EXPECT_EQ(result["core"][i]["text"], cli["core"][i]["text"]);
+  }
+  EXPECT_EQ(result["play"], cli["play"]);
+  std::vector<int> lines;
+  for (const json& c : result["core"]) lines.push_back(c["line"]);
+  EXPECT_EQ(lines, (std::vector<int>{40, 50}));  // the order's sentence and the new one
+}
+
+TEST_F(Jobs, ASecondRequestIsAnsweredWhileASynthesisRunsAndCancelKillsIt) {
+  std::string text = slow_task(*this);
+  Reply r = call("POST", "/api/synthesize", json{{"path", "grid/grid.spec"}, {"text", text}});
+  ASSERT_EQ(r.status, 200) << r.body;
+  std::string id = r.j()["job"];
+  // Another tab: it lists, compiles and synthesizes another task meanwhile.
+  EXPECT_EQ(call("GET", "/api/files").status, 200);
+  EXPECT_TRUE(call("POST", "/api/compile", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}}).j()["ok"]);
+  EXPECT_EQ(call("GET", "/api/jobs/" + id).j()["state"], "running");
+  Reply other = call("POST", "/api/synthesize", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}});
+  EXPECT_EQ(wait_job(other.j()["job"])["result"]["realizable"], true);
+  EXPECT_EQ(call("GET", "/api/jobs/" + id).j()["state"], "running");
+  Reply cancelled = call("DELETE", "/api/jobs/" + id);
+  ASSERT_EQ(cancelled.status, 200);
+  EXPECT_EQ(cancelled.j()["state"], "cancelled");
+  EXPECT_EQ(wait_job(id, 10)["state"], "cancelled");
+}
+
+TEST(ChildJob, AnswersFailsOnExceptionsAndIsStoppedAtItsDeadline) {
+  studio::ChildJob ok([] { return std::string("answer\0bytes", 12); }, {});
+  ASSERT_TRUE(ok.wait(30));
+  EXPECT_EQ(ok.state(), studio::ChildJob::State::Done);
+  EXPECT_EQ(ok.answer(), std::string("answer\0bytes", 12));
+
+  studio::ChildJob thrown([]() -> std::string { throw std::runtime_error("no luck"); }, {});
+  ASSERT_TRUE(thrown.wait(30));
+  EXPECT_EQ(thrown.state(), studio::ChildJob::State::Failed);
+  EXPECT_EQ(thrown.failure(), "no luck");
+
+  studio::ChildLimits short_limit;
+  short_limit.seconds = 0.3;
+  studio::ChildJob slow([] { ::pause(); return std::string(); }, short_limit);
+  ASSERT_TRUE(slow.wait(30));
+  EXPECT_EQ(slow.state(), studio::ChildJob::State::Failed);
+  EXPECT_NE(slow.failure().find("longer than"), std::string::npos);
+
+  studio::ChildJob crashed([]() -> std::string { ::raise(SIGKILL); return {}; }, {});
+  ASSERT_TRUE(crashed.wait(30));
+  EXPECT_EQ(crashed.state(), studio::ChildJob::State::Failed);
+}
+
+TEST(ChildJob, CancelKillsTheChild) {
+  studio::ChildJob job([] { ::pause(); return std::string(); }, {});
+  EXPECT_FALSE(job.wait(0.1));
+  job.cancel();
+  ASSERT_TRUE(job.wait(30));
+  EXPECT_EQ(job.state(), studio::ChildJob::State::Cancelled);
+}
+
+}  // namespace
+}  // namespace mnemo::testing

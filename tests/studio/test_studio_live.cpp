@@ -1,0 +1,124 @@
+// A live run over the WebSocket: the page's order pulse sets the memory proposition and the robot
+// reaches the kitchen; pause, single step, speed, bad messages, downloads, restart, deletion.
+#include "studio_client.hpp"
+
+namespace mnemo::testing {
+namespace {
+
+using Live = StudioFixture;
+
+bool in(const json& step, const std::string& place) {
+  return std::find(step["in"].begin(), step["in"].end(), place) != step["in"].end();
+}
+
+bool has_event(const json& step, const std::string& kind, const std::string& name, bool value) {
+  for (const json& e : step["events"])
+    if (e["kind"] == kind && e["name"] == name && e["value"] == value) return true;
+  return false;
+}
+
+TEST_F(Live, AnOrderPulseIsRememberedAndTheRobotReachesTheKitchen) {
+  Reply r = call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"speed", 10}});
+  ASSERT_EQ(r.status, 200) << r.body;
+  json run = r.j();
+  std::string id = run["run"];
+  EXPECT_EQ(run["sensors"], json({"truck", "customer", "order"}));
+  EXPECT_NE(std::find(run["memory"].begin(), run["memory"].end(), "m_order_kitchen"), run["memory"].end());
+  LiveClient live(port(), id);
+  json status = live.next();
+  EXPECT_EQ(status["type"], "status");
+  EXPECT_EQ(status["speed"], 10);
+  // The robot goes to the check-in desk first; order there (no order is sensed in the kitchen).
+  auto desk = live.read_until([](const json& m) { return m["type"] == "step" && in(m, "check_in_desk"); }, 60);
+  ASSERT_TRUE(desk) << "the robot never reached check_in_desk";
+  EXPECT_FALSE(in(*desk, "kitchen"));
+  live.send({{"type", "pulse"}, {"sensor", "order"}, {"seconds", 0.2}});
+  auto set = live.read_until([](const json& m) { return m["type"] == "step" && has_event(m, "memory", "m_order_kitchen", true); }, 30);
+  ASSERT_TRUE(set) << "the order was not remembered";
+  EXPECT_TRUE((*set)["props"]["m_order_kitchen"].get<bool>() || (*set)["props"]["order"].get<bool>());
+  auto kitchen = live.read_until([](const json& m) { return m["type"] == "step" && in(m, "kitchen"); }, 60);
+  ASSERT_TRUE(kitchen) << "the robot never reached the kitchen";
+  EXPECT_GT((*kitchen)["t"].get<double>(), (*set)["t"].get<double>());
+
+  // Downloads of the run so far.
+  Reply trace = call("GET", "/api/runs/" + id + "/trace.jsonl");
+  ASSERT_EQ(trace.status, 200);
+  std::istringstream lines(trace.body);
+  std::string first;
+  std::getline(lines, first);
+  EXPECT_EQ(json::parse(first)["t"], 0.05);
+  EXPECT_NE(trace.body.find("\"kitchen\""), std::string::npos);
+  json summary = call("GET", "/api/runs/" + id + "/summary.json").j();
+  EXPECT_TRUE(summary.is_object());
+  EXPECT_NE(call("GET", "/api/runs/" + id + "/map.svg").body.find("<svg"), std::string::npos);
+  EXPECT_NE(call("GET", "/api/runs/" + id + "/timeline.svg").body.find("m_order_kitchen"), std::string::npos);
+  EXPECT_EQ(call("GET", "/api/runs/" + id + "/other.txt").status, 404);
+
+  EXPECT_EQ(call("DELETE", "/api/runs/" + id).status, 200);
+  auto end = live.read_until([](const json& m) { return m["type"] == "end"; }, 10);
+  ASSERT_TRUE(end);
+  EXPECT_EQ(call("GET", "/api/runs/" + id + "/trace.jsonl").status, 404);
+}
+
+TEST_F(Live, PauseStepSpeedAndBadMessages) {
+  json run = call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}}).j();
+  LiveClient live(port(), run["run"]);
+  live.send({{"type", "pause"}});
+  auto paused = live.read_until([](const json& m) { return m["type"] == "status" && m["paused"] == true; }, 10);
+  ASSERT_TRUE(paused);
+  live.send({{"type", "step"}});
+  auto one = live.read_until([](const json& m) { return m["type"] == "step"; }, 10);
+  ASSERT_TRUE(one);
+  live.send({{"type", "step"}});
+  auto two = live.read_until([](const json& m) { return m["type"] == "step"; }, 10);
+  ASSERT_TRUE(two);
+  EXPECT_NEAR((*two)["t"].get<double>() - (*one)["t"].get<double>(), 0.05, 1e-9);  // one tick of 1/20 s
+  live.send({{"type", "speed"}, {"value", 50}});
+  auto fast = live.read_until([](const json& m) { return m["type"] == "status" && m["speed"] == 50; }, 10);
+  ASSERT_TRUE(fast);
+  live.send({{"type", "resume"}});
+  auto later = live.read_until([&](const json& m) { return m["type"] == "step" && m["t"].get<double>() > (*two)["t"].get<double>() + 2; }, 10);
+  ASSERT_TRUE(later);  // x50: 2.5 s of run time per 50 ms
+
+  live.send({{"type", "pulse"}, {"sensor", "odrer"}});
+  auto error = live.read_until([](const json& m) { return m["type"] == "error"; }, 10);
+  ASSERT_TRUE(error);
+  EXPECT_NE((*error)["message"].get<std::string>().find("did you mean 'order'?"), std::string::npos);
+  for (std::string bad : {"not json", "[]", R"({"type": "fly"})", R"({"type": "speed", "value": 0})", R"({"type": "set", "sensor": "order"})", R"({"raw": 1})"}) {
+    live.send_text(bad);
+    auto e = live.read_until([](const json& m) { return m["type"] == "error"; }, 10);
+    EXPECT_TRUE(e) << bad;
+  }
+  live.send({{"type", "speed"}, {"value", 1}});
+  live.send({{"type", "restart"}});
+  auto restarted = live.read_until([](const json& m) { return m["type"] == "step" && m["t"].get<double>() < 1; }, 10);
+  EXPECT_TRUE(restarted);
+}
+
+TEST_F(Live, StayThereOffRecompilesAndRestarts) {
+  json run = call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"speed", 50}}).j();
+  LiveClient live(port(), run["run"]);
+  auto late = live.read_until([](const json& m) { return m["type"] == "step" && m["t"].get<double>() > 3; }, 20);
+  ASSERT_TRUE(late);
+  live.send({{"type", "stay_there"}, {"value", false}});
+  auto restarted = live.read_until([](const json& m) { return m["type"] == "step" && m["t"].get<double>() < 3; }, 60);
+  EXPECT_TRUE(restarted);
+}
+
+TEST_F(Live, AScenarioPlaysTheSensorsAndBadRunsAreRefused) {
+  json run = call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"speed", 50},
+                                            {"scenario", "restaurant/story.json"}}).j();
+  ASSERT_TRUE(run.contains("run")) << run;
+  LiveClient live(port(), run["run"]);
+  auto customer = live.read_until([](const json& m) { return m["type"] == "step" && m["props"]["customer"] == true; }, 30);
+  EXPECT_TRUE(customer) << "the scenario's customer was never sensed";
+  EXPECT_EQ(call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"scenario", "../x.json"}}).status, 403);
+  EXPECT_EQ(call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"start", "kichen"}}).status, 400);
+  std::string text = spec_text() + "\nAlways not kitchen.\n";
+  Reply unrealizable = call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", text}});
+  EXPECT_EQ(unrealizable.status, 400);
+  EXPECT_NE(unrealizable.j()["error"]["message"].get<std::string>().find("unrealizable"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mnemo::testing

@@ -19,7 +19,10 @@ using nlohmann::json;
 
 namespace {
 
-HttpAnswer json_answer(const json& j, int status = 200) { return {status, "application/json", j.dump(), {}}; }
+// Files may hold bytes that are not UTF-8: they are answered with U+FFFD rather than failing.
+HttpAnswer json_answer(const json& j, int status = 200) {
+  return {status, "application/json", j.dump(-1, ' ', false, json::error_handler_t::replace), {}};
+}
 
 json parse_body(const std::string& body) {
   try {

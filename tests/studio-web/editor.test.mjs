@@ -82,6 +82,12 @@ test('the compiled view of "After each time you have sensed order, go to kitchen
   assert.ok(await stay.count() >= 1, 'a stay-there condition');
   assert.match(await stay.first().textContent(), /stay_there/);
   assert.match(await view.getByTestId('sentence-form').textContent(), /\*4/);
+  // Without the stay-there conditions the same sentence has none.
+  await page.getByTestId('stay-there').uncheck();
+  await page.waitForFunction(() => document.querySelectorAll('#compiled-view [data-testid=stay-there-condition]').length === 0);
+  assert.ok(await memory.count() >= 1, 'the memory proposition stays');
+  await page.getByTestId('stay-there').check();
+  await stay.first().waitFor();
   await s.screenshot(page, 'compiled-view', 'compiled-view');
 
   // Highlighting: the memory phrase and the names of the last compile.

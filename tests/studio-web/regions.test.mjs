@@ -52,6 +52,8 @@ test('draw a region, save the map, use it in a sentence: it compiles and the rob
   await page.getByTestId('region-yard').waitFor();
   const drawn = await page.evaluate(() => window.__mnemo.map.regions.find((r) => r.name === 'yard').points);
   assert.deepEqual(drawn, [[250, 280], [450, 280], [450, 400], [250, 400]]);
+  // Not saved yet, the task already compiles against the edited map (regions_text).
+  await page.waitForFunction(() => window.__mnemo.task.lastCompile?.names?.regions?.includes('yard'));
 
   await page.getByTestId('btn-regions-save').click();
   await page.waitForFunction(() => document.getElementById('regions-dirty').hidden);

@@ -88,7 +88,10 @@ test('opening another task with unsaved changes asks first', { skip: why }, asyn
   assert.match(await asked, /[Uu]nsaved/);
   assert.equal(await page.evaluate(() => window.__mnemo.task.path), 'restaurant/restaurant.spec');
   assert.match(await page.evaluate(() => window.__mnemo.editor.text()), /^# edited/);
-  await page.close();
+  // Closing the tab asks too (beforeunload).
+  const leaving = new Promise((ok) => page.once('dialog', (d) => { ok(d.type()); d.accept(); }));
+  await page.close({ runBeforeUnload: true });
+  assert.equal(await leaving, 'beforeunload');
 });
 
 test('a second tab works while the first synthesizes; the synthesis can be cancelled', { skip: why }, async () => {

@@ -5,7 +5,7 @@
 import { EditorView, basicSetup } from 'codemirror';
 import { EditorState, StateEffect, StateField, Compartment } from '@codemirror/state';
 import { Decoration } from '@codemirror/view';
-import { linter, lintGutter, forceLinting } from '@codemirror/lint';
+import { linter, lintGutter } from '@codemirror/lint';
 import { structuredEnglish, setNames } from './highlight.js';
 
 export const kDebounceMs = 150;
@@ -51,6 +51,7 @@ export function toLint(doc, diags, fileOfSpec) {
 }
 
 export const setCore = StateEffect.define();
+const recheckEffect = StateEffect.define();
 const coreLine = Decoration.line({ class: 'cm-core-line', attributes: { 'data-testid': 'core-line' } });
 
 const coreField = StateField.define({
@@ -82,7 +83,11 @@ export function createEditor(parent, { check, onDoc, onCursor }) {
         structuredEnglish,
         coreField,
         lintGutter(),
-        lintCompartment.of(linter((v) => check(v), { delay: kDebounceMs })),
+        lintCompartment.of(linter((v) => check(v), {
+          delay: kDebounceMs,
+          // forceLinting only hurries a check already due; a changed map or switch needs a new one.
+          needsRefresh: (u) => u.transactions.some((t) => t.effects.some((e) => e.is(recheckEffect))),
+        })),
         EditorView.updateListener.of((u) => {
           if (u.docChanged) onDoc(u);
           if (u.selectionSet || u.docChanged) onCursor(u.state.doc.lineAt(u.state.selection.main.head).number);
@@ -98,6 +103,6 @@ export function createEditor(parent, { check, onDoc, onCursor }) {
     },
     setNames: (names) => view.dispatch({ effects: setNames.of(names) }),
     setCore: (lines) => view.dispatch({ effects: setCore.of(lines) }),
-    recheck: () => forceLinting(view),
+    recheck: () => view.dispatch({ effects: recheckEffect.of(null) }),
   };
 }

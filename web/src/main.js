@@ -127,6 +127,8 @@ $('region-color').oninput = (e) => map.recolourSelected(e.target.value);
 $('btn-region-delete').onclick = () => map.deleteSelected();
 $('btn-regions-save').onclick = () => saveRegions();
 
+// The compiled view and the diagnostics follow the stay-there switch (a live run restarts itself).
+$('stay-there').addEventListener('change', () => editor.recheck());
 const synth = new SynthPanel({ request: compileRequest, editor, status });
 const live = new LiveRun({ map, request: compileRequest, status, metrics });
 

@@ -1,5 +1,8 @@
 // `mnemo verify SPEC AUT`: check that an explicit controller implements a specification.
 //
+// A symbolic controller (synth --symbolic) is checked on BDDs (synth/symbolic_verify.hpp): its
+// sets must be a sound rank certificate for the specification.
+//
 // The .aut file may come from mnemo, slugs or LTLMoP; its columns are matched to the specification's
 // propositions by name, so a column order other than the specification's is fine, and a missing
 // proposition is bad input (exit 2), not a violation.
@@ -10,7 +13,9 @@
 #include "cli/load_spec.hpp"
 #include "explicit/explicit.hpp"
 #include "io/aut.hpp"
+#include "io/symbolic_file.hpp"
 #include "io/text_file.hpp"
+#include "synth/symbolic_verify.hpp"
 
 namespace mnemo::cli {
 
@@ -42,6 +47,18 @@ int run_verify(const VerifyArgs& args) {
   LoadedSpec loaded = load_spec(args.spec);
   const Gr1Spec& spec = loaded.spec;
   std::string aut_text = read_text_file(args.aut);
+  const InitSemantics semantics = chosen_semantics(args.semantics, loaded.default_semantics);
+  if (looks_symbolic(aut_text)) {
+    const SymbolicController symbolic = parse_symbolic_file(aut_text, args.aut);
+    const SymbolicVerifyResult result = verify_symbolic(spec, symbolic, semantics, args.aut);
+    if (!result.ok) {
+      std::cout << "VIOLATION: " << result.violation << "\n";
+      return static_cast<int>(ExitCode::Unrealizable);
+    }
+    std::cout << "VERIFIED: " << args.aut << " (symbolic: " << symbolic.nodes.size() << " BDD nodes, "
+              << symbolic.goals.size() << " goals) implements " << args.spec << "\n";
+    return static_cast<int>(ExitCode::Ok);
+  }
   Controller controller = parse_aut(aut_text, args.aut);
 
   if (controller.states.empty()) {
@@ -65,7 +82,7 @@ int run_verify(const VerifyArgs& args) {
     inputs_first = controller.variables[i] == spec.variables[static_cast<std::size_t>(inputs[i])].name;
   if (inputs_first) controller.num_inputs = inputs.size();
 
-  VerifyResult result = verify_controller(spec, controller, chosen_semantics(args.semantics, loaded.default_semantics));
+  VerifyResult result = verify_controller(spec, controller, semantics);
   if (!result.ok) {
     std::cout << "VIOLATION: " << result.violation << "\n";
     return static_cast<int>(ExitCode::Unrealizable);
@@ -83,10 +100,11 @@ Command add_verify_command(CLI::App& parent) {
   auto args = std::make_shared<VerifyArgs>();
   CLI::App* app = parent.add_subcommand(
       "verify",
-      "Check that a controller (.aut from mnemo, slugs or LTLMoP) implements a specification. Prints "
+      "Check that a controller (.aut from mnemo, slugs or LTLMoP, or a symbolic one from 'synth --symbolic') "
+      "implements a specification. Prints "
       "'VERIFIED: ...' (exit 0) or 'VIOLATION: <the first violation>' (exit 1); bad input: exit 2.");
   app->add_option("SPEC", args->spec, "the specification (.slugsin, or an LTLMoP .spec task)")->required();
-  app->add_option("AUT", args->aut, "the controller (.aut)")->required();
+  app->add_option("AUT", args->aut, "the controller (.aut, or a symbolic controller file)")->required();
   add_semantics_option(app, args->semantics);
   return {app, [args] { return run_verify(*args); }};
 }

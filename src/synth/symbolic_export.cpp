@@ -99,4 +99,19 @@ SymbolicSizes symbolic_sizes(const WinningRegion& region) {
   return {count(ys), count(all)};
 }
 
+std::vector<bdd> import_nodes(const SymbolicController& c) {
+  // In the order the file was written in, each node is one ite on nodes already built: linear when
+  // the manager has the file's variable order.
+  bdd_disable_reorder();
+  std::vector<bdd> built(c.nodes.size() + 2);
+  built[0] = bddfalse;
+  built[1] = bddtrue;
+  for (std::size_t k = 0; k < c.nodes.size(); ++k) {
+    const SymbolicNode& node = c.nodes[k];
+    built[k + 2] = bdd_ite(bdd_ithvar(node.var), built.at(node.high), built.at(node.low));
+  }
+  bdd_enable_reorder();
+  return built;
+}
+
 }  // namespace mnemo

@@ -17,6 +17,10 @@ namespace mnemo {
 // Needs the region of a realizable game computed with keep_strategy (its goals filled).
 SymbolicController export_symbolic(const SymbolicGame& game, const WinningRegion& region, InitSemantics semantics);
 
+// The table's BDDs, index by index (0 false, 1 true), built in the live manager, children first.
+// Reordering is off while they are built and on again after.
+std::vector<bdd> import_nodes(const SymbolicController& controller);
+
 // The table's node count (shared) of the Y layers alone and with the X layers, for the stats.
 struct SymbolicSizes {
   int y_nodes = 0, strategy_nodes = 0;

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "synth/symbolic_export.hpp"
+
 namespace mnemo {
 
 namespace {
@@ -40,16 +42,7 @@ SymbolicStrategy::SymbolicStrategy(const SymbolicController& c)
       current_outputs &= bdd_ithvar(BddManager::unprimed(k));
     }
   }
-  // Children first in the table, and in the order the file was written in: each node is one ite
-  // on nodes already built. Nothing moves while the table is read.
-  bdd_disable_reorder();
-  std::vector<bdd> built(c.nodes.size() + 2);
-  built[0] = bddfalse;
-  built[1] = bddtrue;
-  for (std::size_t k = 0; k < c.nodes.size(); ++k) {
-    const SymbolicNode& node = c.nodes[k];
-    built[k + 2] = bdd_ite(bdd_ithvar(node.var), built[node.high], built[node.low]);
-  }
+  std::vector<bdd> built = import_nodes(c);
   auto all = [&](const std::vector<std::uint32_t>& ids) {
     std::vector<bdd> out;
     for (std::uint32_t id : ids) out.push_back(built.at(id));
@@ -83,8 +76,6 @@ SymbolicStrategy::SymbolicStrategy(const SymbolicController& c)
   // Extraction's initial states (strategy_extraction.cpp): robotics, every state of both; standard,
   // per initial input the least outputs of sys_init & Z.
   initial_ = robotics_ ? env_init & sys_init : env_init & least_outputs(sys_init & z_, current_output_vars, current_outputs);
-  built.clear();
-  bdd_enable_reorder();
 }
 
 SymbolicStrategy::~SymbolicStrategy() {

@@ -2,3 +2,4 @@
 mnemo_test(test_symbolic_agreement SOURCES test_agreement.cpp DEPS mnemo_synth mnemo_io mnemo_explicit)
 mnemo_test(test_symbolic_cli SOURCES test_symbolic_cli.cpp DEPS mnemo_io nlohmann_json::nlohmann_json)
 add_dependencies(test_symbolic_cli mnemo)
+mnemo_test(test_symbolic_verify SOURCES test_symbolic_verify.cpp DEPS mnemo_synth mnemo_io mnemo_explicit)

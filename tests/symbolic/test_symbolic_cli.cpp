@@ -207,3 +207,18 @@ TEST_F(SymbolicCli, SimulateRunsTheSymbolicControllerAsTheExplicitOne) {
   EXPECT_EQ(without_state_numbers("s"), e);
   EXPECT_EQ(without_state_numbers("f"), e);
 }
+
+TEST_F(SymbolicCli, VerifyChecksASymbolicController) {
+  const std::string task = example("restaurant/restaurant.spec");
+  ASSERT_EQ(mnemo("synth " + task + " --symbolic r.sym").exit_code, 0);
+  ASSERT_EQ(mnemo("synth " + task + " --symbolic s.sym --semantics standard").exit_code, 0);
+  auto ok = mnemo("verify " + task + " r.sym");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(ok.out.rfind("VERIFIED: r.sym (symbolic:", 0), 0u) << ok.out;
+  auto wrong_semantics = mnemo("verify " + task + " s.sym");
+  EXPECT_EQ(wrong_semantics.exit_code, 1);
+  EXPECT_NE(wrong_semantics.out.find("VIOLATION: the robotics semantics demands"), std::string::npos) << wrong_semantics.out;
+  auto other_spec = mnemo("verify " + example("alarm_memory.slugsin") + " r.sym");
+  EXPECT_EQ(other_spec.exit_code, 2);
+  EXPECT_EQ(other_spec.err.rfind("r.sym: error: the symbolic controller's variables", 0), 0u) << other_spec.err;
+}

@@ -67,7 +67,7 @@ export async function launchBrowser() {
     viewport: { width: 1600, height: 1000 },
     acceptDownloads: true,
   });
-  context.setDefaultTimeout(15000);
+  context.setDefaultTimeout(30000);  // generous: CI runs the C++ tests beside these on 2 cores
   const errors = [];
   context.on('page', (p) => p.on('pageerror', (e) => errors.push(e.message)));
   const close = async () => {

@@ -17,3 +17,8 @@ foreach(name editor run regions tasks)
     RESOURCE_LOCK studio_browser
     ENVIRONMENT "MNEMO_BINARY=$<TARGET_FILE:mnemo>;MNEMO_SOURCE_DIR=${CMAKE_SOURCE_DIR};MNEMO_SCREENSHOTS=${CMAKE_BINARY_DIR}/studio-screenshots")
 endforeach()
+
+# The page's own logic that needs no browser (the settings written into the text): seconds.
+add_test(NAME studio_web_spec_text
+         COMMAND "${MNEMO_NODE}" --test --test-reporter=spec "${CMAKE_CURRENT_SOURCE_DIR}/spec_text.test.mjs")
+set_tests_properties(studio_web_spec_text PROPERTIES LABELS web TIMEOUT 60)

@@ -1,7 +1,7 @@
 # The two commands of the README:
 #   make run   installs what is missing, builds, runs the main job
 #   make test  the same, then the whole test suite
-# Other targets: build, bench, sanitize (tests under ASan+UBSan), clean.
+# Other targets: build, bench, studio (the web studio over examples/), sanitize (tests under ASan+UBSan), clean.
 
 BUILD      ?= build
 SAN_BUILD  ?= build-sanitize
@@ -13,7 +13,7 @@ LAUNCHER   = $(if $(shell command -v ccache 2>/dev/null),-DCMAKE_CXX_COMPILER_LA
 export CCACHE_BASEDIR := $(CURDIR)
 export CCACHE_NOHASHDIR := true
 
-.PHONY: all deps configure build run test sanitize bench clean
+.PHONY: all deps configure build run test sanitize bench studio clean
 
 all: build
 
@@ -37,6 +37,10 @@ sanitize: deps
 	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMNEMO_SANITIZE=ON $(LAUNCHER) > /dev/null
 	@cmake --build $(SAN_BUILD) -j $(JOBS)
 	@cd $(SAN_BUILD) && ctest --output-on-failure -j $(JOBS) -L sanitize
+
+# The web studio over examples/ (http://127.0.0.1:PORT/, the port printed; Ctrl-C ends it).
+studio: build
+	@$(BUILD)/mnemo studio examples
 
 bench: build
 	@bash bench/run-slugsin.sh $(BUILD)/mnemo

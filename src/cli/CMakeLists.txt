@@ -10,5 +10,8 @@ set_target_properties(mnemo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_D
 target_sources(mnemo PRIVATE cmd_studio.cpp)
 target_link_libraries(mnemo PRIVATE mnemo_studio)
 target_compile_definitions(mnemo PRIVATE MNEMO_STUDIO_WEB_DIR="${CMAKE_BINARY_DIR}/studio-web")
+# `mnemo run` (cmd_run.cpp): a task on a robot through the robot bridge (src/robot/).
+target_sources(mnemo PRIVATE cmd_run.cpp)
+target_link_libraries(mnemo PRIVATE mnemo_robot)
 # `mnemo execute` (cmd_execute.cpp) and the controllers every run command loads or makes (controllers.cpp).
 target_sources(mnemo PRIVATE cmd_execute.cpp controllers.cpp)

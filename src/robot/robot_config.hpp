@@ -22,8 +22,7 @@ namespace mnemo::robot {
 enum class Transport { Rosbridge, Jsonl, Sim };
 
 // A sensor proposition read from a topic: true when the message's `field` (a dotted path, "data" by
-// default) compares with `value` by `op`; with no op, when the field is true (a nonzero number, a
-// non-empty string).
+// default) compares with `value` by `op`; with no op, when the field is true (or a nonzero number).
 struct SensorTopic {
   std::string name, topic, type = "std_msgs/Bool", field = "data";
   std::string op;                // "", "==", "!=", "<", "<=", ">", ">="

@@ -36,7 +36,6 @@ std::variant<bool, std::string> sensor_value(const SensorTopic& s, const json& m
   if (s.op.empty()) {
     if (f->is_boolean()) return f->get<bool>();
     if (f->is_number()) return f->get<double>() != 0;
-    if (f->is_string()) return !f->get<std::string>().empty();
     return "field '" + s.field + "' is " + std::string(f->type_name()) + ", not true/false";
   }
   if (s.value.is_number()) {
@@ -137,14 +136,15 @@ void RosbridgeRobot::update_sensor(SensorState& s) {
 }
 
 std::optional<std::string> RosbridgeRobot::stale(Clock::time_point now) {
-  if (!client_.connected()) return "lost the link to " + config_.url + "; reconnecting";
+  // Every topic is looked at, whichever reason holds, so that what was wrong in it is logged.
   update_pose();
+  for (auto& [name, s] : sensors_) update_sensor(s);
+  if (!client_.connected()) return "lost the link to " + config_.url + "; reconnecting";
   if (!pose_ || pose_->arrived < client_.connected_since())
     return "waiting for a pose on " + config_.pose.topic + (client_.connections() > 1 ? " after reconnecting" : "");
   if (double age = seconds_between(pose_->arrived, now); age > config_.timeout_s)
     return fmt::format("no pose on {} for {:.1f} s", config_.pose.topic, age);
   for (auto& [name, s] : sensors_) {
-    update_sensor(s);
     const double timeout = s.spec->timeout_s.value_or(config_.timeout_s);
     if (!s.seen) return "waiting for a message on " + s.spec->topic + " (sensor '" + name + "')";
     if (double age = seconds_between(s.good, now); timeout > 0 && age > timeout)

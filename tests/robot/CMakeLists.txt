@@ -6,3 +6,7 @@ target_link_libraries(mnemo_stand_in PUBLIC Boost::headers nlohmann_json::nlohma
 
 mnemo_test(robot_config_tests SOURCES test_robot_config.cpp DEPS mnemo_robot)
 mnemo_test(robot_rosbridge_tests SOURCES test_rosbridge_client.cpp DEPS mnemo_robot mnemo_stand_in)
+
+# `mnemo run` end to end over rosbridge: each test runs the restaurant for a few wall seconds.
+mnemo_test(robot_run_tests SOURCES test_run_rosbridge.cpp DEPS mnemo_stand_in)
+add_dependencies(robot_run_tests mnemo)

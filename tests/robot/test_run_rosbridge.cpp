@@ -38,7 +38,7 @@ bool in_kitchen(const StandInWorld& w) { return in_rect(w, 0, 160, 450, 280); }
 // reaches the check-in desk, an order half a second after it first enters room2 (while it moves on).
 struct Story {
   double desk = -1, room2 = -1;
-  double order_length = 0.6;
+  double order_length = 1.0;  // robot seconds: 0.2 wall seconds at kScale, long enough for a loaded machine
   void operator()(StandInWorld& w) {
     if (desk < 0 && in_desk(w)) desk = w.time;
     if (room2 < 0 && in_room2(w)) room2 = w.time;

@@ -36,6 +36,10 @@ void write_fully(int fd, const std::string& data) {
 [[noreturn]] void run_child(const std::function<std::string()>& work, const ChildLimits& limits, pid_t parent, int fd) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (getppid() != parent) _exit(1);
+  // The server's sockets are not the child's business: holding them would keep the port bound and
+  // connections open after the server closed them.
+  if (fd > 3) close_range(3, static_cast<unsigned>(fd) - 1, 0);
+  close_range(static_cast<unsigned>(fd) + 1, ~0U, 0);
   if (!kAddressSanitizer) {
     rlimit memory{limits.memory_bytes, limits.memory_bytes};
     setrlimit(RLIMIT_AS, &memory);

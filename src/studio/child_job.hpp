@@ -4,9 +4,9 @@
 // its own process: each synthesis (and explanation) forks, works, and sends its answer back through
 // a pipe, as synth/portfolio.hpp runs its configurations. The child dies with the server
 // (PR_SET_PDEATHSIG), has RLIMIT_AS (not under AddressSanitizer, whose shadow memory needs the
-// address space) and is killed at its deadline or on cancel(). A watcher thread reads the pipe and
-// reaps the child; the pid is never signalled once reaped (waitid with WNOWAIT first), so a cancel
-// cannot hit a recycled pid.
+// address space), closes the server's descriptors, and is killed at its deadline or on cancel(). A
+// watcher thread reads the pipe and reaps the child; the pid is never signalled once reaped (waitid
+// with WNOWAIT first), so a cancel cannot hit a recycled pid.
 #pragma once
 
 #include <sys/types.h>

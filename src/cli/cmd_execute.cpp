@@ -9,6 +9,8 @@
 // drives itself, drawing each step's inputs uniformly among those the assumption allows.
 //
 // Only the Strategy interface is used: the same loop runs both kinds of controller.
+#include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -33,7 +35,11 @@ struct ExecuteArgs {
   std::string controller, spec, env, trace;
   long steps = 100;
   std::uint64_t seed = 1;
+  bool stats = false;
 };
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // The env_trans requirements of a specification, for naming the ones an explicit table's inputs
 // break (a symbolic controller names them itself): each evaluated on the state and the next inputs.
@@ -64,7 +70,7 @@ class StepServer {
   StepServer(Strategy& strategy, const AssumptionCheck* check, std::ostream* trace)
       : strategy_(strategy), check_(check), trace_(trace), inputs_(strategy.num_inputs(), false) {}
 
-  // Answers one request line; returns false once the run has no state and cannot get one.
+  // Answers one request line.
   void answer(const std::string& line) {
     Json request;
     try {
@@ -165,6 +171,7 @@ class StepServer {
 };
 
 int run_execute(const ExecuteArgs& args) {
+  auto load_start = Clock::now();
   std::optional<LoadedSpec> spec;
   if (!args.spec.empty()) spec = load_spec(args.spec);
   RunnableController controller = read_controller(args.controller, spec ? &spec->spec : nullptr);
@@ -178,8 +185,12 @@ int run_execute(const ExecuteArgs& args) {
     if (!trace_file) throw InputError(SourceLocation::whole_file(args.trace), "cannot write the trace file");
   }
   StepServer server(strategy, check.get(), args.trace.empty() ? nullptr : &trace_file);
+  const double load_seconds = seconds_since(load_start);
   if (args.env == "random") {
     std::mt19937_64 rng(args.seed);
+    // Each step's cost: drawing the inputs, computing the move and writing its line.
+    double step_total = 0, step_max = 0;
+    long steps_done = 0;
     auto start = strategy.start({}, {});
     if (!start) {
       std::cerr << "mnemo: the controller has no initial state\n";
@@ -188,13 +199,23 @@ int run_execute(const ExecuteArgs& args) {
     server.step(std::vector<bool>(strategy.valuation(*start).begin(),
                                   strategy.valuation(*start).begin() + static_cast<std::ptrdiff_t>(strategy.num_inputs())));
     for (long k = 0; k < args.steps; ++k) {
+      const auto step_start = Clock::now();
       auto inputs = strategy.random_inputs(*server.state(), rng);
       if (!inputs) {
         std::cerr << fmt::format("the environment's assumption allows no next input after step {}: the run ends\n", k);
         break;
       }
       server.step(*inputs);
+      const double step_seconds = seconds_since(step_start);
+      step_total += step_seconds;
+      step_max = std::max(step_max, step_seconds);
+      ++steps_done;
     }
+    if (args.stats)
+      std::cerr << fmt::format("stat execute.kind {}\nstat execute.load_seconds {:.6f}\nstat execute.steps {}\n"
+                               "stat execute.step_seconds_mean {:.9f}\nstat execute.step_seconds_max {:.9f}\n",
+                               strategy.kind(), load_seconds, steps_done, steps_done ? step_total / steps_done : 0.0,
+                               step_max);
     return static_cast<int>(ExitCode::Ok);
   }
   std::string line;
@@ -222,6 +243,8 @@ Command add_execute_command(CLI::App& parent) {
   app->add_option("--steps", args->steps, "steps of a --env random run; default 100")->check(CLI::NonNegativeNumber)->needs(env);
   app->add_option("--seed", args->seed, "seed of a --env random run; default 1")->needs(env);
   app->add_option("--trace", args->trace, "also write every line answered to this file, line by line");
+  app->add_flag("--stats", args->stats,
+                "with --env random: the load time and each step's cost (drawing the inputs, the move, its line) on stderr");
   return {app, [args] { return run_execute(*args); }};
 }
 

@@ -63,9 +63,9 @@ void set_initial_order(const std::vector<int>& order, int num_props) {
 
 }  // namespace
 
-BddManager::BddManager(int num_props, const std::vector<int>& order) {
+BddManager::BddManager(int num_props, const std::vector<int>& order, int initial_nodes) {
   if (g_alive) throw std::logic_error("BddManager: BuDDy is already initialized");
-  int rc = bdd_init(kInitialNodes, kCacheSize);
+  int rc = bdd_init(std::max(kInitialNodes, initial_nodes), kCacheSize);
   if (rc < 0) throw BddError(std::string("BuDDy: ") + bdd_errstring(rc));
   g_reorderings = g_collections = 0;
   g_reorder_seconds = 0;

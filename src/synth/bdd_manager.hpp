@@ -31,7 +31,10 @@ class BddManager {
   // its primed copy 2k+1, and each pair is one reordering block. The pairs start in the order of
   // `order` (a permutation of 0 .. num_props-1, proposition at each level; empty: 0, 1, 2, ...),
   // from which sifting goes on; the numbering stays the same whatever the order.
-  explicit BddManager(int num_props, const std::vector<int>& order = {});
+  // `initial_nodes` (0: the default above) starts the table larger, for a caller that knows it
+  // will hold a diagram of that size at once (a loaded symbolic controller): growing the table
+  // later costs a collection and a rehash in the middle of the work.
+  explicit BddManager(int num_props, const std::vector<int>& order = {}, int initial_nodes = 0);
   ~BddManager();
   BddManager(const BddManager&) = delete;
   BddManager& operator=(const BddManager&) = delete;

@@ -1,5 +1,6 @@
 #include "synth/symbolic_strategy.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "synth/symbolic_export.hpp"
@@ -19,7 +20,10 @@ bdd conjoin_restricted(const std::vector<bdd>& parts, const bdd& at) {
 }  // namespace
 
 SymbolicStrategy::SymbolicStrategy(const SymbolicController& c)
-    : manager_(std::make_unique<BddManager>(static_cast<int>(c.variables.size()), c.order)),
+    // Room for the table, its primed copies and a run's own nodes from the start (measured on
+    // amba_04: the table growing during the first move cost it 13 ms).
+    : manager_(std::make_unique<BddManager>(static_cast<int>(c.variables.size()), c.order,
+                                            static_cast<int>(std::min<std::size_t>(c.nodes.size() * 4 + 20'000, 50'000'000)))),
       variables_(c.variables),
       num_inputs_(c.num_inputs),
       robotics_(c.robotics) {
@@ -43,6 +47,10 @@ SymbolicStrategy::SymbolicStrategy(const SymbolicController& c)
     }
   }
   std::vector<bdd> built = import_nodes(c);
+  // No automatic reordering from here on: the file has the order sifting found during synthesis,
+  // and a run makes few nodes, so a sift set off by a collection would cost a step ten of
+  // milliseconds (measured on amba_04) for nothing.
+  bdd_disable_reorder();
   auto all = [&](const std::vector<std::uint32_t>& ids) {
     std::vector<bdd> out;
     for (std::uint32_t id : ids) out.push_back(built.at(id));

@@ -7,7 +7,8 @@
 // initial valuation in lexicographic order (robotics semantics: the states of env_init & sys_init;
 // standard: per initial input the least outputs of sys_init & Z), the order extraction numbers
 // initial states in. A state's cell and its restricted options are computed once, on its first
-// move; a move then costs a restriction to the input and a walk down the outputs.
+// move; a move then costs a restriction to the input and a walk down the outputs. Automatic
+// reordering stays off while it lives (the file brings synthesis' order).
 //
 // It owns a BddManager, and BuDDy has one node table per process: only one SymbolicStrategy (or any
 // other BddManager) may be alive at a time in a process.

@@ -15,6 +15,7 @@ packages=(
   time                 # /usr/bin/time for peak memory in bench/
   ccache               # compiler cache: .ci/run builds twice (Release and sanitizers)
   chromium             # the browser the studio's page is tested in (tests/studio-web/)
+  python3              # examples/robots/point_robot.py, the jsonl robot of tests/robot/
 )
 
 missing=()

@@ -1,5 +1,6 @@
 #include "robot/make_robot.hpp"
 
+#include "robot/jsonl_robot.hpp"
 #include "robot/rosbridge_robot.hpp"
 #include "robot/sim_robot.hpp"
 
@@ -13,10 +14,9 @@ std::unique_ptr<Robot> make_robot(const RobotConfig& config, const sim::MapGeome
     case Transport::Sim:
       return std::make_unique<SimRobot>(config, geometry, model, places);
     case Transport::Jsonl:
-      break;
+      return std::make_unique<JsonlRobot>(config, geometry);
   }
-  throw InputError(config.where.count("transport") ? config.where.at("transport") : SourceLocation::whole_file(config.path),
-                   "the jsonl transport is not built yet");
+  return nullptr;
 }
 
 }  // namespace mnemo::robot

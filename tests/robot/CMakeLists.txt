@@ -10,3 +10,7 @@ mnemo_test(robot_rosbridge_tests SOURCES test_rosbridge_client.cpp DEPS mnemo_ro
 # `mnemo run` end to end over rosbridge: each test runs the restaurant for a few wall seconds.
 mnemo_test(robot_run_tests SOURCES test_run_rosbridge.cpp DEPS mnemo_stand_in)
 add_dependencies(robot_run_tests mnemo)
+
+# The jsonl transport: the example Python robot as a child process, and a TCP robot in the test.
+mnemo_test(robot_jsonl_tests SOURCES test_run_jsonl.cpp DEPS Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+add_dependencies(robot_jsonl_tests mnemo)

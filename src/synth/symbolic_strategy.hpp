@@ -50,6 +50,9 @@ class SymbolicStrategy : public Strategy {
   const char* kind() const override { return "symbolic"; }
 
   std::size_t goal(int state) const { return states_.at(static_cast<std::size_t>(state)).goal; }
+  // The state's cell (r, i) in its goal's layers (strategy_step.hpp): between two goals it never
+  // grows lexicographically, and stays only on steps violating J^e_i.
+  StrategyCell cell(int state) { return expanded(state).cell; }
   std::size_t num_goals() const { return goals_.size(); }
   std::size_t states_met() const { return states_.size(); }
 

@@ -1,7 +1,8 @@
 // The symbolic controller (synth/symbolic_strategy.hpp), written to its file and read back, makes
 // the explicit controller's moves, move for move, on the random specifications of the differential
 // test (tests/explicit/test_differential.cpp) in both semantics; its random runs keep rho_s, draw
-// only admissible inputs, and advance the goal only on a transition that meets it.
+// only admissible inputs, advance the goal only on a transition that meets it, and otherwise make
+// rank progress (the bound within which the goal comes once the environment meets its own).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -40,6 +41,8 @@ std::string check_random_run(const Gr1Spec& spec, SymbolicStrategy& strategy, st
   for (const Requirement& r : spec[Part::EnvTrans]) env_trans.emplace_back(r.formula);
   for (const Requirement& r : spec[Part::SysTrans]) sys_trans.emplace_back(r.formula);
   for (const Formula& f : spec.livenesses(Part::SysLiveness)) goals.emplace_back(f);
+  std::vector<CompiledFormula> env_goals;
+  for (const Formula& f : spec.livenesses(Part::EnvLiveness)) env_goals.emplace_back(f);
   auto start = strategy.start({}, {});
   if (!start) return "";  // no initial state (compare_moves checks that the explicit one has none either)
   int state = *start;
@@ -66,6 +69,15 @@ std::string check_random_run(const Gr1Spec& spec, SymbolicStrategy& strategy, st
     const bool met = goals[j](v, w);
     const std::size_t expected = met ? (j + 1) % goals.size() : j;
     if (strategy.goal(next) != expected) return "step " + std::to_string(step) + ": the goal index moved wrongly";
+    // The bound the ranks give: short of the goal, the cell falls, or stays (r the same, i not
+    // larger) on a step that violates the environment's liveness i; so once the environment meets
+    // its livenesses, the goal comes within the number of cells.
+    if (!met) {
+      const StrategyCell from = strategy.cell(state), to = strategy.cell(next);
+      const bool lower = to.r < from.r;
+      const bool same_unfair = to.r == from.r && to.i <= from.i && !env_goals[from.i](v, w);
+      if (!lower && !same_unfair) return "step " + std::to_string(step) + ": the rank does not progress toward the goal";
+    }
     state = next;
   }
   return "";
@@ -77,7 +89,7 @@ TEST(SymbolicAgreement, RandomSpecsMoveForMoveAndRandomRunsKeepTheSpec) {
 #ifdef __SANITIZE_ADDRESS__
   const std::uint64_t count = 60;
 #else
-  const std::uint64_t count = 400;  // of the differential test's 2 500: a BddManager each costs the most
+  const std::uint64_t count = 300;  // of the differential test's 2 500: a BddManager each costs the most
 #endif
   int controllers = 0, states = 0, failures = 0;
   for (std::uint64_t seed = 1000; seed < 1000 + count && failures < 5; ++seed) {

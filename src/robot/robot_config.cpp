@@ -214,7 +214,7 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
       {"motion", {Transport::Rosbridge}},       {"calibration", {Transport::Rosbridge, Transport::Jsonl}},
       {"frame_id", {Transport::Rosbridge}},     {"address", {Transport::Jsonl}},
       {"command", {Transport::Jsonl}},          {"scenario", {Transport::Sim}},
-      {"time_scale", {Transport::Sim}},         {"speed", {Transport::Sim, Transport::Jsonl}}};
+      {"time_scale", {Transport::Sim}},         {"speed", {Transport::Sim}}};
   for (const auto& [key, transports] : owner)
     if (top.contains(key) && std::find(transports.begin(), transports.end(), c.transport) == transports.end())
       throw InputError(rd.key_at(member("", key)), "\"" + key + "\" is not used by the " + transport + " transport");

@@ -71,7 +71,7 @@ struct RobotConfig {
   // sim
   std::string scenario;          // path, relative to the robot file's folder
   double time_scale = 1;
-  std::optional<double> speed;   // sim and jsonl: map units per second (default: map diagonal / 30)
+  std::optional<double> speed;   // sim: map units per second (default: map diagonal / 30)
   // all
   double timeout_s = 1;          // a pose or sensor older than this is stale (wall seconds)
   double rate = 20;              // ticks per second of run time

@@ -1,5 +1,6 @@
 # Issue #17: the robot bridge. The stand-in robot (stand_in.*) is a real rosbridge v2 server on
 # 127.0.0.1 with point-robot physics; every loop in these tests is bounded by a deadline.
+find_package(Threads REQUIRED)
 add_library(mnemo_stand_in STATIC stand_in.cpp)
 target_include_directories(mnemo_stand_in PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mnemo_stand_in PUBLIC Boost::headers nlohmann_json::nlohmann_json Threads::Threads)

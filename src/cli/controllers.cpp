@@ -5,6 +5,7 @@
 #include "automaton/explicit_strategy.hpp"
 #include "diag/diagnostic.hpp"
 #include "io/aut.hpp"
+#include "io/controller_json.hpp"
 #include "io/symbolic_file.hpp"
 #include "io/text_file.hpp"
 #include "synth/symbolic_strategy.hpp"
@@ -30,7 +31,15 @@ RunnableController read_controller(const std::string& path, const Gr1Spec* spec)
     out.strategy = std::make_unique<SymbolicStrategy>(parse_symbolic_file(text, path));
     return out;
   }
-  Controller controller = parse_aut(text, path);
+  const bool json = text.find_first_not_of(" \t\r\n") != std::string::npos && text[text.find_first_not_of(" \t\r\n")] == '{';
+  Controller controller = json ? parse_controller_json(text, path) : parse_aut(text, path);
+  if (json && spec == nullptr && controller.num_inputs > 0) {  // mnemo's JSON says which columns are inputs
+    try {
+      return explicit_controller(std::move(controller));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(SourceLocation::whole_file(path), e.what());
+    }
+  }
   if (spec == nullptr)
     throw InputError(SourceLocation::whole_file(path), "an .aut controller does not say which of its columns are inputs",
                      {"give the specification with --spec"});
@@ -40,7 +49,9 @@ RunnableController read_controller(const std::string& path, const Gr1Spec* spec)
     throw InputError(SourceLocation::whole_file(path), "the controller's columns are not the specification's",
                      {fmt::format("expected, in this order: {}", fmt::join(names, " "))});
   controller.variables = names;
-  controller.num_inputs = spec->inputs().size();
+  if (!json || controller.num_inputs == 0) controller.num_inputs = spec->inputs().size();
+  if (controller.num_inputs != spec->inputs().size())
+    throw InputError(SourceLocation::whole_file(path), "the controller's inputs are not the specification's");
   try {
     return explicit_controller(std::move(controller));
   } catch (const std::invalid_argument& e) {

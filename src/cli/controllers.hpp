@@ -23,8 +23,9 @@ struct RunnableController {
   std::string note;  // why it is symbolic when not asked to be ("" otherwise), for standard error
 };
 
-// Reads a controller file. An .aut does not say which columns are inputs: the specification does
-// (`spec`; without one the file is refused, naming it). Throws InputError for bad files.
+// Reads a controller file: symbolic, mnemo's JSON or .aut. An .aut does not say which columns are
+// inputs (nor does slugs' JSON): the specification does (`spec`; without one the file is refused,
+// naming it). Throws InputError for bad files.
 RunnableController read_controller(const std::string& path, const Gr1Spec* spec);
 
 struct RunnableOptions {

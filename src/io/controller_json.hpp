@@ -15,5 +15,9 @@
 namespace mnemo {
 
 std::string write_controller_json(const Controller& controller);
+// Reads that shape back (mnemo's own JSON: `inputs` and `initial` as written; slugs' files lack
+// them). Throws InputError located in `file` (line and column of a JSON syntax error; the node's
+// key for a node that does not fit).
+Controller parse_controller_json(const std::string& text, const std::string& file);
 
 }  // namespace mnemo

@@ -76,7 +76,7 @@ class SymbolicCli : public CliTest {};
 
 TEST_F(SymbolicCli, TheFileReadInAnotherProcessMakesTheExplicitControllersMoves) {
   const std::string spec = example("restaurant/restaurant.spec");
-  auto synth = mnemo("synth " + spec + " --symbolic r.sym --aut r.aut");
+  auto synth = mnemo("synth " + spec + " --symbolic r.sym --aut r.aut --json r.json");
   ASSERT_EQ(synth.exit_code, 0) << synth.err;
   EXPECT_NE(synth.err.find("wrote r.sym (symbolic:"), std::string::npos) << synth.err;
   for (int seed : {1, 2, 3}) {
@@ -86,6 +86,7 @@ TEST_F(SymbolicCli, TheFileReadInAnotherProcessMakesTheExplicitControllersMoves)
     ASSERT_EQ(sym.exit_code, 0) << sym.err;
     ASSERT_EQ(aut.exit_code, 0) << aut.err;
     EXPECT_EQ(sym.out, aut.out) << "seed " << seed;
+    EXPECT_EQ(mnemo("execute r.json" + run).out, sym.out) << "seed " << seed;  // mnemo's JSON says its inputs
     EXPECT_EQ(read("t.jsonl"), sym.out);
     // The same requests on standard input, to a fresh process, get the same answers.
     write("requests.jsonl", requests_of(lines_of(sym.out)));

@@ -42,7 +42,11 @@ int run_studio(const StudioArgs& args) {
   std::string host = args.host == "localhost" ? "127.0.0.1" : args.host;
   std::optional<studio::Server> server;
   try {
-    server.emplace(studio, studio::ServerOptions{host, args.port});
+    studio::ServerOptions server_options;
+    server_options.host = host;
+    server_options.port = args.port;
+    server_options.stop_on_signals = true;
+    server.emplace(studio, server_options);
   } catch (const std::exception& e) {
     throw InputError(SourceLocation{}, "cannot listen on " + args.host + ":" + std::to_string(args.port) + ": " + e.what(),
                      {"choose another --port, or 0 to let the system choose"});
@@ -52,7 +56,7 @@ int run_studio(const StudioArgs& args) {
               << ", not only on this machine: whoever reaches it can read and write the files in " << args.folder << "\n";
   std::string shown = host.find(':') != std::string::npos ? "[" + host + "]" : host;
   std::cout << "studio: http://" << shown << ":" << server->port() << "/" << std::endl;
-  server->run(true);
+  server->run();
   return static_cast<int>(ExitCode::Ok);
 }
 

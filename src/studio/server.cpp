@@ -231,20 +231,20 @@ Server::Server(Studio& studio, const ServerOptions& options) : impl_(std::make_u
   a.set_option(net::socket_base::reuse_address(true));
   a.bind(endpoint);
   a.listen(net::socket_base::max_listen_connections);
-}
-
-Server::~Server() { stop(); }
-
-unsigned short Server::port() const { return impl_->acceptor.local_endpoint().port(); }
-
-void Server::run(bool stop_on_signals) {
-  if (stop_on_signals) {
+  if (options.stop_on_signals) {
     impl_->signals.add(SIGINT);
     impl_->signals.add(SIGTERM);
     impl_->signals.async_wait([this](beast::error_code ec, int) {
       if (!ec) stop();
     });
   }
+}
+
+Server::~Server() { stop(); }
+
+unsigned short Server::port() const { return impl_->acceptor.local_endpoint().port(); }
+
+void Server::run() {
   impl_->accept();
   std::vector<std::thread> threads;
   for (int i = 1; i < impl_->options.threads; ++i) threads.emplace_back([this] { impl_->io.run(); });

@@ -21,6 +21,9 @@ struct ServerOptions {
   unsigned short port = 0;  // 0: the system chooses
   int threads = 4;
   std::size_t body_limit = std::size_t{4} << 20;
+  // SIGINT and SIGTERM stop the server, from its construction on (before anyone is told the
+  // address, so that a signal sent as soon as the address is known is never missed).
+  bool stop_on_signals = false;
 };
 
 class Server {
@@ -32,7 +35,7 @@ class Server {
   unsigned short port() const;
   // Serves until stop() (or, with stop_on_signals, SIGINT/SIGTERM); then ends the studio's runs
   // and jobs and returns once every thread has ended.
-  void run(bool stop_on_signals = false);
+  void run();
   void stop();
 
  private:

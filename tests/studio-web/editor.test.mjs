@@ -9,12 +9,14 @@ import * as s from './studio.mjs';
 
 const why = s.missing() ?? false;
 let folder, studio, browser, page;
+const requests = [];
 
 before(async () => {
   if (why) return;
   folder = s.tempExamples();
   studio = await s.startStudio(folder);
   browser = await s.launchBrowser();
+  browser.context.on('request', (r) => requests.push(r.url()));
   page = await s.openTask(browser.context, studio.url, 'restaurant/restaurant.spec');
 });
 after(async () => {
@@ -127,4 +129,11 @@ test('keystroke to diagnostics in the browser (a figure, not a timed assertion)'
     median_waited_ms: +median('waited').toFixed(1), median_request_ms: +median('request').toFixed(1), median_render_ms: +median('render').toFixed(1),
   });
   assert.deepEqual(browser.errors, []);
+});
+
+test('the page works offline: everything it asked for came from the studio', { skip: why }, async () => {
+  const origin = new URL(studio.url).origin;
+  assert.ok(requests.length > 5);
+  assert.deepEqual(requests.filter((u) => !u.startsWith(origin)), []);
+  assert.ok(requests.some((u) => /\/assets\/.*\.js$/.test(u)), 'the bundle is served by mnemo studio');
 });

@@ -124,7 +124,7 @@ test('keystroke to diagnostics in the browser (a figure, not a timed assertion)'
   assert.ok(samples.length >= 10);
   const median = (k) => samples.map((x) => x[k]).sort((a, b) => a - b)[Math.floor(samples.length / 2)];
   s.writeFigure('keystroke-to-diagnostics', {
-    samples: samples.length, debounce_ms: 150,
+    samples: samples.length, debounce_ms: 75,
     median_total_ms: +median('total').toFixed(1), median_after_debounce_ms: +median('after_debounce').toFixed(1),
     median_waited_ms: +median('waited').toFixed(1), median_request_ms: +median('request').toFixed(1), median_render_ms: +median('render').toFixed(1),
   });

@@ -1,14 +1,15 @@
 // The task's editor: CodeMirror 6 with the structured-English highlighting, the compiler's
 // diagnostics as lint underlines (at the server's line and column, message and notes on hover,
-// rechecked 150 ms after the last keystroke), and the core sentences of an unrealizable task as line
-// decorations (class cm-core-line).
+// rechecked 75 ms after the last keystroke: a compile costs the server about a millisecond, and the
+// underline must follow a keystroke within 150 ms), and the core sentences of an unrealizable task
+// as line decorations (class cm-core-line).
 import { EditorView, basicSetup } from 'codemirror';
 import { EditorState, StateEffect, StateField, Compartment } from '@codemirror/state';
 import { Decoration } from '@codemirror/view';
 import { linter, lintGutter } from '@codemirror/lint';
 import { structuredEnglish, setNames } from './highlight.js';
 
-export const kDebounceMs = 150;
+export const kDebounceMs = 75;
 
 // Diagnostic (1-based line and column; line 0 = the whole file) -> CodeMirror's {from, to}.
 export function diagnosticRange(doc, d) {

@@ -13,6 +13,9 @@
 // step is a c-step of one i: the transition violates J^e_i for ever, and the environment has broken
 // its assumption. Otherwise a-steps come infinitely often and each goal is met in turn.
 //
+// The cell and the choice are strategy_step.hpp's, the code the symbolic controller
+// (symbolic_strategy.hpp) computes one input's move with, so that both make the same moves.
+//
 // The choice is canonical, independent of BDD variable order (reordering stays on): inputs are
 // enumerated in lexicographic order of the declared propositions, and y' is the least valuation
 // (each output 0 where possible, in declared order). States are numbered in BFS order from the

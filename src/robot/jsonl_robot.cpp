@@ -124,8 +124,9 @@ void JsonlRobot::stop() {
 void JsonlRobot::shutdown() {
   stop();
   for (auto& [name, value] : actions_) {
-    value = false;  // the jsonl transport has no per-action safe values: every action off
-    ask({{"op", "set"}, {"action", name}, {"value", false}});
+    const ActionTopic* a = config_.action(name);
+    value = a ? a->safe : false;
+    ask({{"op", "set"}, {"action", name}, {"value", value}});
   }
 }
 

@@ -122,10 +122,15 @@ SensorTopic read_sensor(const Reader& rd, const std::string& ptr, const std::str
   return s;
 }
 
-ActionTopic read_action(const Reader& rd, const std::string& ptr, const std::string& name, const json& v) {
+ActionTopic read_action(const Reader& rd, const std::string& ptr, const std::string& name, const json& v, Transport t) {
   ActionTopic a;
   a.name = name;
   a.where = rd.key_at(ptr);
+  if (t == Transport::Jsonl) {  // the robot knows its actions by name: only the safe value is said here
+    rd.object(ptr, v, {"safe"});
+    if (v.contains("safe")) a.safe = rd.boolean(ptr + "/safe", v["safe"]);
+    return a;
+  }
   rd.object(ptr, v, {"topic", "type", "field", "service", "safe"});
   if (v.contains("topic") == v.contains("service"))
     rd.fail(ptr, "action '" + name + "' needs a \"topic\" or a \"service\" (one of them)");
@@ -210,7 +215,7 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
   // Keys that belong to another transport are mistakes, said as such rather than silently unused.
   const std::map<std::string, std::vector<Transport>> owner = {
       {"url", {Transport::Rosbridge}},          {"sensors", {Transport::Rosbridge}},
-      {"actions", {Transport::Rosbridge}},      {"pose", {Transport::Rosbridge}},
+      {"actions", {Transport::Rosbridge, Transport::Jsonl}},      {"pose", {Transport::Rosbridge}},
       {"motion", {Transport::Rosbridge}},       {"calibration", {Transport::Rosbridge, Transport::Jsonl}},
       {"frame_id", {Transport::Rosbridge}},     {"address", {Transport::Jsonl}},
       {"command", {Transport::Jsonl}},          {"scenario", {Transport::Sim}},
@@ -233,7 +238,7 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
       if (std::string(key) == "sensors")
         c.sensors.push_back(read_sensor(rd, p, it.key(), it.value()));
       else
-        c.actions.push_back(read_action(rd, p, it.key(), it.value()));
+        c.actions.push_back(read_action(rd, p, it.key(), it.value(), c.transport));
     }
   }
   if (top.contains("pose")) {

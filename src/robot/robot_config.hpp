@@ -32,7 +32,8 @@ struct SensorTopic {
 };
 
 // An action proposition: published on `topic` as {field: value} (std_msgs/Bool), or sent as the
-// service call `service` with args {service_field: value} (std_srvs/SetBool).
+// service call `service` with args {service_field: value} (std_srvs/SetBool). A jsonl robot's
+// actions give only `safe`.
 struct ActionTopic {
   std::string name, topic, type = "std_msgs/Bool", field = "data";
   std::string service, service_type = "std_srvs/SetBool", service_field = "data";

@@ -98,6 +98,17 @@ TEST(RobotConfig, KeysOfAnotherTransportAreRefused) {
             std::string::npos);
 }
 
+TEST(RobotConfig, AJsonlRobotsActionsSayOnlyTheirSafeValue) {
+  RobotConfig c = parse_robot_config(R"({"transport": "jsonl", "command": ["robot"], "actions": {"wear_tux": {"safe": true}}})",
+                                     "ROBOT.json");
+  check_robot_config(c, restaurant_model());
+  ASSERT_NE(c.action("wear_tux"), nullptr);
+  EXPECT_TRUE(c.action("wear_tux")->safe);
+  EXPECT_NE(error_of(R"({"transport": "jsonl", "command": ["robot"], "actions": {"wear_tux": {"topic": "/t"}}})")
+                .find("unknown key 'topic'"),
+            std::string::npos);
+}
+
 TEST(RobotConfig, CalibrationPointsOnOneLineAreRefused) {
   const std::string text = R"({"transport": "jsonl", "address": "127.0.0.1:7000", "calibration": {"points": [
     {"map": [0, 0], "robot": [0, 0]}, {"map": [1, 1], "robot": [2, 2]}, {"map": [2, 2], "robot": [4, 4]}]}})";

@@ -87,6 +87,7 @@ TEST(RunOverJsonl, ATcpRobotThatMisbehavesHoldsTheRunWhichEndsWell) {
   tcp::acceptor acceptor(io, tcp::endpoint(net::ip::make_address("127.0.0.1"), 0));
   const int port = acceptor.local_endpoint().port();
   std::atomic<bool> done{false};
+  std::atomic<int> last_tux{-1};  // the last value set for wear_tux
   std::thread robot([&] {
     int requests = 0;
     for (int connection = 0; connection < 2 && !done; ++connection) {
@@ -104,6 +105,7 @@ TEST(RunOverJsonl, ATcpRobotThatMisbehavesHoldsTheRunWhichEndsWell) {
         json req = json::parse(line);
         ++requests;
         std::string answer = "{}";
+        if (req["op"] == "set" && req["action"] == "wear_tux") last_tux = req["value"].get<bool>() ? 1 : 0;
         if (req["op"] == "pose") answer = R"({"x": 525, "y": 339})";
         if (req["op"] == "read") answer = requests < 40 ? "not json" : R"({"value": false})";
         if (connection == 0 && requests == 200) break;  // drop the link
@@ -112,7 +114,8 @@ TEST(RunOverJsonl, ATcpRobotThatMisbehavesHoldsTheRunWhichEndsWell) {
     }
   });
   std::ofstream(dir.path / "ROBOT.json") << json{{"transport", "jsonl"}, {"address", "127.0.0.1:" + std::to_string(port)},
-                                                 {"timeout_s", 1}}.dump();
+                                                 {"timeout_s", 1},
+                                                 {"actions", {{"wear_tux", {{"safe", true}}}}}}.dump();
   Child run = Child::start({MNEMO_BINARY, "run", kSpec, "--robot", (dir.path / "ROBOT.json").string(), "--out",
                             (dir.path / "run").string(), "--duration", "20", "--time-scale", "4"},
                            dir.path.string());
@@ -128,6 +131,7 @@ TEST(RunOverJsonl, ATcpRobotThatMisbehavesHoldsTheRunWhichEndsWell) {
   EXPECT_NE(run.err().find("the robot's answer is not a JSON object: not json"), std::string::npos) << run.err();
   EXPECT_NE(run.err().find("holding: the link to the robot is down"), std::string::npos) << run.err();
   EXPECT_NE(run.err().find("resumed"), std::string::npos) << run.err();
+  EXPECT_EQ(last_tux, 1) << "the run ends with every action at its safe value";
 }
 
 }  // namespace

@@ -51,4 +51,7 @@ struct RandomSpecShape {
 // A random specification of the given shape, each part obeying slugs' rules for what it may read.
 Gr1Spec random_spec(std::mt19937_64& rng, const RandomSpecShape& shape);
 
+// The differential tests' shapes: up to 8 propositions (2^8 states, 2^16 pairs for the oracle).
+RandomSpecShape differential_shape(std::mt19937_64& rng);
+
 }  // namespace mnemo

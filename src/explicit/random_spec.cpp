@@ -67,4 +67,14 @@ Gr1Spec random_spec(std::mt19937_64& rng, const RandomSpecShape& shape) {
   return spec;
 }
 
+RandomSpecShape differential_shape(std::mt19937_64& rng) {
+  auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  RandomSpecShape s;
+  s.inputs = pick(0, 3);
+  s.outputs = pick(1, 8 - s.inputs > 5 ? 5 : 8 - s.inputs);
+  s.max_requirements = pick(2, 4);
+  s.max_depth = pick(1, 4);
+  return s;
+}
+
 }  // namespace mnemo

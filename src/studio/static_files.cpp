@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "studio/api_error.hpp"
+#include "studio/task_folder.hpp"
 
 namespace mnemo::studio {
 
@@ -38,13 +39,6 @@ StaticFile not_found(const std::string& url_path) {
   return {404, "application/json", error_json("no file '" + url_path + "' in the studio's page").dump()};
 }
 
-bool inside(const fs::path& root, const fs::path& p) {
-  auto r = root.begin(), q = p.begin();
-  for (; r != root.end(); ++r, ++q)
-    if (q == p.end() || *r != *q) return false;
-  return true;
-}
-
 }  // namespace
 
 std::string content_type_of(const fs::path& file) {
@@ -68,7 +62,7 @@ StaticFile serve_static(const fs::path& web_dir, const std::string& url_path) {
   for (const fs::path& part : relative)
     if (part == "..") return {403, "application/json", error_json("'" + url_path + "' leads out of the page's folder").dump()};
   fs::path full = fs::weakly_canonical(root / relative, ec);
-  if (ec || !inside(root, full)) return {403, "application/json", error_json("'" + url_path + "' leads out of the page's folder").dump()};
+  if (ec || !path_inside(root, full)) return {403, "application/json", error_json("'" + url_path + "' leads out of the page's folder").dump()};
   if (fs::is_directory(full, ec)) full /= "index.html";
   if (!fs::is_regular_file(full, ec)) return not_found(url_path);
   std::ifstream in(full, std::ios::binary);

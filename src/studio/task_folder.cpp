@@ -17,14 +17,14 @@ namespace {
 // Listing stops here: FOLDER is a folder of tasks, not a home directory to crawl.
 constexpr std::size_t kMaxListed = 20000;
 
-bool inside(const fs::path& root, const fs::path& p) {
+}  // namespace
+
+bool path_inside(const fs::path& root, const fs::path& p) {
   auto r = root.begin(), q = p.begin();
   for (; r != root.end(); ++r, ++q)
     if (q == p.end() || *r != *q) return false;
   return true;
 }
-
-}  // namespace
 
 TaskFolder::TaskFolder(const fs::path& root) {
   std::error_code ec;
@@ -43,7 +43,7 @@ fs::path TaskFolder::resolve(const std::string& relative, const std::string& wha
   std::error_code ec;
   fs::path full = fs::weakly_canonical(root_ / given, ec);
   if (ec) throw ApiError(400, "'" + relative + "': " + ec.message());
-  if (!inside(root_, full))
+  if (!path_inside(root_, full))
     throw ApiError(403, "'" + relative + "' leads out of the studio's folder (a symbolic link)");
   return full;
 }
@@ -62,7 +62,7 @@ FolderListing TaskFolder::list() const {
     }
     if (!it->is_regular_file(ec)) continue;
     std::error_code canonical_ec;
-    if (!inside(root_, fs::canonical(p, canonical_ec)) || canonical_ec) continue;  // a link out
+    if (!path_inside(root_, fs::canonical(p, canonical_ec)) || canonical_ec) continue;  // a link out
     std::string relative = p.lexically_relative(root_).generic_string();
     std::string extension = p.extension().string();
     if (extension == ".spec") out.specs.push_back(relative);

@@ -14,6 +14,10 @@
 
 namespace mnemo::studio {
 
+// Whether `p` is `root` or below it, both canonical (symbolic links resolved): the one test every
+// file the studio serves or writes passes.
+bool path_inside(const std::filesystem::path& root, const std::filesystem::path& p);
+
 struct FolderListing {
   std::string root;  // the folder's own name
   std::vector<std::string> specs, regions, scenarios;  // relative paths, sorted

@@ -13,17 +13,6 @@ using namespace mnemo;
 
 namespace {
 
-// Small shapes, up to 8 propositions (2^8 states, 2^16 pairs for the oracle).
-RandomSpecShape shape_for(std::mt19937_64& rng) {
-  auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
-  RandomSpecShape s;
-  s.inputs = pick(0, 3);
-  s.outputs = pick(1, 8 - s.inputs > 5 ? 5 : 8 - s.inputs);
-  s.max_requirements = pick(2, 4);
-  s.max_depth = pick(1, 4);
-  return s;
-}
-
 struct Tally {
   int specs = 0, realizable[2] = {0, 0}, controllers = 0, states = 0, failures = 0;
   int stronger = 0, stronger_rejected = 0;
@@ -73,7 +62,7 @@ void check_verifier_soundness(const Gr1Spec& spec, const Controller& controller,
 
 void check_one(std::uint64_t seed, Tally& tally) {
   std::mt19937_64 rng(seed);
-  const RandomSpecShape shape = shape_for(rng);
+  const RandomSpecShape shape = differential_shape(rng);
   const Gr1Spec spec = random_spec(rng, shape);
   ++tally.specs;
   const ExplicitVerdicts oracle = explicit_verdicts(spec);

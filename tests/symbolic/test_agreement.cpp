@@ -21,16 +21,6 @@ using namespace mnemo;
 
 namespace {
 
-RandomSpecShape shape_for(std::mt19937_64& rng) {  // the differential test's shapes
-  auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
-  RandomSpecShape s;
-  s.inputs = pick(0, 3);
-  s.outputs = pick(1, 8 - s.inputs > 5 ? 5 : 8 - s.inputs);
-  s.max_requirements = pick(2, 4);
-  s.max_depth = pick(1, 4);
-  return s;
-}
-
 // A run of the symbolic controller driving itself with random admissible inputs, checked against
 // the specification's formulas directly (no BDDs): the start satisfies both initial conditions,
 // every step rho_e (the inputs drawn) and rho_s (the move), the goal index advances exactly when
@@ -89,12 +79,12 @@ TEST(SymbolicAgreement, RandomSpecsMoveForMoveAndRandomRunsKeepTheSpec) {
 #ifdef __SANITIZE_ADDRESS__
   const std::uint64_t count = 60;
 #else
-  const std::uint64_t count = 300;  // of the differential test's 2 500: a BddManager each costs the most
+  const std::uint64_t count = 2500;  // the differential test's 2 500 (60 under the sanitizers: a BddManager each costs the most)
 #endif
   int controllers = 0, states = 0, failures = 0;
   for (std::uint64_t seed = 1000; seed < 1000 + count && failures < 5; ++seed) {
     std::mt19937_64 rng(seed);
-    const RandomSpecShape shape = shape_for(rng);
+    const RandomSpecShape shape = differential_shape(rng);
     const Gr1Spec spec = random_spec(rng, shape);
     for (InitSemantics semantics : {InitSemantics::Standard, InitSemantics::Robotics}) {
       SynthesisOptions options;

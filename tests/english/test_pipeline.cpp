@@ -102,7 +102,13 @@ TEST(Corpus, EverySpecCompilesOrSaysWhyNot) {
     EXPECT_FALSE(t.sentences.empty());
     EXPECT_EQ(t.grammar, Grammar::Structured);
   }
-  // CleanRooms names a region file that is not in the corpus (iRobotCreate.regions)
+  // CleanRooms names its map iRobotCreate.regions, which older copies of the corpus lack: with it
+  // the task compiles; without it the error names the file at the line that names it.
+  if (std::filesystem::exists(corpus("CleanRooms/iRobotCreate.regions"))) {
+    CompiledTask t = compile_task(corpus("CleanRooms/iRobotCreatewithpickup.spec"));
+    EXPECT_EQ(t.sentences.size(), 15u);
+    return;
+  }
   try {
     compile_task(corpus("CleanRooms/iRobotCreatewithpickup.spec"));
     ADD_FAILURE() << "CleanRooms compiled";

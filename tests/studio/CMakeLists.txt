@@ -11,3 +11,9 @@ mnemo_test(test_manual_sensors SOURCES test_manual_sensors.cpp DEPS mnemo_sim)
 add_dependencies(test_studio_compile mnemo)
 add_dependencies(test_studio_jobs mnemo)
 add_dependencies(test_studio_cli mnemo)
+# The tests' HTTP client reads responses with Beast's parser, in which GCC 12 with the sanitizers'
+# instrumentation sees a boost::optional "maybe used uninitialized" (Boost 1.74, basic_parser.hpp:66):
+# a false positive inside Boost that -Werror would turn into a failed `make sanitize`.
+foreach(t test_studio_files test_studio_compile test_studio_jobs test_studio_live test_studio_cli)
+  target_compile_options(${t} PRIVATE -Wno-maybe-uninitialized)
+endforeach()

@@ -41,7 +41,8 @@ TEST_F(Compile, TheRestaurantCompilesWithoutDiagnostics) {
 TEST_F(Compile, WithoutStayThereNoSentenceHasAStay) {
   Reply r = call("POST", "/api/compile", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"stay_there", false}});
   ASSERT_EQ(r.status, 200);
-  for (const json& s : r.j()["sentences"]) EXPECT_TRUE(s["stay_there"].empty()) << s;
+  const json answer = r.j();  // a named copy: the loop would otherwise walk a destroyed temporary
+  for (const json& s : answer["sentences"]) EXPECT_TRUE(s["stay_there"].empty()) << s;
 }
 
 // A mutated task: the studio's diagnostic and the CLI's message on the same text must agree.

@@ -30,11 +30,24 @@ set_target_properties(buddy::bdd PROPERTIES
   IMPORTED_LOCATION "${BUDDY_LIBRARY}"
   INTERFACE_INCLUDE_DIRECTORIES "${BUDDY_INCLUDE_DIR}")
 
+# Code that reads HTTP responses with Beast (the studio's test client and bench) links this: GCC 12
+# with the sanitizers' instrumentation sees a boost::optional "maybe used uninitialized" in Boost 1.74
+# Beast's response parser (basic_parser.hpp:66), a false positive that -Werror would make a failed build.
+add_library(mnemo_beast_http_client INTERFACE)
+target_link_libraries(mnemo_beast_http_client INTERFACE Boost::headers)
+target_compile_options(mnemo_beast_http_client INTERFACE -Wno-maybe-uninitialized)
+
 # Read-only data beside the repository (tests that use it skip where it is absent).
 set(MNEMO_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared/ data folder")
 
 enable_testing()
 add_subdirectory(src)
-add_subdirectory(web)  # the studio's page (npm, Vite) into ${CMAKE_BINARY_DIR}/studio-web
+# The sanitizer build only reruns the C++ tests: the page (npm, Vite, into
+# ${CMAKE_BINARY_DIR}/studio-web) and the benchmarks are the Release build's, which keeps CI short.
+if(NOT MNEMO_SANITIZE)
+  add_subdirectory(web)
+endif()
 add_subdirectory(tests)
-add_subdirectory(bench)
+if(NOT MNEMO_SANITIZE)
+  add_subdirectory(bench)
+endif()

@@ -1,6 +1,6 @@
 # tests of src/studio (see tests/CMakeLists.txt for mnemo_test): the server in process on 127.0.0.1
 # at a port the system chooses, and `mnemo studio` itself as a child process.
-set(studio_test_deps mnemo_studio Boost::headers nlohmann_json::nlohmann_json fmt::fmt)
+set(studio_test_deps mnemo_studio mnemo_beast_http_client nlohmann_json::nlohmann_json fmt::fmt)
 mnemo_test(test_studio_files SOURCES test_studio_files.cpp test_static_files.cpp DEPS ${studio_test_deps})
 mnemo_test(test_studio_compile SOURCES test_studio_compile.cpp DEPS ${studio_test_deps})
 mnemo_test(test_studio_jobs SOURCES test_studio_jobs.cpp DEPS ${studio_test_deps})
@@ -11,9 +11,3 @@ mnemo_test(test_manual_sensors SOURCES test_manual_sensors.cpp DEPS mnemo_sim)
 add_dependencies(test_studio_compile mnemo)
 add_dependencies(test_studio_jobs mnemo)
 add_dependencies(test_studio_cli mnemo)
-# The tests' HTTP client reads responses with Beast's parser, in which GCC 12 with the sanitizers'
-# instrumentation sees a boost::optional "maybe used uninitialized" (Boost 1.74, basic_parser.hpp:66):
-# a false positive inside Boost that -Werror would turn into a failed `make sanitize`.
-foreach(t test_studio_files test_studio_compile test_studio_jobs test_studio_live test_studio_cli)
-  target_compile_options(${t} PRIVATE -Wno-maybe-uninitialized)
-endforeach()

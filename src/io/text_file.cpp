@@ -1,5 +1,6 @@
 #include "io/text_file.hpp"
 
+#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
@@ -22,7 +23,9 @@ std::string read_text_file(const std::string& path) {
 }
 
 void write_text_file(const std::string& path, const std::string& content) {
-  std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  // The pid alone is not unique: the studio's server threads may write the same file at once.
+  static std::atomic<unsigned long> writes{0};
+  std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(writes++);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(SourceLocation::whole_file(path), std::string("cannot write file: ") + std::strerror(errno));

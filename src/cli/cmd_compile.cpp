@@ -39,6 +39,7 @@ int run_compile(const CompileArgs& args) {
   english::CompileOptions options;
   if (args.grammar == "structured") options.grammar = english::Grammar::Structured;
   if (args.grammar == "memory") options.grammar = english::Grammar::Memory;
+  if (args.grammar == "ltl") options.grammar = english::Grammar::Ltl;
   options.stay_there = !args.no_stay_there;
   // LTLMoP's names: the task's stem with _decomposed.regions, and the .spec itself.
   std::string decomposed_regions, decomposed_spec;
@@ -85,7 +86,7 @@ Command add_compile_command(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "compile",
       "Compile a structured-English task (LTLMoP's .spec with its .regions) to GR(1). 'parser: memory' "
-      "in CompileOptions selects the grammar with implicit memory, else LTLMoP's. Bad input: exit 2, no output written.");
+      "in CompileOptions selects the grammar with implicit memory, 'parser: ltl' LTLMoP's LTL, else LTLMoP's English. Bad input: exit 2, no output written.");
   app->add_option("SPEC", args->spec, "the task (.spec)")->required();
   app->add_option("--slugsin", args->slugsin, "write slugs' input format ('-': standard output)");
   app->add_option("--ltl", args->ltl, "write the .ltl of LTLMoP's JTLV pair (with --smv)");
@@ -96,7 +97,7 @@ Command add_compile_command(CLI::App& parent) {
   app->add_flag("--explain", args->explain,
                 "print each sentence, the formulas it became and their part, and each memory proposition");
   app->add_option("--grammar", args->grammar, "override the file's parser: option")
-      ->check(CLI::IsMember({"structured", "memory"}));
+      ->check(CLI::IsMember({"structured", "memory", "ltl"}));
   app->add_flag("--no-stay-there", args->no_stay_there,
                 "leave out the stay-there conditions of sensor-triggered memories (to show the forgetting)");
   return {app, [args] { return run_compile(*args); }};

@@ -18,7 +18,9 @@
 namespace mnemo::english {
 
 // Which of the two grammars a file is written in.
-enum class Grammar { Structured, Memory };  // LTLMoP's (`parser: structured`), the paper's (`parser: memory`)
+// LTLMoP's (`parser: structured`), the paper's (`parser: memory`), and LTLMoP's raw LTL (`parser: ltl`,
+// english/ltl_spec.hpp: no sentences, so no tree).
+enum class Grammar { Structured, Memory, Ltl };
 
 enum class Tense { Present, Past, Perfect };
 // What a tense phrase's verb says its body is: `sensing` anything, `activating`/`in`/`visited` robot

@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "english/lexer.hpp"
+#include "english/ltl_spec.hpp"
 #include "english/meaning.hpp"
 #include "english/parser.hpp"
 #include "english/regions.hpp"
@@ -49,9 +50,11 @@ Grammar grammar_of(const ltlmop::SpecFile& file, const CompileOptions& options) 
   auto it = file.compile_options.find("parser");
   if (it == file.compile_options.end() || it->second == "structured") return Grammar::Structured;
   if (it->second == "memory") return Grammar::Memory;
+  if (it->second == "ltl") return Grammar::Ltl;
   throw InputError(SourceLocation::whole_file(file.path), "unsupported parser '" + it->second + "'",
-                   {"CompileOptions: 'parser: structured' (LTLMoP's grammar) or 'parser: memory' (implicit memory)",
-                    "or choose on the command line with --grammar structured|memory"});
+                   {"CompileOptions: 'parser: structured' (LTLMoP's grammar), 'parser: memory' (implicit memory) "
+                    "or 'parser: ltl' (LTLMoP's LTL)",
+                    "or choose on the command line with --grammar structured|memory|ltl"});
 }
 
 CompiledTask compile_task(const std::string& spec_path, const CompileOptions& options) {
@@ -73,7 +76,8 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
   task.file = file;
 
   // Layer 1: sentences.
-  std::vector<Sentence> sentences = parse_sentences(split_sentences(file.spec, file.path), task.grammar);
+  std::vector<Sentence> sentences;
+  if (task.grammar != Grammar::Ltl) sentences = parse_sentences(split_sentences(file.spec, file.path), task.grammar);
 
   // The map cut into pieces by its regions and the sentences' locatives (LTLMoP decomposes unless
   // the file says `decompose: False`).
@@ -101,7 +105,9 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
     region_var.push_back(v.add(name.name, PropKind::Region));
   }
   v.add("stay_there", PropKind::Stay);
-  Translation t = translate(sentences, std::move(v), MeaningOptions{task.grammar, options.stay_there});
+  Translation t;
+  if (task.grammar == Grammar::Ltl) t.vocabulary = std::move(v);  // read below, once the bits are known
+  else t = translate(sentences, std::move(v), MeaningOptions{task.grammar, options.stay_there});
   task.task_names = t.vocabulary.names();
 
   // Layer 3: the GR(1) variables (sensors, actions, customs, memories, bits) and the encoding.
@@ -122,6 +128,8 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
   std::vector<int> name_of(props.size(), -1);
   for (std::size_t i = 0; i < region_var.size(); ++i) name_of[static_cast<std::size_t>(region_var[i])] = static_cast<int>(i);
   Substitution encode([&](int var, bool primed) -> Formula {
+    if (static_cast<std::size_t>(var) >= props.size())  // a region bit named in parser: ltl
+      return f_atom(encoding.bit_vars()[static_cast<std::size_t>(var) - props.size()], primed);
     const TaskProposition& p = props[static_cast<std::size_t>(var)];
     if (p.kind == PropKind::Stay) return encoding.stay();
     if (p.kind == PropKind::Region) {
@@ -131,6 +139,24 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
     return f_atom(to_spec[static_cast<std::size_t>(var)], primed);
   });
 
+  if (task.grammar == Grammar::Ltl) {
+    std::vector<std::string> bits;
+    for (int b : encoding.bit_vars()) bits.push_back(task.spec.variables[static_cast<std::size_t>(b)].name);
+    task.task_names.insert(task.task_names.end(), bits.begin(), bits.end());
+    std::vector<LtlLine> lines = read_ltl_spec(file.spec, file.path, t.vocabulary, bits);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      CompiledSentence out;
+      out.index = static_cast<int>(i);
+      out.where = lines[i].where;
+      out.text = lines[i].text;
+      for (const auto& c : lines[i].conjuncts) {
+        auto& part = task.spec[c.part];
+        out.requirements.push_back({c.part, c.formula, part.size()});
+        part.push_back({encode(c.formula), out.where, out.index});
+      }
+      task.sentences.push_back(std::move(out));
+    }
+  }
   for (std::size_t i = 0; i < sentences.size(); ++i) {
     const Sentence& s = sentences[i];
     CompiledSentence out;

@@ -63,7 +63,9 @@ std::string explain(const CompiledTask& task) {
   const decompose::Decomposition& d = task.decomposition;
   const std::vector<std::string> shown = shown_names(task);
   std::ostringstream out;
-  out << task.file.path << ": " << (task.grammar == Grammar::Memory ? "grammar with implicit memory" : "LTLMoP's structured English")
+  out << task.file.path << ": " << (task.grammar == Grammar::Memory ? "grammar with implicit memory"
+                                    : task.grammar == Grammar::Ltl ? "LTLMoP's LTL (parser: ltl)"
+                                                                   : "LTLMoP's structured English")
       << ", " << task.sentences.size() << " sentences\n";
   for (const auto& s : task.sentences) {
     out << "\n" << s.where.file << ":" << s.where.line << ":" << s.where.column << ": " << s.text << "\n";

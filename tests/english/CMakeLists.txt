@@ -15,3 +15,4 @@ target_compile_definitions(bench_compile PRIVATE MNEMO_SHARED_DIR="${MNEMO_SHARE
 mnemo_test(test_english_robustness SOURCES test_robustness.cpp DEPS mnemo_english)
 mnemo_test(test_english_locatives SOURCES test_locatives.cpp DEPS mnemo_english)
 mnemo_test(test_english_pieces SOURCES test_pieces.cpp DEPS mnemo_english mnemo_synth mnemo_explicit)
+mnemo_test(test_english_ltl_spec SOURCES test_ltl_spec.cpp DEPS mnemo_english mnemo_synth)

@@ -50,7 +50,21 @@ int main(int argc, char** argv) {
   CLI::App app{"mnemo: provably correct high-level robot control.\n"
                "Compiles structured English tasks (LTLMoP's .spec) to GR(1), synthesizes controllers (from .spec\n"
                "or slugs' .slugsin) and checks them (.aut files).\n"
-               "Exit codes: 0 ok/realizable, 1 unrealizable/violation, 2 bad input or usage, 3 internal error."};
+               "\n"
+               // The table of README.md's "Exit codes", word for word (tests/docs/test_exit_codes.cpp).
+               "Exit codes:\n"
+               "  0  success: compiled (compile); realizable, the outputs written (synth, explain); the controller\n"
+               "     implements the specification (verify); the run ended keeping the safety (simulate, run, also\n"
+               "     when run is stopped by Ctrl-C, SIGTERM or --duration); the input or the steps ended, refused\n"
+               "     inputs being answered, not exits (execute); stopped by Ctrl-C or SIGTERM (studio)\n"
+               "  1  unrealizable (synth, explain, simulate, run); a violation (verify; the monitor of simulate and\n"
+               "     run; a broken assumption in run unless --on-violation wait); the controller has no initial\n"
+               "     state (execute --env random)\n"
+               "  2  bad input or usage, reported as one located message (every command; execute: also a truncated\n"
+               "     or damaged controller file; run: also a robot that is not ready in time)\n"
+               "  3  internal error: a bug in mnemo, please report it\n"
+               "  4  realizable, but the explicit controller is over --max-controller-size: nothing is written\n"
+               "     (synth; simulate and run run the symbolic controller instead)"};
   app.set_version_flag("--version", std::string("mnemo ") + MNEMO_VERSION);
   app.require_subcommand(1);
   std::vector<mnemo::cli::Command> commands = {mnemo::cli::add_compile_command(app),

@@ -1,0 +1,4 @@
+# tests of the docs (see tests/CMakeLists.txt for mnemo_test): every command shown in docs/*.md runs
+# with the built `mnemo` and prints what the document shows; README's exit codes match --help.
+mnemo_test(test_docs SOURCES doc_blocks.cpp test_docs.cpp test_exit_codes.cpp)
+add_dependencies(test_docs mnemo)

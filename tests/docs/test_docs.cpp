@@ -1,0 +1,131 @@
+// The docs cannot rot: every command shown in docs/tutorial.md is run
+// with the built mnemo in a copy of its example folder, and what it prints (standard output, then
+// standard error, then the exit code) must be what the document shows (doc_blocks.hpp has the block
+// syntax). A control run shows that a wrong output in a document is caught.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "doc_blocks.hpp"
+
+namespace mnemo::docs {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Ran {
+  int exit_code = -1;
+  std::string output;  // standard output, then standard error
+};
+
+// A reader's session over one document: each example folder copied once, `mnemo` on the PATH.
+class Session {
+ public:
+  explicit Session(const std::string& name)
+      : root_(fs::temp_directory_path() / ("mnemo-docs-" + std::to_string(::getpid()) + "-" + name)) {
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "bin");
+    fs::create_symlink(fs::absolute(MNEMO_BINARY), root_ / "bin" / "mnemo");
+  }
+  ~Session() { fs::remove_all(root_); }
+
+  fs::path folder(const std::string& name) const { return root_ / "work" / name; }
+
+  Ran run(const DocCommand& c) {
+    fs::path dir = folder(c.folder);
+    if (!copied_.count(c.folder)) {
+      fs::create_directories(dir.parent_path());
+      fs::copy(fs::path(MNEMO_SOURCE_DIR) / c.folder, dir, fs::copy_options::recursive);
+      copied_[c.folder] = true;
+    }
+    std::ofstream(root_ / "command.sh") << c.command << "\n";
+    const std::string shell = "cd '" + dir.string() + "' && PATH='" + (root_ / "bin").string() + "':\"$PATH\" sh '" +
+                              (root_ / "command.sh").string() + "' > '" + (root_ / "out").string() + "' 2> '" +
+                              (root_ / "err").string() + "' < /dev/null";
+    int status = std::system(shell.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(root_ / "out") + slurp(root_ / "err")};
+  }
+
+ private:
+  fs::path root_;
+  std::map<std::string, bool> copied_;
+};
+
+// Runs every command of the document, then `after` on the session; returns how many there were.
+int check_document(const std::string& relative, const std::function<void(const Session&)>& after = {}) {
+  const fs::path path = fs::path(MNEMO_SOURCE_DIR) / relative;
+  EXPECT_TRUE(fs::exists(path)) << path;
+  std::vector<DocCommand> commands = doc_commands(slurp(path));
+  Session session(fs::path(relative).stem().string());
+  for (const DocCommand& c : commands) {
+    SCOPED_TRACE(relative + ":" + std::to_string(c.line) + ": $ " + c.command);
+    EXPECT_TRUE(fs::is_directory(fs::path(MNEMO_SOURCE_DIR) / c.folder)) << "no folder " << c.folder;
+    if (!fs::is_directory(fs::path(MNEMO_SOURCE_DIR) / c.folder)) continue;
+    Ran r = session.run(c);
+    EXPECT_EQ(r.exit_code, c.exit_code);
+    EXPECT_EQ(without_wall_times(r.output), without_wall_times(c.expected));
+  }
+  if (after) after(session);
+  return static_cast<int>(commands.size());
+}
+
+// The tutorial's picture is the map.svg its simulate command writes.
+TEST(Docs, EveryCommandOfTheTutorialPrintsWhatItShows) {
+  EXPECT_GE(check_document("docs/tutorial.md",
+                           [](const Session& s) {
+                             EXPECT_EQ(slurp(s.folder("examples/tutorial") / "out" / "map.svg"),
+                                       slurp(fs::path(MNEMO_SOURCE_DIR) / "docs" / "tutorial-map.svg"));
+                           }),
+            5);
+}
+
+TEST(DocBlocks, CommandsOutputsAndExitCodesAreReadFromConsoleBlocks) {
+  auto c = doc_commands("text\n```console examples/x\n$ mnemo a\nline 1\n\n(exit 2)\n$ ls\nf\n```\n"
+                        "```sh\n$ not a command\n```\n```console examples/y\nno command yet\n$ b\n```\n");
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0].folder, "examples/x");
+  EXPECT_EQ(c[0].line, 3);
+  EXPECT_EQ(c[0].command, "mnemo a");
+  EXPECT_EQ(c[0].expected, "line 1\n\n");
+  EXPECT_EQ(c[0].exit_code, 2);
+  EXPECT_EQ(c[1].expected, "f\n");
+  EXPECT_EQ(c[1].exit_code, 0);
+  EXPECT_EQ(c[2].folder, "examples/y");
+  EXPECT_EQ(c[2].expected, "");
+}
+
+TEST(DocBlocks, OnlyWallTimesAreNormalised) {
+  EXPECT_EQ(without_wall_times("simulated 30.0 s in 0.001 s (601 ticks"), "simulated 30.0 s in ... s (601 ticks");
+  EXPECT_NE(without_wall_times("goal 0 reached 14 times"), without_wall_times("goal 0 reached 15 times"));
+}
+
+// The control: a command whose shown output or exit code is wrong fails the comparison.
+TEST(DocBlocks, AWrongOutputIsCaught) {
+  Session session("control");
+  DocCommand c{"examples/tutorial", 1, "mnemo synth house.spec", "RESULT: realizable\n", 0};
+  Ran right = session.run(c);
+  EXPECT_EQ(right.output, c.expected);
+  EXPECT_EQ(right.exit_code, 0);
+  c.command = "mnemo synth nowhere.spec";
+  Ran wrong = session.run(c);
+  EXPECT_NE(wrong.output, c.expected);
+  EXPECT_EQ(wrong.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace mnemo::docs

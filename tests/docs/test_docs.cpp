@@ -1,4 +1,4 @@
-// The docs cannot rot: every command shown in docs/tutorial.md is run
+// The docs cannot rot: every command shown in docs/tutorial.md, grammar.md and formats.md is run
 // with the built mnemo in a copy of its example folder, and what it prints (standard output, then
 // standard error, then the exit code) must be what the document shows (doc_blocks.hpp has the block
 // syntax). A control run shows that a wrong output in a document is caught.
@@ -9,6 +9,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include <sys/wait.h>
@@ -92,6 +93,24 @@ TEST(Docs, EveryCommandOfTheTutorialPrintsWhatItShows) {
                                        slurp(fs::path(MNEMO_SOURCE_DIR) / "docs" / "tutorial-map.svg"));
                            }),
             5);
+}
+
+TEST(Docs, EveryCommandOfTheGrammarPrintsWhatItShows) { EXPECT_GE(check_document("docs/grammar.md"), 4); }
+
+// The grammar reference is tested against the parser's own table of forms (kForms, whose hints the
+// parser prints after a syntax error): each hint is in grammar.md, word for word.
+TEST(Docs, TheGrammarListsEveryFormOfTheParser) {
+  std::string parser = slurp(fs::path(MNEMO_SOURCE_DIR) / "src" / "english" / "parser.cpp");
+  std::string grammar = slurp(fs::path(MNEMO_SOURCE_DIR) / "docs" / "grammar.md");
+  for (std::size_t at; (at = grammar.find("\\|")) != std::string::npos;) grammar.replace(at, 2, "|");
+  const std::size_t from = parser.find("kForms[] = {");
+  ASSERT_NE(from, std::string::npos);
+  const std::string table = parser.substr(from, parser.find("};", from) - from);
+  static const std::regex hint("\\{\"[a-z]+\", \"([^\"]+)\", (true|false)\\}");
+  int forms = 0;
+  for (std::sregex_iterator it(table.begin(), table.end(), hint), end; it != end; ++it, ++forms)
+    EXPECT_NE(grammar.find("`" + (*it)[1].str() + "`"), std::string::npos) << (*it)[1] << " is not in docs/grammar.md";
+  EXPECT_GE(forms, 20);
 }
 
 TEST(DocBlocks, CommandsOutputsAndExitCodesAreReadFromConsoleBlocks) {

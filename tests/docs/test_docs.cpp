@@ -95,6 +95,7 @@ TEST(Docs, EveryCommandOfTheTutorialPrintsWhatItShows) {
             5);
 }
 
+TEST(Docs, EveryCommandOfTheFormatsPrintsWhatItShows) { EXPECT_GE(check_document("docs/formats.md"), 8); }
 TEST(Docs, EveryCommandOfTheGrammarPrintsWhatItShows) { EXPECT_GE(check_document("docs/grammar.md"), 4); }
 
 // The grammar reference is tested against the parser's own table of forms (kForms, whose hints the

@@ -88,7 +88,8 @@ struct Sentence {
   ExprPtr cond, cond2;      // condition; Until's reset condition; set/reset's events
   Requirement req;
   NameRef name;             // Group's / SetReset's / Toggle's proposition
-  std::vector<NameRef> members;  // Group
+  std::vector<NameRef> members;  // Group (a locative member under Locative::name())
+  std::vector<ExprPtr> member_exprs;  // Group: per member, its Locative node, or null for a name
   ExprPtr init_region;      // RobotStarts: in ...
   ExprPtr init_with;        // EnvStarts / RobotStarts: with ... (True/False nodes mean "all")
 };

@@ -13,7 +13,7 @@ Translation translate(const std::vector<Sentence>& sentences, Vocabulary vocabul
 Translation Translator::run(const std::vector<Sentence>& sentences) {
   // Groups are known in advance only to say "used before it is defined" rather than "unknown".
   for (const auto& s : sentences)
-    if (s.form == Form::Group) v_.all_groups.emplace(s.name.name, Group{s.name.name, {}, s.index, s.source.line});
+    if (s.form == Form::Group) v_.all_groups.emplace(s.name.name, Group{s.name.name, {}, s.index, s.source.line, {}});
   Translation t;
   t.sentences.resize(sentences.size());
   for (std::size_t i = 0; i < sentences.size(); ++i) {
@@ -198,8 +198,8 @@ std::vector<Member> Translator::members(const Sentence& s, const Expr& e, const 
   std::vector<Member> out;
   if (e.kind == Expr::All) {
     const Group& g = group(s, e);
-    for (const auto& m : g.members) {
-      out.push_back({read(s, member_atom(e, m), r, r.next), m});
+    for (std::size_t i = 0; i < g.members.size(); ++i) {
+      out.push_back({read(s, member_atom(e, g.members[i]), r, r.next), i < g.words.size() ? g.words[i] : g.members[i]});
     }
   } else {
     out.push_back({read(s, e, r, r.next), text(s, e)});
@@ -212,15 +212,18 @@ void Translator::define_group(const Sentence& s) {
     fail(s, s.name.column, s.name.length, "group '" + s.name.name + "' is defined twice");
   if (v_.find(s.name.name) >= 0)
     fail(s, s.name.column, s.name.length, "'" + s.name.name + "' is already a proposition; a group needs a name of its own");
-  Group g{s.name.name, {}, s.index, s.source.line};
-  for (const auto& m : s.members) {
+  Group g{s.name.name, {}, s.index, s.source.line, {}};
+  for (std::size_t i = 0; i < s.members.size(); ++i) {
+    const NameRef& m = s.members[i];
+    const ExprPtr& locative = i < s.member_exprs.size() ? s.member_exprs[i] : nullptr;
     Expr atom;
     atom.kind = Expr::Name;
     atom.name = m.name;
     atom.column = m.column;
     atom.length = m.length;
-    resolve(s, atom, Reading{});
+    resolve(s, locative ? *locative : atom, Reading{});
     g.members.push_back(m.name);
+    g.words.push_back(locative ? locative->locative.text() : m.name);
   }
   v_.groups[g.name] = g;
 }

@@ -486,7 +486,16 @@ class Parser {
       if (!accept("is") && !accept("are")) fail("expected 'is' after the group's name", {"group <name> is <a>, <b>, <c>"});
       do {
         accept("and");
-        out.members.push_back(name_here("a member of the group"));
+        // A locative names a region as well as a name does (`group Spots is office, between tree and wall`).
+        if (pos_ < n() && tok(pos_).kind == TokenKind::Word &&
+            (kLocatives.count(tok(pos_).word) != 0 || (tok(pos_).word == "the" && is(1, "region")))) {
+          ExprPtr e = primary();
+          out.members.push_back({e->name, e->column, e->length});
+          out.member_exprs.push_back(e->kind == Expr::Locative ? e : nullptr);
+        } else {
+          out.members.push_back(name_here("a member of the group"));
+          out.member_exprs.push_back(nullptr);
+        }
       } while ((is_kind(0, TokenKind::Comma) && (++pos_, true)) || is(0, "and"));
       return;
     }

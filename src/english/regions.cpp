@@ -18,8 +18,10 @@ void collect(const ExprPtr& e, std::vector<decompose::Locative>& out) {
 
 std::vector<decompose::Locative> collect_locatives(const std::vector<Sentence>& sentences) {
   std::vector<decompose::Locative> out;
-  for (const auto& s : sentences)
+  for (const auto& s : sentences) {
     for (const ExprPtr& e : {s.cond, s.cond2, s.req.expr, s.init_region, s.init_with}) collect(e, out);
+    for (const ExprPtr& e : s.member_exprs) collect(e, out);  // a group's locative members
+  }
   return out;
 }
 

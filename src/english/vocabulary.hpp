@@ -22,9 +22,10 @@ struct TaskProposition {
 
 struct Group {
   std::string name;
-  std::vector<std::string> members;
+  std::vector<std::string> members;  // proposition names (a locative under Locative::name())
   int sentence = -1;  // defined by this sentence
   int line = 0;
+  std::vector<std::string> words;    // per member, as written ("between tree and wall")
 };
 
 class Vocabulary {

@@ -16,3 +16,4 @@ mnemo_test(test_english_robustness SOURCES test_robustness.cpp DEPS mnemo_englis
 mnemo_test(test_english_locatives SOURCES test_locatives.cpp DEPS mnemo_english)
 mnemo_test(test_english_pieces SOURCES test_pieces.cpp DEPS mnemo_english mnemo_synth mnemo_explicit)
 mnemo_test(test_english_ltl_spec SOURCES test_ltl_spec.cpp DEPS mnemo_english mnemo_synth)
+mnemo_test(test_english_group_locatives SOURCES test_group_locatives.cpp DEPS mnemo_english)

@@ -1,5 +1,5 @@
 # Why a specification cannot be synthesized: classification, core, counterstrategy (issue 5).
 mnemo_library(mnemo_analysis
   SOURCES problem.cpp sentence_game.cpp game_checks.cpp classify.cpp core.cpp counterstrategy.cpp
-          counterstrategy_check.cpp play.cpp explain.cpp
+          counterstrategy_check.cpp best_play.cpp play_check.cpp play.cpp explain.cpp
   DEPS mnemo_english mnemo_synth mnemo_io mnemo_gr1 nlohmann_json::nlohmann_json)

@@ -1,6 +1,7 @@
 #include "analysis/explain.hpp"
 
 #include <chrono>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -30,6 +31,58 @@ int goal_sentence(const Problem& p, Part part, int requirement) {
   return p.spec[part][static_cast<std::size_t>(requirement)].origin;
 }
 
+template <class Sentence>
+nlohmann::json play_json(const Problem& p, const BestPlay& play, const Sentence& sentence) {
+  using nlohmann::json;
+  std::set<int> bits(p.region_bits.begin(), p.region_bits.end()), memory;
+  for (const auto& m : p.memories) memory.insert(m.var);
+  auto cited = [&](const std::vector<Citation>& cs) {
+    json out = json::array();
+    for (const auto& c : cs) {
+      json one = sentence(c.sentence);
+      one["why"] = c.words;
+      out.push_back(std::move(one));
+    }
+    return out;
+  };
+  auto parts = [&](const std::vector<bool>& v) {
+    json inputs = json::object(), outputs = json::object(), memories = json::object();
+    for (int k = 0; k < p.spec.num_vars(); ++k) {
+      const auto& var = p.spec.variables[static_cast<std::size_t>(k)];
+      const bool value = v[static_cast<std::size_t>(k)];
+      if (var.owner == Owner::Env) inputs[var.name] = value;
+      else if (memory.count(k)) memories[var.name] = value;
+      else if (!bits.count(k)) outputs[var.name] = value;
+    }
+    json j{{"inputs", inputs}, {"outputs", outputs}, {"memory", memories}};
+    if (!p.regions.empty()) j["region"] = p.region_of(v);
+    return j;
+  };
+  json steps = json::array();
+  for (const PlayStep& s : play.steps) {
+    json step = parts(s.valuation);
+    if (s.state >= 0) step["state"] = s.state;
+    step["distance"] = s.distance;
+    step["stands_still"] = s.stands_still;
+    step["options"] = s.options;
+    step["cited"] = cited(s.why);
+    steps.push_back(std::move(step));
+  }
+  auto goal = [&](int q) {
+    const int s = goal_sentence(p, Part::SysLiveness, q);
+    return s >= 0 ? sentence(s) : json(nullptr);
+  };
+  json j{{"passive", play.passive}, {"goal", goal(play.goal)}, {"named_goal", goal(named_goal(play))},
+         {"start", cited(play.start)}, {"steps", steps}, {"loop_start", play.loop_start},
+         {"dead_end", play.dead_end}, {"truncated", play.truncated}};
+  if (play.dead_end) {
+    json move = parts(play.dead_end_move);
+    j["dead_end_move"] = move["inputs"];
+    j["dead_end_cited"] = cited(play.dead_end_why);
+  }
+  return j;
+}
+
 }  // namespace
 
 Explanation explain(const Problem& problem, const ExplainOptions& options) {
@@ -49,12 +102,12 @@ Explanation explain(const Problem& problem, const ExplainOptions& options) {
     start = Clock::now();
     game.select_all();
     e.counterstrategy = extract_counterstrategy(game, options.max_states);
-    std::vector<std::string> goal_texts;
-    for (int q : game.sys_goal_requirements()) {
-      int s = goal_sentence(problem, Part::SysLiveness, q);
-      goal_texts.push_back(s >= 0 ? problem.sentences[static_cast<std::size_t>(s)].text : "");
-    }
-    e.play = tell_play(problem, e.counterstrategy->automaton, goal_texts, e.counterstrategy->dead_end_moves);
+    // The robot pursues the blamed goal; against the counterstrategy, or, where even the
+    // environment's help would not do, against a passive environment.
+    const int goal = e.classification.goals.empty() ? -1 : e.classification.goals.front();
+    e.best_play = e.classification.cause == Cause::SysLivenessUnsat ? best_passive_run(game, goal)
+                                                                   : best_play(game, *e.counterstrategy, goal);
+    e.play = tell_play(problem, *e.best_play);
     e.counterstrategy_seconds = seconds_since(start);
   }
   return e;
@@ -118,6 +171,7 @@ std::string explanation_json(const Problem& p, const Explanation& e) {
     j["checks"] = e.core->checks;
   }
   if (!e.play.empty()) j["play"] = e.play;
+  if (e.best_play) j["play_steps"] = play_json(p, *e.best_play, sentence);
   if (e.counterstrategy) {
     j["counterstrategy"] = json::parse(write_controller_json(e.counterstrategy->automaton));
     j["counterstrategy_truncated"] = e.counterstrategy->truncated;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/best_play.hpp"
 #include "analysis/classify.hpp"
 #include "analysis/core.hpp"
 #include "analysis/counterstrategy.hpp"
@@ -28,7 +29,8 @@ struct Explanation {
   Classification classification;
   std::optional<Core> core;                        // when a problem is found and asked for
   std::optional<Counterstrategy> counterstrategy;  // when unrealizable and asked for
-  std::vector<std::string> play;
+  std::optional<BestPlay> best_play;  // the robot trying its best (best_play.hpp)
+  std::vector<std::string> play;      // best_play told in sentences
   double classify_seconds = 0, core_seconds = 0, counterstrategy_seconds = 0;
 
   bool problem() const { return classification.cause != Cause::None; }
@@ -38,7 +40,10 @@ Explanation explain(const Problem& problem, const ExplainOptions& options = {});
 
 // "RESULT: ...", the cause, the blamed goals, the core (file:line: text), the play.
 std::string explanation_text(const Problem& problem, const Explanation& e);
-// {"realizable", "cause", "cause_words", "goals", "core", "checks", "play", "counterstrategy"}.
+// {"realizable", "cause", "cause_words", "goals", "core", "checks", "play", "play_steps",
+//  "counterstrategy"}; play_steps: {"passive", "goal", "named_goal", "start", "steps": [{"inputs",
+//  "outputs", "region", "memory", "distance", "stands_still", "options", "cited": [sentence + "why"]}],
+//  "loop_start", "dead_end", "truncated"}.
 std::string explanation_json(const Problem& problem, const Explanation& e);
 
 // For `mnemo synth`'s unrealizable path: the cause and the core, with line numbers and text

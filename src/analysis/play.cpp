@@ -18,21 +18,11 @@ std::string join(const std::vector<std::string>& items, const std::string& last_
 
 class Teller {
  public:
-  Teller(const Problem& p, const Controller& c) : p_(p), c_(c) {
+  explicit Teller(const Problem& p) : p_(p) {
     for (int b : p.region_bits) bits_.insert(b);
   }
 
   bool is_task() const { return !p_.regions.empty(); }
-
-  std::vector<bool> valuation(int state) const {
-    const auto& s = c_.states[static_cast<std::size_t>(state)];
-    std::vector<bool> v(static_cast<std::size_t>(p_.spec.num_vars()), false);
-    for (int k = 0; k < p_.spec.num_vars(); ++k) {
-      auto col = c_.column(p_.spec.variables[static_cast<std::size_t>(k)].name);
-      if (col) v[static_cast<std::size_t>(k)] = s.valuation[static_cast<std::size_t>(*col)];
-    }
-    return v;
-  }
 
   std::vector<std::string> true_props(const std::vector<bool>& v, Owner owner) const {
     std::vector<std::string> out;
@@ -49,88 +39,99 @@ class Teller {
     return on.empty() ? "the environment sets every input false" : "the environment sets " + join(on, "and") + " (the other inputs false)";
   }
 
-  // Where the robot is and what it does, e.g. "in deck, with pick_up".
+  // Where the robot is and what it does, e.g. "in deck, with pick_up on".
   std::string place(const std::vector<bool>& v) const {
     auto on = true_props(v, Owner::Sys);
-    std::string where = is_task() ? "in " + (p_.region_of(v).empty() ? "no region" : p_.region_of(v)) : "";
-    std::string doing;
-    if (is_task()) doing = on.empty() ? "" : " with " + join(on, "and") + " on";
-    else doing = on.empty() ? "every output false" : join(on, "and") + " true";
-    return where.empty() ? doing : where + doing;
+    if (!is_task()) return on.empty() ? "every output false" : join(on, "and") + " true";
+    std::string where = "in " + (p_.region_of(v).empty() ? "no region" : p_.region_of(v));
+    return on.empty() ? where : where + " with " + join(on, "and") + " on";
+  }
+
+  std::string distance(int d, int goal) const {
+    std::string which = "its goal";
+    if (goal >= 0 && goal < static_cast<int>(p_.spec[Part::SysLiveness].size()))
+      if (int s = p_.spec[Part::SysLiveness][static_cast<std::size_t>(goal)].origin; s >= 0)
+        which = "the goal of line " + std::to_string(p_.sentences[static_cast<std::size_t>(s)].where.line);
+    if (d < 0) return which + " out of reach";
+    if (d == 0) return "where " + which + " can be met";
+    return std::to_string(d) + (d == 1 ? " step" : " steps") + " from " + which;
+  }
+
+  std::string goal_words(int goal) const {
+    if (goal < 0 || goal >= static_cast<int>(p_.spec[Part::SysLiveness].size())) return "";
+    const int s = p_.spec[Part::SysLiveness][static_cast<std::size_t>(goal)].origin;
+    if (s < 0) return "";
+    const UserSentence& u = p_.sentences[static_cast<std::size_t>(s)];
+    return "'" + u.text + "' (line " + std::to_string(u.where.line) + ")";
   }
 
  private:
   const Problem& p_;
-  const Controller& c_;
   std::set<int> bits_;
 };
 
+std::vector<std::string> words_of(const std::vector<Citation>& cs) {
+  std::vector<std::string> out;
+  for (const auto& c : cs) out.push_back(c.words);
+  return out;
+}
+
 }  // namespace
 
-std::vector<std::string> tell_play(const Problem& problem, const Controller& cs,
-                                   const std::vector<std::string>& goal_texts,
-                                   const std::map<int, std::vector<bool>>& dead_end_moves, std::size_t max_steps) {
+int named_goal(const BestPlay& play) {
+  if (play.unmet_goals.empty()) return -1;
+  if (std::find(play.unmet_goals.begin(), play.unmet_goals.end(), play.goal) != play.unmet_goals.end()) return play.goal;
+  return play.unmet_goals.front();
+}
+
+std::vector<std::string> tell_play(const Problem& problem, const BestPlay& play) {
   std::vector<std::string> story;
-  Teller t(problem, cs);
+  Teller t(problem);
   const std::string robot = t.is_task() ? "the robot" : "the system";
-  if (cs.initial.empty()) {
-    story.push_back(robot + " has no initial state its initial condition allows for the environment's start");
+  if (play.steps.empty()) {
+    story.push_back(play.truncated ? "(too many outputs to tell a play)"
+                                   : robot + " has no initial state its initial condition allows for the environment's start");
     return story;
   }
-  int state = cs.initial.front();
-  {
-    std::vector<bool> v = t.valuation(state);
-    story.push_back(t.senses(v) + " at the start");
-    std::set<std::string> starts;
-    for (int s : cs.initial) starts.insert(t.place(t.valuation(s)));
-    if (starts.size() > 1)
-      story.push_back(robot + " may start " + join(std::vector<std::string>(starts.begin(), starts.end()), "or") +
-                      "; it starts " + t.place(v));
-    else
-      story.push_back(robot + (t.is_task() ? " starts " : " starts with ") + t.place(v));
-  }
-  std::set<int> seen{state};
-  for (std::size_t step = 0; step < max_steps; ++step) {
-    const auto& succ = cs.states[static_cast<std::size_t>(state)].successors;
-    if (succ.empty()) {
-      if (auto move = dead_end_moves.find(state); move != dead_end_moves.end()) story.push_back(t.senses(move->second));
-      story.push_back("now " + robot + " has no move that keeps its safety: it has lost");
-      return story;
-    }
-    const std::vector<bool> next = t.valuation(succ.front());
-    story.push_back(t.senses(next));
-    // For a task the places the robot may go to; otherwise the system's possible outputs.
-    std::vector<std::string> options;
-    for (int s : succ) {
-      const std::vector<bool> v = t.valuation(s);
-      std::string o = t.is_task() ? (problem.region_of(v).empty() ? "no region" : problem.region_of(v)) : t.place(v);
-      if (std::find(options.begin(), options.end(), o) == options.end()) options.push_back(o);
-    }
+  const PlayStep& first = play.steps.front();
+  story.push_back(t.senses(first.valuation) + " at the start" +
+                  (play.passive ? " and stays passive all along (even its help would not do)" : ""));
+  std::string start = robot + (first.options.size() > 1 ? " may start " + join(first.options, "or") + "; it starts " : " starts ") +
+                      t.place(first.valuation);
+  if (!play.start.empty()) start += " (" + join(words_of(play.start), "and") + ")";
+  story.push_back(start);
+  for (std::size_t k = 1; k < play.steps.size(); ++k) {
+    const PlayStep& s = play.steps[k];
+    std::vector<std::string> options = s.options;
     if (options.size() > 5) {
       options.resize(5);
       options.push_back("...");
     }
-    const std::string what = t.place(next);
-    if (options.size() > 1)
-      story.push_back(robot + (t.is_task() ? " may only go to " : " may only answer ") + join(options, "or") +
-                      (t.is_task() ? "; say it is " : "; say it answers ") + what);
+    std::string line = t.senses(s.valuation) + "; ";
+    if (s.options.size() > 1)
+      line += robot + (t.is_task() ? " may only go to " : " may only answer ") + join(options, "or") + " and " +
+              (!t.is_task() ? "answers " + t.place(s.valuation)
+               : s.stands_still ? "stays " + t.place(s.valuation)
+                                : "goes to" + t.place(s.valuation).substr(2));
     else
-      story.push_back(robot + (t.is_task() ? " can only be " : " can only answer ") + what);
-    state = succ.front();
-    if (!seen.insert(state).second) {
-      const std::string& rank = cs.states[static_cast<std::size_t>(state)].rank;
-      std::size_t comma = rank.find(',');
-      std::string goal;
-      if (comma != std::string::npos) {
-        std::size_t j = static_cast<std::size_t>(std::stoul(rank.substr(comma + 1)));
-        if (j < goal_texts.size()) goal = goal_texts[j];
-      }
-      story.push_back("this repeats for ever (the environment keeps its assumptions) and " + robot + " never " +
-                      (goal.empty() ? "meets all its goals" : "achieves '" + goal + "'"));
-      return story;
-    }
+      line += robot + " can only be " + t.place(s.valuation);
+    line += " (" + t.distance(s.distance, s.goal) + ")";
+    if (!s.why.empty()) line += "; it cannot do better: " + join(words_of(s.why), "and");
+    story.push_back(line);
   }
-  story.push_back("... (the play goes on; the environment keeps " + robot + " from winning)");
+  if (play.dead_end) {
+    std::string line = t.senses(play.dead_end_move) + "; now " + robot + " has no move that keeps its safety: it has lost";
+    if (!play.dead_end_why.empty()) line += ": " + join(words_of(play.dead_end_why), "and");
+    story.push_back(line);
+  } else if (play.loop_start >= 0) {
+    const std::string goal = t.goal_words(named_goal(play));
+    const int line = play.loop_start == 0 ? 2 : play.loop_start + 2;  // the story's own numbering
+    story.push_back(robot + " is back where it was in line " + std::to_string(line) +
+                    ": the play repeats from there for ever (the environment keeps its assumptions) and " + robot +
+                    " never achieves " + (goal.empty() ? "all its goals" : goal));
+  } else if (play.truncated) {
+    story.push_back("... (the play goes on; the environment keeps " + robot + " from winning)");
+  }
   return story;
 }
 

@@ -26,6 +26,11 @@ Problem problem_from_task(english::CompiledTask task) {
       if (r.origin >= 0 && r.origin <= largest) r.origin = renumber[static_cast<std::size_t>(r.origin)];
       else r.origin = -1;
   p.regions = task.regions;
+  for (const auto& m : task.memories) {
+    std::string words = m.remembers;
+    if (words.rfind("that ", 0) == 0) words = words.substr(5);
+    p.memories.push_back({m.var, words});
+  }
   for (int b = 0;; ++b) {
     auto v = p.spec.find("bit" + std::to_string(b));
     if (!v) break;

@@ -30,6 +30,13 @@ struct Problem {
   // significant), so that a play is told in places rather than bits. Empty for .slugsin.
   std::vector<std::string> regions;
   std::vector<int> region_bits;
+  // For tasks in the grammar with implicit memory: each memory proposition's variable and what it
+  // remembers in words ("the robot has visited lab at least once"), to say why a memory blocks.
+  struct Memory {
+    int var = -1;
+    std::string remembers;
+  };
+  std::vector<Memory> memories;
 
   int num_sentences() const { return static_cast<int>(sentences.size()); }
   // The region a valuation is in, "" when the task has no regions or the code names none.

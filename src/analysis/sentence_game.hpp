@@ -35,6 +35,8 @@ class SentenceGame {
   // Which requirement of spec[part] each liveness of game() is (-1: the implicit `true`).
   const std::vector<int>& sys_goal_requirements() const { return sys_goals_; }
   const std::vector<int>& env_goal_requirements() const { return env_goals_; }
+  // Requirement q of spec[part], encoded (whether selected or not).
+  const bdd& requirement(Part part, std::size_t q) const { return requirements_[static_cast<std::size_t>(part)][q]; }
 
  private:
   const Problem& problem_;

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/load_spec.hpp"
 #include "cli/outputs.hpp"
 #include "diag/diagnostic.hpp"
 #include "english/compile.hpp"
@@ -56,6 +57,7 @@ int run_compile(const CompileArgs& args) {
     check_writable(decomposed_spec);
   }
   english::CompiledTask task = english::compile_task(args.spec, options);
+  report_warnings(task.warnings);
 
   std::vector<Output> outputs;
   if (!args.slugsin.empty()) outputs.push_back({args.slugsin, write_slugsin(task.spec)});

@@ -16,6 +16,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/controllers.hpp"
+#include "cli/load_spec.hpp"
 #include "draw/outputs.hpp"
 #include "english/compile.hpp"
 #include "exec/run.hpp"
@@ -87,6 +88,7 @@ int run_run(const RunArgs& args) {
   english::CompileOptions compile_options;
   compile_options.stay_there = !args.no_stay_there;
   english::CompiledTask task = english::compile_task(args.spec, compile_options);
+  report_warnings(task.warnings);
   // Everything about the robot is checked before the (longer) synthesis and before anything moves.
   const robot::RobotConfig config = robot::read_robot_config(args.robot);
   ExecutionModel model = task_execution_model(task);

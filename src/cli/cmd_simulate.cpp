@@ -13,6 +13,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/controllers.hpp"
+#include "cli/load_spec.hpp"
 #include "draw/outputs.hpp"
 #include "english/compile.hpp"
 #include "exec/task_model.hpp"
@@ -41,6 +42,7 @@ int run_simulate(const SimulateArgs& args) {
   english::CompileOptions compile_options;
   compile_options.stay_there = !args.no_stay_there;
   english::CompiledTask task = english::compile_task(args.spec, compile_options);
+  report_warnings(task.warnings);
   // Read the scenario before the (longer) synthesis, so that its errors come at once.
   sim::Scenario scenario = sim::read_scenario(args.scenario);
   // The scenario's own duration was checked as it was read; one from the command line is checked

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "gr1/spec.hpp"
 
@@ -16,7 +17,12 @@ struct LoadedSpec {
   InitSemantics default_semantics = InitSemantics::Standard;
 };
 
-// Throws InputError for a missing file, an unknown format, or malformed contents.
+// Throws InputError for a missing file, an unknown format, or malformed contents. A .spec file's
+// warnings (english/option_warnings.hpp) are reported on the way.
 LoadedSpec load_spec(const std::string& path);
+
+// Prints a compiled task's warnings and notes to standard error, through the one renderer. They
+// change no exit code.
+void report_warnings(const std::vector<Diagnostic>& warnings);
 
 }  // namespace mnemo

@@ -6,6 +6,7 @@
 
 #include "english/lexer.hpp"
 #include "english/ltl_spec.hpp"
+#include "english/option_warnings.hpp"
 #include "english/meaning.hpp"
 #include "english/parser.hpp"
 #include "english/regions.hpp"
@@ -51,10 +52,15 @@ Grammar grammar_of(const ltlmop::SpecFile& file, const CompileOptions& options) 
   if (it == file.compile_options.end() || it->second == "structured") return Grammar::Structured;
   if (it->second == "memory") return Grammar::Memory;
   if (it->second == "ltl") return Grammar::Ltl;
-  throw InputError(SourceLocation::whole_file(file.path), "unsupported parser '" + it->second + "'",
-                   {"CompileOptions: 'parser: structured' (LTLMoP's grammar), 'parser: memory' (implicit memory) "
+  auto where = file.compile_option_where.find("parser");
+  std::vector<std::string> notes;
+  if (auto close = closest_name(it->second, {"structured", "memory", "ltl"}); !close.empty())
+    notes.push_back("did you mean '" + close + "'?");
+  notes.insert(notes.end(), {"CompileOptions: 'parser: structured' (LTLMoP's grammar), 'parser: memory' (implicit memory) "
                     "or 'parser: ltl' (LTLMoP's LTL)",
                     "or choose on the command line with --grammar structured|memory|ltl"});
+  throw InputError(where != file.compile_option_where.end() ? where->second : SourceLocation::whole_file(file.path),
+                   "unsupported parser '" + it->second + "'", notes);
 }
 
 CompiledTask compile_task(const std::string& spec_path, const CompileOptions& options) {
@@ -74,6 +80,7 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
   CompiledTask task;
   task.grammar = grammar_of(file, options);
   task.file = file;
+  task.warnings = option_warnings(file);
 
   // Layer 1: sentences.
   std::vector<Sentence> sentences;

@@ -10,7 +10,8 @@
 //      codes -> one Gr1Spec whose requirements point back at their sentences
 //      (origin = sentence index, where = file:line:column).
 // Which grammar: CompileOptions.grammar, else the file's `parser:` option (`memory` = the paper's
-// grammar with implicit memory; `structured` or none = LTLMoP's).
+// grammar with implicit memory; `ltl` = LTLMoP's LTL, english/ltl_spec.hpp; `structured` or none =
+// LTLMoP's English). Every other CompileOption is honoured or warned about (CompiledTask::warnings).
 #pragma once
 
 #include <optional>
@@ -63,6 +64,9 @@ struct CompiledTask {
   std::vector<std::string> task_names;  // names of the task-level propositions (see CompiledRequirement)
   std::vector<CompiledSentence> sentences;
   std::vector<CompiledMemory> memories;
+  // What was done with the file's CompileOptions (english/option_warnings.hpp): warnings and notes
+  // for the faces to show; they never stop the compilation.
+  std::vector<Diagnostic> warnings;
 };
 
 // Reads SPEC.spec and the region file it names. Throws InputError (file:line:column) on any error.

@@ -137,6 +137,7 @@ class SpecReader {
                        {"for example 'use_region_bit_encoding: True'"});
     }
     out_.compile_options[key] = trim(line.text.substr(colon + 1));
+    out_.compile_option_where[key] = at(file_, line, offset_of(line.text, key), key.size());
   }
 
   void region_mapping(const TextLine& line) {

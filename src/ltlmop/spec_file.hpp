@@ -35,6 +35,7 @@ struct SpecFile {
   std::string region_file;                       // as written (relative to the .spec's folder)
   SourceLocation region_file_where;
   std::map<std::string, std::string> compile_options;  // "parser" -> "structured", ...
+  std::map<std::string, SourceLocation> compile_option_where;  // each option's key, for its warnings
   std::vector<std::pair<std::string, std::string>> region_mapping;  // "living" -> "p4", as written
   std::vector<SpecLine> spec;                    // the Spec: section, every line
 

@@ -199,6 +199,7 @@ json compile_answer(const TaskFolder& folder, const TaskRequest& request) {
     english::CompileOptions options;
     options.stay_there = request.stay_there;
     english::CompiledTask task = english::compile_spec(sources->file, *sources->map, options);
+    for (const Diagnostic& w : task.warnings) answer["diagnostics"].push_back(diagnostic_json(w));
     answer["settings"] = settings_json(task.file);
     answer["names"] = names_json(task.file, &task.decomposition.original, &task);
     answer["sentences"] = sentences_json(task);

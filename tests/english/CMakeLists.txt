@@ -4,7 +4,7 @@ mnemo_test(test_english_pipeline SOURCES test_pipeline.cpp DEPS mnemo_english)
 mnemo_test(test_english_base_grammar SOURCES test_base_grammar.cpp DEPS mnemo_english)
 # The compile subcommand's own file, driven through CLI11 without the rest of the command line.
 mnemo_test(test_english_cli SOURCES test_compile_cli.cpp ${CMAKE_SOURCE_DIR}/src/cli/cmd_compile.cpp
-  ${CMAKE_SOURCE_DIR}/src/cli/outputs.cpp
+  ${CMAKE_SOURCE_DIR}/src/cli/outputs.cpp ${CMAKE_SOURCE_DIR}/src/cli/load_spec.cpp
   DEPS mnemo_english mnemo_io CLI11::CLI11)
 mnemo_test(test_english_synthesis SOURCES test_synthesis.cpp DEPS mnemo_english mnemo_synth)
 
@@ -17,3 +17,6 @@ mnemo_test(test_english_locatives SOURCES test_locatives.cpp DEPS mnemo_english)
 mnemo_test(test_english_pieces SOURCES test_pieces.cpp DEPS mnemo_english mnemo_synth mnemo_explicit)
 mnemo_test(test_english_ltl_spec SOURCES test_ltl_spec.cpp DEPS mnemo_english mnemo_synth)
 mnemo_test(test_english_group_locatives SOURCES test_group_locatives.cpp DEPS mnemo_english)
+mnemo_test(test_english_option_warnings SOURCES test_option_warnings.cpp ${CMAKE_SOURCE_DIR}/src/cli/cmd_compile.cpp
+  ${CMAKE_SOURCE_DIR}/src/cli/outputs.cpp ${CMAKE_SOURCE_DIR}/src/cli/load_spec.cpp
+  DEPS mnemo_english mnemo_io CLI11::CLI11)

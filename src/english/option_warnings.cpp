@@ -1,0 +1,74 @@
+#include "english/option_warnings.hpp"
+
+#include <algorithm>
+
+namespace mnemo::english {
+
+namespace {
+
+Diagnostic at_option(const ltlmop::SpecFile& file, const std::string& key, Severity severity, std::string message,
+                     std::vector<std::string> notes) {
+  auto it = file.compile_option_where.find(key);
+  SourceLocation where = it != file.compile_option_where.end() ? it->second : SourceLocation::whole_file(file.path);
+  return {severity, where, std::move(message), std::move(notes)};
+}
+
+}  // namespace
+
+const std::vector<std::string>& known_compile_options() {
+  static const std::vector<std::string> known = {"parser",    "decompose", "use_region_bit_encoding", "convexify",
+                                                 "fastslow",  "synthesizer", "symbolic"};
+  return known;
+}
+
+std::optional<bool> option_flag(const std::string& value) {
+  if (value == "True" || value == "true" || value == "1") return true;
+  if (value == "False" || value == "false" || value == "0") return false;
+  return std::nullopt;
+}
+
+std::vector<Diagnostic> option_warnings(const ltlmop::SpecFile& file) {
+  std::vector<Diagnostic> out;
+  for (const auto& [key, value] : file.compile_options) {
+    const auto& known = known_compile_options();
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      std::vector<std::string> notes;
+      if (auto close = closest_name(key, known); !close.empty()) notes.push_back("did you mean '" + close + "'?");
+      notes.push_back("LTLMoP's options: parser, decompose, use_region_bit_encoding, convexify, fastslow, synthesizer, symbolic");
+      out.push_back(at_option(file, key, Severity::Warning, "unknown compile option '" + key + "' is ignored", notes));
+      continue;
+    }
+    if (key == "parser") continue;  // an unknown grammar is an error (english/compile.cpp)
+    if (key == "synthesizer") {
+      out.push_back(at_option(file, key, Severity::Note, "'synthesizer: " + value + "' is accepted and not used",
+                              {"mnemo synthesizes with its own GR(1) solver (BuDDy) whatever the option says"}));
+      continue;
+    }
+    std::optional<bool> flag = option_flag(value);
+    if (!flag) {
+      out.push_back(at_option(file, key, Severity::Warning, "'" + key + ": " + value + "' is not True or False; the default is kept",
+                              {"write '" + key + ": True' or '" + key + ": False'"}));
+      continue;
+    }
+    if (key == "symbolic") {
+      out.push_back(at_option(file, key, Severity::Note, "'symbolic: " + value + "' is accepted and not used",
+                              {"choose a symbolic controller on the command line: 'mnemo synth --symbolic', 'simulate --symbolic'"}));
+    } else if (key == "use_region_bit_encoding" && !*flag) {
+      out.push_back(at_option(file, key, Severity::Warning,
+                              "'use_region_bit_encoding: False' is not implemented: the regions are encoded on bits",
+                              {"one proposition per region names the same positions as the bits: realizability is the same"}));
+    } else if (key == "convexify" && *flag) {
+      out.push_back(at_option(file, key, Severity::Warning, "'convexify: True' is not implemented: regions are not cut into convex pieces",
+                              {"a motion planner that needs convex regions has to cut them itself"}));
+    } else if (key == "fastslow" && *flag) {
+      out.push_back(at_option(file, key, Severity::Warning,
+                              "'fastslow: True' is not implemented: the task is synthesized with instantaneous actions",
+                              {"LTLMoP's fast-slow semantics (Raman, Piterman and Kress-Gazit, ICRA 2013) lets actions "
+                               "take time; mnemo's controllers assume every action and move completes in one step"}));
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Diagnostic& a, const Diagnostic& b) { return a.where.line < b.where.line; });
+  return out;
+}
+
+}  // namespace mnemo::english

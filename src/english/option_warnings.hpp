@@ -1,0 +1,42 @@
+// What mnemo does with each of LTLMoP's CompileOptions, said at the option's line: no option is
+// ignored in silence.
+//
+// LTLMoP's options (its project file's CompileOptions; specCompiler.py reads them):
+//   parser, decompose                      honoured (english/compile.hpp, english/regions.hpp);
+//   use_region_bit_encoding: True          honoured (the regions on bits, ltlmop/region_encoding.hpp);
+//   use_region_bit_encoding: False         a warning: one proposition per region is not built, the
+//                                          regions stay on bits (realizability is the same: the
+//                                          encodings are two names for the same positions);
+//   convexify: True                        a warning: regions are not cut into convex pieces;
+//   fastslow: True                         a warning: LTLMoP's fast-slow semantics (Raman, Piterman and
+//                                          Kress-Gazit, "Provably correct continuous control for
+//                                          high-level robot behaviors with actions of arbitrary
+//                                          execution durations", ICRA 2013) is not implemented: the
+//                                          task is synthesized with instantaneous actions and moves;
+//   synthesizer, symbolic                  a note: accepted, mnemo has one GR(1) solver (BuDDy) and
+//                                          chooses symbolic controllers on the command line;
+//   anything else                          a warning, with the closest known option.
+// A value that is not True/False for a Boolean option is a warning, and the default is kept.
+// Warnings never stop the compiler (they change no exit code); errors stay InputErrors.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diag/diagnostic.hpp"
+#include "ltlmop/spec_file.hpp"
+
+namespace mnemo::english {
+
+// The file's options that LTLMoP knows.
+const std::vector<std::string>& known_compile_options();
+
+// Warnings and notes for the file's CompileOptions, in file order (by line).
+std::vector<Diagnostic> option_warnings(const ltlmop::SpecFile& file);
+
+// A Boolean option's value as LTLMoP writes it (True/False, also true/false/1/0); nullopt for
+// anything else.
+std::optional<bool> option_flag(const std::string& value);
+
+}  // namespace mnemo::english

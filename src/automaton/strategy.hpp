@@ -18,14 +18,15 @@
 #include <utility>
 #include <vector>
 
+#include "diag/diagnostic.hpp"
+
 namespace mnemo {
 
-// An environment safety requirement as a controller knows it (a symbolic controller's file keeps
-// them), to name the one an input breaks: where it came from and its text.
-struct StrategyAssumption {
-  std::string file;
-  int line = 0, column = 0;
-  std::string text;
+// An environment safety assumption that next inputs break, in the user's words where it has them
+// (a symbolic controller's file keeps its assumptions; exec/monitor.hpp finds them in a spec).
+struct BrokenAssumption {
+  std::string requirement;  // the sentence's text, else the formula in infix
+  SourceLocation where;
 };
 
 class Strategy {
@@ -62,7 +63,7 @@ class Strategy {
   // The environment safety requirements that next inputs `inputs` from `state` break, where the
   // controller carries them (a symbolic one does; an explicit table does not: empty, and a caller
   // with the specification asks exec/monitor.hpp instead).
-  virtual std::vector<StrategyAssumption> broken_assumptions(int /*state*/, const std::vector<bool>& /*inputs*/) const {
+  virtual std::vector<BrokenAssumption> broken_assumptions(int /*state*/, const std::vector<bool>& /*inputs*/) const {
     return {};
   }
 

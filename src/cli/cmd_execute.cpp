@@ -23,7 +23,7 @@
 #include "cli/commands.hpp"
 #include "cli/controllers.hpp"
 #include "cli/load_spec.hpp"
-#include "formula/formula.hpp"
+#include "exec/monitor.hpp"
 
 namespace mnemo::cli {
 
@@ -41,34 +41,10 @@ struct ExecuteArgs {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// The env_trans requirements of a specification, for naming the ones an explicit table's inputs
-// break (a symbolic controller names them itself): each evaluated on the state and the next inputs.
-class AssumptionCheck {
- public:
-  AssumptionCheck(const Gr1Spec& spec, const Strategy& strategy) : strategy_(strategy) {
-    for (const Requirement& r : spec[Part::EnvTrans])
-      checks_.push_back({CompiledFormula(r.formula), {r.where.file, r.where.line, r.where.column, r.where.text}});
-  }
-  std::vector<StrategyAssumption> broken(int state, const std::vector<bool>& inputs) const {
-    // The controller's columns are the specification's variables (read_controller checks it).
-    const std::vector<bool>& current = strategy_.valuation(state);
-    std::vector<bool> next = inputs;
-    next.resize(current.size(), false);
-    std::vector<StrategyAssumption> out;
-    for (const auto& [formula, where] : checks_)
-      if (!formula(current, next)) out.push_back(where);
-    return out;
-  }
-
- private:
-  const Strategy& strategy_;
-  std::vector<std::pair<CompiledFormula, StrategyAssumption>> checks_;
-};
-
 class StepServer {
  public:
-  StepServer(Strategy& strategy, const AssumptionCheck* check, std::ostream* trace)
-      : strategy_(strategy), check_(check), trace_(trace), inputs_(strategy.num_inputs(), false) {}
+  StepServer(Strategy& strategy, const RuntimeMonitor* monitor, std::ostream* trace)
+      : strategy_(strategy), monitor_(monitor), trace_(trace), inputs_(strategy.num_inputs(), false) {}
 
   // Answers one request line.
   void answer(const std::string& line) {
@@ -106,12 +82,13 @@ class StepServer {
     }
     const std::vector<int> moves = strategy_.moves(*state_, inputs);
     if (moves.empty()) {
-      std::vector<StrategyAssumption> broken = strategy_.broken_assumptions(*state_, inputs);
-      if (broken.empty() && check_) broken = check_->broken(*state_, inputs);
+      std::vector<BrokenAssumption> broken = strategy_.broken_assumptions(*state_, inputs);
+      if (broken.empty() && monitor_) broken = monitor_->broken_assumptions(*state_, inputs);
       Json list = Json::array();
-      for (const StrategyAssumption& a : broken) {
-        Json one{{"text", a.text}};
-        if (!a.file.empty()) one["where"] = a.line > 0 ? fmt::format("{}:{}", a.file, a.line) : a.file;
+      for (const BrokenAssumption& a : broken) {
+        Json one{{"text", a.requirement}};
+        if (!a.where.file.empty())
+          one["where"] = a.where.line > 0 ? fmt::format("{}:{}", a.where.file, a.where.line) : a.where.file;
         list.push_back(one);
       }
       Json out{{"error", "no move accepts these inputs: the environment broke its safety assumption"},
@@ -163,7 +140,7 @@ class StepServer {
   }
 
   Strategy& strategy_;
-  const AssumptionCheck* check_;
+  const RuntimeMonitor* monitor_;
   std::ostream* trace_;
   std::optional<int> state_;
   long step_ = 0;
@@ -176,15 +153,16 @@ int run_execute(const ExecuteArgs& args) {
   if (!args.spec.empty()) spec = load_spec(args.spec);
   RunnableController controller = read_controller(args.controller, spec ? &spec->spec : nullptr);
   Strategy& strategy = *controller.strategy;
-  std::unique_ptr<AssumptionCheck> check;
-  if (spec) check = std::make_unique<AssumptionCheck>(spec->spec, strategy);
+  // An explicit table does not carry its assumptions: the specification names the broken ones.
+  std::optional<RuntimeMonitor> monitor;
+  if (spec) monitor.emplace(spec->spec, strategy);
   std::ofstream trace_file;
   if (!args.trace.empty()) {
     // Written line by line as the steps come, so that a server stopped at any time leaves its trace.
     trace_file.open(args.trace, std::ios::trunc);
     if (!trace_file) throw InputError(SourceLocation::whole_file(args.trace), "cannot write the trace file");
   }
-  StepServer server(strategy, check.get(), args.trace.empty() ? nullptr : &trace_file);
+  StepServer server(strategy, monitor ? &*monitor : nullptr, args.trace.empty() ? nullptr : &trace_file);
   const double load_seconds = seconds_since(load_start);
   if (args.env == "random") {
     std::mt19937_64 rng(args.seed);

@@ -29,12 +29,6 @@ struct Violation {
   std::string states;       // both valuations in words ("truck=1 m_truck=0 ...")
 };
 
-// An environment safety assumption that a reading breaks, in the user's words where it has them.
-struct BrokenAssumption {
-  std::string requirement;  // the sentence's text, else the formula in infix
-  SourceLocation where;
-};
-
 class RuntimeMonitor {
  public:
   // Columns are matched by name; throws std::invalid_argument when a proposition of the spec is not

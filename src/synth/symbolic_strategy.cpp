@@ -79,7 +79,7 @@ SymbolicStrategy::SymbolicStrategy(const SymbolicController& c)
     goals_.push_back(std::move(goal));
   }
   for (const SymbolicAssumption& a : c.assumptions)
-    assumptions_.push_back({StrategyAssumption{a.file, a.line, a.column, a.text}, built.at(a.root)});
+    assumptions_.push_back({BrokenAssumption{a.text, SourceLocation{a.file, a.line, a.column, 1, a.text}}, built.at(a.root)});
   const bdd env_init = built.at(c.env_init), sys_init = built.at(c.sys_init);
   // Extraction's initial states (strategy_extraction.cpp): robotics, every state of both; standard,
   // per initial input the least outputs of sys_init & Z.
@@ -208,9 +208,9 @@ std::optional<std::vector<bool>> SymbolicStrategy::random_inputs(int state, std:
   return inputs;
 }
 
-std::vector<StrategyAssumption> SymbolicStrategy::broken_assumptions(int state, const std::vector<bool>& inputs) const {
+std::vector<BrokenAssumption> SymbolicStrategy::broken_assumptions(int state, const std::vector<bool>& inputs) const {
   const State& s = states_.at(static_cast<std::size_t>(state));
-  std::vector<StrategyAssumption> broken;
+  std::vector<BrokenAssumption> broken;
   for (const auto& [assumption, f] : assumptions_) {
     BDD node = f.id();
     while (node > 1) {

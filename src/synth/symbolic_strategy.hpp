@@ -46,7 +46,7 @@ class SymbolicStrategy : public Strategy {
                            const std::vector<int>& prefer_false) override;
   std::vector<int> moves(int state, const std::vector<bool>& inputs) override;
   std::optional<std::vector<bool>> random_inputs(int state, std::mt19937_64& rng) override;
-  std::vector<StrategyAssumption> broken_assumptions(int state, const std::vector<bool>& inputs) const override;
+  std::vector<BrokenAssumption> broken_assumptions(int state, const std::vector<bool>& inputs) const override;
   const char* kind() const override { return "symbolic"; }
 
   std::size_t goal(int state) const { return states_.at(static_cast<std::size_t>(state)).goal; }
@@ -81,7 +81,7 @@ class SymbolicStrategy : public Strategy {
   std::vector<GoalStrategy> goals_;
   std::vector<std::vector<bdd>> next_y_;                // [j][r]
   std::vector<std::vector<std::vector<bdd>>> next_x_;  // [j][r][i]
-  std::vector<std::pair<StrategyAssumption, bdd>> assumptions_;
+  std::vector<std::pair<BrokenAssumption, bdd>> assumptions_;
   bddPair* to_next_ = nullptr;
   std::deque<State> states_;  // a deque: valuation() hands out references that must stay valid
   std::map<std::pair<std::vector<bool>, std::size_t>, int> index_;

@@ -151,6 +151,18 @@ TEST(LtlSpec, TheExampleTaskSynthesizesAndExplains) {
   EXPECT_NE(words.find("system liveness: GF (check_in_desk)"), std::string::npos) << words;
 }
 
+// The example of docs/grammar.md's "parser: ltl" section.
+TEST(LtlSpec, TheGrammarDocsExampleCompilesAndIsRealizable) {
+  CompiledTask t = compile_task(std::string(MNEMO_SOURCE_DIR) + "/examples/grammar/ltl.spec");
+  EXPECT_EQ(t.grammar, Grammar::Ltl);
+  EXPECT_EQ(t.sentences.size(), 8u);
+  EXPECT_TRUE(t.warnings.empty());
+  EXPECT_EQ(t.spec[Part::EnvInit].size(), 2u);
+  EXPECT_EQ(t.spec[Part::EnvLiveness].size(), 1u);
+  EXPECT_EQ(t.spec[Part::SysLiveness].size(), 2u);
+  EXPECT_TRUE(realizable(t));
+}
+
 TEST(LtlSpec, RegionBitsMayBeNamed) {
   TaskDir dir;
   CompiledTask t = compile_task(dir.write("bits.spec", {"----", "[]<>(s.bit0)", "[]<>(kitchen)"}, "ltl"));

@@ -345,7 +345,10 @@ BestPlay best_play(SentenceGame& game, const Counterstrategy& cs, int goal, std:
   BestPlay play;
   play.goal = goal;
   play.start = player.start_citations();
-  if (a.initial.empty()) return play;
+  if (a.initial.empty()) {
+    play.no_start = true;
+    return play;
+  }
   std::vector<Valuation> starts;
   for (int s : a.initial) starts.push_back(valuation(s));
   const int first_goal = pursued(a.initial.front());
@@ -431,7 +434,10 @@ BestPlay best_passive_run(SentenceGame& game, int goal, std::size_t max_steps) {
   };
   Valuation move;
   std::vector<Valuation> answers;
-  if (!least_move(none, true, move, answers)) return play;
+  if (!least_move(none, true, move, answers)) {
+    play.no_start = true;
+    return play;
+  }
   PlayStep first;
   first.goal = goal;
   first.valuation = answers[player.choose(goal, none, answers)];

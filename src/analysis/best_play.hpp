@@ -47,6 +47,7 @@ struct BestPlay {
   bool passive = false;              // the environment passive (sys-liveness-unsat)
   int goal = -1;                     // the blamed goal: an index into spec[SysLiveness]; -1: none
   std::vector<Citation> start;       // the initial conditions that placed the robot
+  bool no_start = false;             // the initial conditions leave the robot no start at all
   std::vector<PlayStep> steps;       // steps[0] is the start
   int loop_start = -1;               // the last step is steps[loop_start] again: the loop
   bool dead_end = false;             // after its last step the robot has no answer at all

@@ -89,8 +89,10 @@ std::vector<std::string> tell_play(const Problem& problem, const BestPlay& play)
   Teller t(problem);
   const std::string robot = t.is_task() ? "the robot" : "the system";
   if (play.steps.empty()) {
-    story.push_back(play.truncated ? "(too many outputs to tell a play)"
-                                   : robot + " has no initial state its initial condition allows for the environment's start");
+    std::string line = play.truncated ? "(too many outputs to tell a play)"
+                                      : robot + " has no initial state its initial condition allows for the environment's start";
+    if (!play.start.empty()) line += " (" + join(words_of(play.start), "and") + ")";
+    story.push_back(line);
     return story;
   }
   const PlayStep& first = play.steps.front();

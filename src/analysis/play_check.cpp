@@ -1,6 +1,7 @@
 #include "analysis/play_check.hpp"
 
 #include <algorithm>
+#include <functional>
 
 #include "formula/formula.hpp"
 
@@ -18,14 +19,37 @@ std::vector<CompiledFormula> compile(const Gr1Spec& spec, Part p) {
   return out;
 }
 
+// Every valuation of `vars` over base, passed to visit until it returns true; whether it did.
+bool any_assignment(std::vector<bool> base, const std::vector<int>& vars, const std::function<bool(const std::vector<bool>&)>& visit) {
+  for (unsigned long m = 0; m < (1UL << vars.size()); ++m) {
+    for (std::size_t k = 0; k < vars.size(); ++k) base[static_cast<std::size_t>(vars[k])] = (m >> k) & 1;
+    if (visit(base)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
-PlayCheck check_play(const Gr1Spec& spec, const BestPlay& play, const Controller* cs, int goal) {
+PlayCheck check_play(const Gr1Spec& spec, const BestPlay& play, const Controller* cs, int goal, InitSemantics semantics) {
   auto fail = [](std::string why) { return PlayCheck{false, std::move(why)}; };
   const auto env_init = compile(spec, Part::EnvInit), sys_init = compile(spec, Part::SysInit);
   const auto env_trans = compile(spec, Part::EnvTrans), sys_trans = compile(spec, Part::SysTrans);
   const std::size_t n = static_cast<std::size_t>(spec.num_vars());
   const std::vector<bool> none(n, false);
+  if (play.no_start) {
+    if (!play.steps.empty()) return fail("a play with no start has steps");
+    const std::vector<int> inputs = spec.inputs(), outputs = spec.outputs();
+    if (inputs.size() + outputs.size() > 20) return {};
+    const bool startable = semantics == InitSemantics::Robotics
+        ? any_assignment(none, inputs, [&](const std::vector<bool>& x) {
+            return any_assignment(x, outputs, [&](const std::vector<bool>& v) { return all_hold(env_init, v, none) && all_hold(sys_init, v, none); });
+          })
+        : !any_assignment(none, inputs, [&](const std::vector<bool>& x) {
+            return all_hold(env_init, x, none) &&
+                   !any_assignment(x, outputs, [&](const std::vector<bool>& v) { return all_hold(sys_init, v, none); });
+          });
+    return startable ? fail("the play says there is no start, but the system has one") : PlayCheck{};
+  }
   if (play.steps.empty()) return play.truncated ? PlayCheck{} : fail("the play has no start");
   const auto& steps = play.steps;
   for (const auto& s : steps)

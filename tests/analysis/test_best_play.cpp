@@ -77,7 +77,7 @@ void expect_a_believable_play(const Problem& p, const Explanation& e) {
   ASSERT_TRUE(e.counterstrategy);
   const CounterstrategyCheck cs_check = check_counterstrategy(p.spec, e.counterstrategy->automaton, p.semantics);
   EXPECT_TRUE(cs_check.ok) << cs_check.problem;
-  const PlayCheck check = check_play(p.spec, play, play.passive ? nullptr : &e.counterstrategy->automaton, named_goal(play));
+  const PlayCheck check = check_play(p.spec, play, play.passive ? nullptr : &e.counterstrategy->automaton, named_goal(play), p.semantics);
   EXPECT_TRUE(check.ok) << check.problem << "\n" << story;
   EXPECT_TRUE(play.dead_end || play.loop_start >= 0) << story;
   if (play.loop_start >= 0) {
@@ -140,6 +140,27 @@ TEST(BestPlay, MemoryThatBlocksNamesItsSentence) {
   EXPECT_NE(story.find("goes to lab"), std::string::npos) << story;
   EXPECT_NE(story.find("the robot has visited lab at least once, so line 25 forbids lab from now on"), std::string::npos) << story;
   EXPECT_NE(story.find("never achieves 'Repeatedly visit lab' (line 26)"), std::string::npos) << story;
+}
+
+TEST(BestPlay, TheCheckerIsNoRubberStamp) {
+  Problem p = load_problem(kData + "lab_once.spec");
+  Explanation e = explain(p);
+  ASSERT_TRUE(e.best_play);
+  const int goal = named_goal(*e.best_play);
+  ASSERT_TRUE(check_play(p.spec, *e.best_play, nullptr, goal, p.semantics).ok);
+  // A step in the lab again, which line 25 forbids.
+  BestPlay back = *e.best_play;
+  ASSERT_GE(back.steps.size(), 4u);
+  back.steps.back().valuation = back.steps[2].valuation;
+  EXPECT_FALSE(check_play(p.spec, back, nullptr, goal, p.semantics).ok);
+  // No loop at the end.
+  BestPlay open = *e.best_play;
+  open.steps.pop_back();
+  EXPECT_FALSE(check_play(p.spec, open, nullptr, goal, p.semantics).ok);
+  // A loop said to keep a goal false that it meets: the first sentence's memory is set all along.
+  EXPECT_FALSE(check_play(p.spec, *e.best_play, nullptr, 0, p.semantics).ok);
+  // Against a counterstrategy: a play that is not its path.
+  EXPECT_FALSE(check_play(p.spec, *e.best_play, &e.counterstrategy->automaton, goal, p.semantics).ok);
 }
 
 class BestPlayFiles : public ::testing::Test {

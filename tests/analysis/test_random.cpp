@@ -2,6 +2,9 @@
 //   - unrealizable: the core alone is unrealizable and removing any one of its sentences makes it
 //     realizable; the counterstrategy is checked explicitly (counterstrategy_check.hpp): every play
 //     keeps the environment's assumptions and breaks a system safety or keeps a liveness false;
+//   - the told play (best_play.hpp) is a real play, checked explicitly (play_check.hpp): legal for
+//     both players, a path of the counterstrategy (or, for sys-liveness-unsat, of a passive
+//     environment) ending in a dead end or in a loop that keeps the named goal false;
 //   - realizable: never reported unrealizable, and no counterstrategy (LTLMoP #11 printed both
 //     "realizable" and "goal unrealizable"); at most an environment-side warning.
 #include <gtest/gtest.h>
@@ -10,6 +13,8 @@
 
 #include "analysis/counterstrategy_check.hpp"
 #include "analysis/explain.hpp"
+#include "analysis/play.hpp"
+#include "analysis/play_check.hpp"
 #include "explicit/explicit.hpp"
 
 namespace mnemo::analysis {
@@ -20,6 +25,7 @@ bool oracle(const Problem& p, const std::vector<bool>& keep) {
 }
 
 int mutations_checked = 0;
+int plays_checked = 0;
 
 void run(InitSemantics semantics, std::uint64_t seed, int count, int& unrealizable_seen) {
   std::mt19937_64 rng(seed);
@@ -58,6 +64,12 @@ void run(InitSemantics semantics, std::uint64_t seed, int count, int& unrealizab
     CounterstrategyCheck check = check_counterstrategy(p.spec, e.counterstrategy->automaton, semantics);
     EXPECT_TRUE(check.ok) << check.problem;
     EXPECT_FALSE(e.play.empty());
+    ASSERT_TRUE(e.best_play);
+    const PlayCheck play_check = check_play(p.spec, *e.best_play,
+                                            e.best_play->passive ? nullptr : &e.counterstrategy->automaton, named_goal(*e.best_play), semantics);
+    EXPECT_TRUE(play_check.ok) << play_check.problem << "\n" << explanation_text(p, e);
+    EXPECT_TRUE(e.best_play->no_start || e.best_play->dead_end || e.best_play->loop_start >= 0) << explanation_text(p, e);
+    ++plays_checked;
     // The checker is not a rubber stamp: dropping one of several answers of the system is caught.
     Controller mutated = e.counterstrategy->automaton;
     for (auto& state : mutated.states)
@@ -81,6 +93,7 @@ TEST(AnalysisRandom, RoboticsSemantics) {
   run(InitSemantics::Robotics, 5, 250, unrealizable);
   EXPECT_GT(unrealizable, 25);
   EXPECT_GT(mutations_checked, 0);
+  EXPECT_GT(plays_checked, 0);
 }
 
 }  // namespace

@@ -70,6 +70,13 @@ class Teller {
   std::set<int> bits_;
 };
 
+// Reasons are sentences of their own, with their own "and"s: set apart by semicolons.
+std::string reasons(const std::vector<Citation>& cs) {
+  std::string out;
+  for (const auto& c : cs) out += (out.empty() ? "" : "; ") + c.words;
+  return out;
+}
+
 std::vector<std::string> words_of(const std::vector<Citation>& cs) {
   std::vector<std::string> out;
   for (const auto& c : cs) out.push_back(c.words);
@@ -118,12 +125,12 @@ std::vector<std::string> tell_play(const Problem& problem, const BestPlay& play)
     else
       line += robot + " can only be " + t.place(s.valuation);
     line += " (" + t.distance(s.distance, s.goal) + ")";
-    if (!s.why.empty()) line += "; it cannot do better: " + join(words_of(s.why), "and");
+    if (!s.why.empty()) line += "; it cannot do better: " + reasons(s.why);
     story.push_back(line);
   }
   if (play.dead_end) {
     std::string line = t.senses(play.dead_end_move) + "; now " + robot + " has no move that keeps its safety: it has lost";
-    if (!play.dead_end_why.empty()) line += ": " + join(words_of(play.dead_end_why), "and");
+    if (!play.dead_end_why.empty()) line += ": " + reasons(play.dead_end_why);
     story.push_back(line);
   } else if (play.loop_start >= 0) {
     const std::string goal = t.goal_words(named_goal(play));

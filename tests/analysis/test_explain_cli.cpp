@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -96,6 +97,17 @@ TEST_F(ExplainCommand, JsonForTools) {
   EXPECT_EQ(j["core"][0]["line"], 10);
   EXPECT_EQ(j["core"][1]["line"], 11);
   EXPECT_EQ(j["counterstrategy"]["variables"], nlohmann::json::array({"a", "b"}));
+  // The told play, step by step: the start (a and b false), then the environment's a, where no
+  // answer is left (lines 10 and 11, both cited).
+  const auto& play = j["play_steps"];
+  ASSERT_EQ(play["steps"].size(), 1u) << play.dump();
+  EXPECT_EQ(play["steps"][0]["inputs"]["a"], false);
+  EXPECT_EQ(play["steps"][0]["outputs"]["b"], false);
+  EXPECT_TRUE(play["dead_end"].get<bool>());
+  EXPECT_EQ(play["dead_end_move"]["a"], true);
+  std::set<int> lines;
+  for (const auto& c : play["dead_end_cited"]) lines.insert(c["line"].get<int>());
+  EXPECT_EQ(lines, (std::set<int>{10, 11}));
   std::ifstream in(path("c.json"));
   auto written = nlohmann::json::parse(in);
   EXPECT_EQ(written["nodes"]["0"]["rank"], "(0,0)");

@@ -295,7 +295,8 @@ std::vector<LtlLine> read_ltl_spec(const std::vector<ltlmop::SpecLine>& lines, c
   for (std::size_t i = 0; i < lines.size() && split == lines.size(); ++i)
     if (is_dashes(without_comment(lines[i].text))) split = i;
   if (split == lines.size()) {
-    SourceLocation where = SourceLocation::whole_file(file);
+    SourceLocation where = lines.empty() ? SourceLocation::whole_file(file)
+                                         : SourceLocation{file, lines.front().line, 0, 1, lines.front().text};
     for (const auto& l : lines)
       if (!trim(without_comment(l.text)).empty()) {
         where = {file, l.line, 0, 1, l.text};

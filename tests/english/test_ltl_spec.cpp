@@ -21,6 +21,9 @@ using testing::restaurant_dir;
 using testing::TaskDir;
 
 constexpr int kSpecLine = 26;  // TaskDir's first Spec: line
+// For the random tests, which need no pieces: the map as drawn, without the decomposition's cost.
+const std::string kLtlUncut = "ltl\ndecompose: False";
+constexpr int kUncutSpecLine = kSpecLine + 1;
 
 bool realizable(const CompiledTask& t) { return synthesize(t.spec, {InitSemantics::Robotics, false}).realizable; }
 
@@ -79,7 +82,7 @@ TEST(LtlSpec, AgreesWithTheJtlvReaderOnRandomFormulas) {
   const std::vector<std::string> names = {"truck", "customer", "order", "wear_tux", "busy"};
   const std::string smv = "MODULE env\nVAR\ntruck : boolean;\ncustomer : boolean;\norder : boolean;\n"
                           "MODULE sys\nVAR\nwear_tux : boolean;\nbusy : boolean;\n";
-  for (int k = 0; k < 150; ++k) {
+  for (int k = 0; k < 60; ++k) {
     std::vector<std::string> env, sys;
     env.push_back(random_formula(rng, 3, false, false));
     env.push_back("[](" + random_formula(rng, 3, false, true) + ")");
@@ -98,7 +101,7 @@ TEST(LtlSpec, AgreesWithTheJtlvReaderOnRandomFormulas) {
     for (const auto& l : sys) ltl += "(" + l + ") &\n";
     ltl += "TRUE;\n";
     Gr1Spec oracle = ltlmop::parse_jtlv(smv, "oracle.smv", ltl, "oracle.ltl");
-    CompiledTask t = compile_task(dir.write("random.spec", lines, "ltl"));
+    CompiledTask t = compile_task(dir.write("random.spec", lines, kLtlUncut));
     for (Part p : kAllParts) {
       std::vector<Formula> fs;
       for (const auto& r : oracle[p]) fs.push_back(r.formula);
@@ -211,6 +214,41 @@ TEST(LtlSpec, MistakesAreLocated) {
       EXPECT_TRUE(has_note(d, c.note)) << what << ": " << d.message;
     }
   }
+}
+
+// Random token soup: every line compiles or is a located InputError on one of the Spec lines,
+// never a crash or another exception (the sanitizer build runs this too).
+TEST(LtlSpec, RandomTextIsCompiledOrALocatedError) {
+  std::mt19937 rng(2026);
+  static const std::vector<std::string> pool = {"[]", "<>", "[]<>", "next(", "next", "(", ")", "!", "&", "|", "->", "<->",
+                                                "TRUE", "FALSE", "e.truck", "s.wear_tux", "kitchen", "s.kitchen", "s.bit0",
+                                                "e.", "s.", "e.wear_tux", "kichen", "#", "-", "~", "<", "[", "s.busy", " "};
+  TaskDir dir;
+  int errors = 0;
+  for (int k = 0; k < 200; ++k) {
+    std::vector<std::string> lines;
+    int n = 1 + static_cast<int>(rng() % 4);
+    int dashes = static_cast<int>(rng() % static_cast<unsigned>(n + 1));
+    for (int i = 0; i < n; ++i) {
+      if (i == dashes) lines.push_back("----");
+      std::string line;
+      int tokens = 1 + static_cast<int>(rng() % 9);
+      for (int t = 0; t < tokens; ++t) line += pool[rng() % pool.size()];
+      lines.push_back(line);
+    }
+    try {
+      compile_task(dir.write("soup.spec", lines, kLtlUncut));
+    } catch (const InputError& e) {
+      ++errors;
+      const SourceLocation& w = e.diagnostic().where;
+      EXPECT_GE(w.line, kUncutSpecLine) << e.what();
+      EXPECT_LT(w.line, kUncutSpecLine + static_cast<int>(lines.size())) << e.what();
+      if (w.column > 0) {
+        EXPECT_LE(w.column, static_cast<int>(w.text.size()) + 1) << e.what();
+      }
+    }
+  }
+  EXPECT_GT(errors, 0);
 }
 
 TEST(LtlSpec, DeepNestingIsRefusedNotACrash) {

@@ -95,8 +95,10 @@ TEST(DecomposeCorpus, EveryMapWithLocativesOfItsOwnNames) {
       try {
         decompose(map, {between});
         locatives.push_back(between);
-      } catch (const InputError&) {
-        // an empty `between` for this pair; tested on its own below
+      } catch (const InputError& e) {
+        // Only an empty `between` for this pair (as test_random.cpp): any other error, a map Boost
+        // could not cut say, is a failure and not a pair to leave out.
+        EXPECT_NE(e.diagnostic().message.find("is empty"), std::string::npos) << e.diagnostic().message;
       }
     }
     Decomposition d = decompose(map, locatives);

@@ -118,7 +118,11 @@ TEST(RealMaps, EveryMoveBetweenNeighbouringPiecesStaysInTheTwoPieces) {
     decompose::Decomposition d;
     try {
       d = decompose::decompose(map, locatives);
-    } catch (const InputError&) {  // between the two is empty
+    } catch (const InputError& e) {
+      // Only an empty `between` of the two may be left out: another error (a map Boost could not
+      // cut) is a failure, not a reason to test less.
+      EXPECT_NE(e.diagnostic().message.find("between " + a + " and " + b + " is empty"), std::string::npos)
+          << e.diagnostic().message;
       locatives.pop_back();
       d = decompose::decompose(map, locatives);
     }

@@ -241,7 +241,7 @@ TEST(PiecesErrors, AnEmptyBetweenIsLocatedAtThePhrase) {
   EXPECT_EQ(e.where.line, TaskDir::spec_line() + 1);
   EXPECT_EQ(e.where.column, 7);
   EXPECT_EQ(e.where.length, 15);
-  EXPECT_NE(e.message.find("between a and b"), std::string::npos) << e.message;
+  EXPECT_NE(e.message.find("the region between a and b is empty"), std::string::npos) << e.message;
 }
 
 TEST(PiecesErrors, ARegionLeftWithoutAPieceIsLocatedAtItsDefinition) {
@@ -268,9 +268,15 @@ TEST(PiecesErrors, DecomposeFalseRejectsALocative) {
   }
   text.replace(text.find("parser: structured"), 18, "parser: structured\ndecompose: False");
   write_text(d, "e.spec", text);
+  // The error is this one, at the locative: any other error (the file misread once edited, say)
+  // would fail here rather than pass as "rejected".
   Diagnostic e = error_of(spec);
-  EXPECT_FALSE(e.message.empty());
-  EXPECT_GT(e.where.line, 0);
+  EXPECT_EQ(e.message, "'near r2' needs the map decomposed");
+  EXPECT_EQ(e.where.file, spec);
+  EXPECT_EQ(e.where.line, TaskDir::spec_line() + 1);  // decompose: False added one line above it
+  EXPECT_EQ(e.where.column, 7);
+  EXPECT_EQ(e.where.length, 7);  // "near r2"
+  EXPECT_TRUE(has_note(e, "decompose: False")) << (e.notes.empty() ? "" : e.notes[0]);
 }
 
 // ---- LTLMoP's grocery task ----

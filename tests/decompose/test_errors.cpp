@@ -163,6 +163,7 @@ TEST(DecomposeErrors, DecomposeFalseForbidsLocativesAndOverlaps) {
   InputError f = error_of(overlapping, {}, as_drawn);
   EXPECT_EQ(f.diagnostic().where.line, overlapping.regions[static_cast<std::size_t>(overlapping.find("d"))].where.line);
   EXPECT_NE(f.diagnostic().message.find("region 'd' overlaps region 'a'"), std::string::npos);
+  ASSERT_FALSE(f.diagnostic().notes.empty());
   EXPECT_NE(f.diagnostic().notes[0].find("decompose: False"), std::string::npos);
 
   // Without overlaps, the regions are the pieces as drawn, with no free space.

@@ -1,3 +1,7 @@
+// LTLMoP's JTLV pair (ltlmop/jtlv.hpp): the .ltl/.smv files mnemo writes are laid out as LTLMoP
+// writes them, read back as the same Boolean functions part by part (random specifications and
+// slugs' examples), and LTLMoP's own output reads; bad input is located, long chains do not nest
+// deeply, and names JTLV cannot read are refused.
 #include <cstdint>
 #include <filesystem>
 #include <random>
@@ -119,7 +123,7 @@ TEST(Jtlv, ReadsLtlmopsOwnOutput) {
   EXPECT_EQ(s[Part::EnvTrans].size(), 0u);
   EXPECT_EQ(s[Part::EnvLiveness].size(), 1u);
   EXPECT_EQ(s[Part::SysInit].size(), 1u);
-  EXPECT_EQ(s[Part::SysTrans].size(), 2u);
+  ASSERT_EQ(s[Part::SysTrans].size(), 2u);
   EXPECT_EQ(s[Part::SysLiveness].size(), 1u);
   EXPECT_EQ(s[Part::SysTrans][0].where.line, 15);
 }

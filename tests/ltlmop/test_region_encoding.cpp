@@ -1,3 +1,7 @@
+// The region bit encoding (ltlmop/region_encoding.hpp), as LTLMoP's use_region_bit_encoding: on
+// maps of k squares every code is distinct and codes past k-1 are forbidden, the boundary and
+// obstacles are no propositions, and on every corpus map the allowed moves are exactly the map's
+// adjacency (and staying), checked against LTLMoP's own slugsin for the firefighting example.
 #include <algorithm>
 #include <numeric>
 
@@ -95,6 +99,7 @@ TEST(RegionEncoding, CodesAreDistinctAndInvalidCodesForbidden) {
     for (const auto& r : spec[Part::SysTrans])
       if (r.where.line > 0) ++located;
     EXPECT_EQ(located, k);
+    ASSERT_FALSE(spec[Part::SysTrans].empty());
     EXPECT_EQ(spec[Part::SysTrans][0].where.line, 3);  // r0 is the file's third line
     EXPECT_EQ(spec[Part::SysInit].size(), (k == (1 << bits)) ? 0u : 1u);
   }

@@ -154,12 +154,15 @@ TEST(Extraction, SizeBoundIsExact) {
     Gr1Spec spec = random_spec(rng, shape);
     SynthesisResult full = synthesize(spec);
     if (!full.realizable) continue;
+    ASSERT_TRUE(full.controller);
     std::size_t size = full.controller->states.size();
     for (const ControllerState& s : full.controller->states) size += s.successors.size();
     if (size == 0) continue;  // no initial state (ENV_INIT false): nothing to bound
     SynthesisOptions bounded;
     bounded.max_controller_size = size;
-    EXPECT_EQ(synthesize(spec, bounded).controller->states.size(), full.controller->states.size());
+    const SynthesisResult at_bound = synthesize(spec, bounded);
+    ASSERT_TRUE(at_bound.controller);
+    EXPECT_EQ(at_bound.controller->states.size(), full.controller->states.size());
     bounded.max_controller_size = size - 1;
     try {
       synthesize(spec, bounded);

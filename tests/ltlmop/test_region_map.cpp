@@ -1,3 +1,7 @@
+// LTLMoP's maps (ltlmop/region_map.hpp): both layouts of Regions: (JSON and tab-separated rows)
+// read to the same regions, bad input is located and never crashes, adjacency from shared edges
+// equals an interval oracle on random partitions and LTLMoP's own Transitions on the corpus, and a
+// written map reads back the same.
 #include <algorithm>
 #include <random>
 #include <set>

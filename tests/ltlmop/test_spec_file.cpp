@@ -1,3 +1,6 @@
+// LTLMoP's task files (ltlmop/spec_file.hpp): every header is read, the Spec: text keeps each line
+// with its number (so diagnostics point at the true place), CRLF files read the same, malformed
+// lines are located, and every .spec of the corpus reads.
 #include <algorithm>
 
 #include <gtest/gtest.h>

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
+#include <tuple>
 
 #include "english/compile.hpp"
 #include "english/explain.hpp"
@@ -68,10 +70,79 @@ TEST(Restaurant, ExplicitListing3Compiles) {
   EXPECT_TRUE(t.memories.empty());
 }
 
+// Words separated by blanks, as the paper counts them.
+int words_of(const std::vector<std::string>& sentences) {
+  int n = 0;
+  for (const auto& s : sentences) {
+    std::istringstream in(s);
+    for (std::string w; in >> w;) ++n;
+  }
+  return n;
+}
+
+// The sentences of a compiled task, as written (without the full stop), in order.
+std::vector<std::string> texts_of(const CompiledTask& t) {
+  std::vector<std::string> out;
+  for (const auto& s : t.sentences) out.push_back(s.text);
+  return out;
+}
+
+// The paper (Sec. IV) says "139 words vs. 56" for Listing 3 against Listing 2. Those figures are
+// the listings' words as printed: the listings are the robot's task and nothing else, with no
+// initial condition and no assumption on the environment. Our files add two sentences no listing
+// has, the start of Example 1 ("Robot starts in entrance", Fig. 4) and the assumption that no order
+// is sensed in the kitchen (restaurant.spec argues it). So the count leaves out initial conditions
+// and sentences all of whose requirements are the environment's: this test checks, from the
+// listings' own text, that those are exactly the two added sentences and that what remains is the
+// listing, so the rule is the paper's and not fitted to the figure.
 TEST(Restaurant, WordCountsAreThePapers) {
-  // The paper: 56 words with implicit memory against 139 with explicit memory.
-  EXPECT_EQ(count_task_words(compile_task(restaurant_dir() + "/restaurant.spec")), 56);
-  EXPECT_EQ(count_task_words(compile_task(restaurant_dir() + "/restaurant_explicit.spec")), 139);
+  const std::vector<std::string> listing2 = {
+      "Go to check_in_desk",
+      "After the first time you have sensed truck, go to loading_dock",
+      "Only once you have visited loading_dock then do wear_tux from now on",
+      "Group dining_rooms is room1, room2, room3",
+      "After you have sensed customer then visit all dining_rooms until you are sensing order",
+      "After each time you have sensed order, go to kitchen"};
+  // Listing 3 as printed, but for its line 10, which says memo_dock where the customer's memory is
+  // meant (the dock's memory sends the robot to the dock); the file writes memo_customer, one word
+  // for one.
+  const std::vector<std::string> listing3 = {
+      "Do memo_check_in if and only if you are in check_in_desk or you were activating memo_check_in",
+      "Repeatedly visit memo_check_in",
+      "Do memo_truck if and only if you are sensing truck or you were activating memo_truck",
+      "Do memo_dock if and only if you are in loading_dock or you were activating memo_dock",
+      "If you are activating memo_truck then visit memo_dock",
+      "If you are activating memo_dock then do wear_tux",
+      "If you are not activating memo_dock then do not wear_tux",
+      "Do memo_customer if and only if (you are sensing customer or you were activating memo_customer) and you are "
+      "not sensing order",
+      "Group dining_rooms is room1, room2, room3",
+      "If you are activating memo_customer then visit all dining_rooms",
+      "Do memo_order if and only if (you are sensing order or you were activating memo_order) and you are not in "
+      "kitchen",
+      "If you are activating memo_order then visit kitchen"};
+  ASSERT_EQ(words_of(listing2), 56);
+  ASSERT_EQ(words_of(listing3), 139);
+
+  const std::string assumption = "If you were in kitchen then do not order";
+  for (const auto& [file, listing, start] :
+       std::vector<std::tuple<std::string, std::vector<std::string>, std::string>>{
+           {"restaurant.spec", listing2, "Robot starts in entrance"},
+           {"restaurant_explicit.spec", listing3, "Robot starts in entrance with false"}}) {
+    SCOPED_TRACE(file);
+    CompiledTask t = compile_task(restaurant_dir() + "/" + file);
+    // The file is the listing with the start before it and the assumption after it ...
+    std::vector<std::string> expected = listing;
+    expected.insert(expected.begin(), start);
+    expected.push_back(assumption);
+    ASSERT_EQ(texts_of(t), expected);
+    // ... which are an initial condition and a sentence of the environment's alone ...
+    EXPECT_EQ(t.sentences.front().form, Form::RobotStarts);
+    ASSERT_EQ(t.sentences.back().requirements.size(), 1u);
+    EXPECT_EQ(t.sentences.back().requirements[0].part, Part::EnvTrans);
+    // ... and the count is the listing's.
+    EXPECT_EQ(count_task_words(t), words_of(listing));
+  }
 }
 
 TEST(Restaurant, NoStayThereLeavesTheStaysOut) {

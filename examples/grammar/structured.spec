@@ -49,6 +49,8 @@ Do not light unless you are in office
 Group rooms is hall, kitchen, office
 Visit all rooms
 If you are in any rooms then do not beep
+Group spots is garden, between kitchen and office
+If you are in any spots then do beep
 
 busy is set on you are sensing bell and reset on you are in office
 light is toggled on you are sensing smoke and you are in near garden

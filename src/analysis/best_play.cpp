@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "formula/formula.hpp"
 
@@ -34,7 +35,6 @@ class Player {
   explicit Player(SentenceGame& game) : game_(game), p_(game.problem()), spec_(p_.spec) {
     inputs_ = spec_.inputs();
     outputs_ = spec_.outputs();
-    for (int b : p_.region_bits) region_bits_.insert(b);
     for (const auto& m : p_.memories) memory_words_[m.var] = m.remembers;
     for (Part part : {Part::EnvInit, Part::SysInit, Part::EnvTrans, Part::SysTrans})
       for (const auto& r : spec_[part]) compiled_[static_cast<std::size_t>(part)].emplace_back(r.formula);
@@ -115,18 +115,17 @@ class Player {
     return n;
   }
 
-  // The answer the robot takes: the closest to the goal, then the fewest outputs changed.
-  std::size_t choose(int goal, const Valuation& here, const std::vector<Valuation>& answers) {
+  // The answer the robot takes: the closest to `goal`, then to `second` (-2: none), then the one
+  // changing the fewest outputs.
+  std::size_t choose(int goal, int second, const Valuation& here, const std::vector<Valuation>& answers) {
     std::size_t best = 0;
-    long best_score = LONG_MAX;
-    int best_changes = INT_MAX;
+    std::tuple<long, long, int> best_key{LONG_MAX, LONG_MAX, INT_MAX};
     for (std::size_t k = 0; k < answers.size(); ++k) {
-      long s = score(distance(goal, answers[k]));
-      int c = output_changes(here, answers[k]);
-      if (s < best_score || (s == best_score && c < best_changes)) {
+      std::tuple<long, long, int> key{score(distance(goal, answers[k])), second < -1 ? 0 : score(distance(second, answers[k])),
+                                      output_changes(here, answers[k])};
+      if (key < best_key) {
         best = k;
-        best_score = s;
-        best_changes = c;
+        best_key = key;
       }
     }
     return best;
@@ -302,7 +301,6 @@ class Player {
   const Problem& p_;
   const Gr1Spec& spec_;
   std::vector<int> inputs_, outputs_;
-  std::set<int> region_bits_;
   std::map<int, std::string> memory_words_;
   std::array<std::vector<CompiledFormula>, 4> compiled_;  // EnvInit, SysInit, EnvTrans, SysTrans
   std::vector<CompiledFormula> goals_;
@@ -351,8 +349,8 @@ BestPlay best_play(SentenceGame& game, const Counterstrategy& cs, int goal, std:
   }
   std::vector<Valuation> starts;
   for (int s : a.initial) starts.push_back(valuation(s));
-  const int first_goal = pursued(a.initial.front());
-  int state = a.initial[player.choose(first_goal, starts.front(), starts)];
+  const int first_goal = goal >= 0 ? goal : pursued(a.initial.front());
+  int state = a.initial[player.choose(first_goal, pursued(a.initial.front()), starts.front(), starts)];
   PlayStep first;
   first.valuation = valuation(state);
   first.state = state;
@@ -364,7 +362,7 @@ BestPlay best_play(SentenceGame& game, const Counterstrategy& cs, int goal, std:
   for (std::size_t step = 0; step < max_steps; ++step) {
     const auto& succ = a.states[static_cast<std::size_t>(state)].successors;
     const Valuation here = valuation(state);
-    const int g = pursued(state);
+    const int g = goal >= 0 ? goal : pursued(state);
     if (succ.empty()) {
       play.dead_end = true;
       auto move = cs.dead_end_moves.find(state);
@@ -376,7 +374,7 @@ BestPlay best_play(SentenceGame& game, const Counterstrategy& cs, int goal, std:
     }
     std::vector<Valuation> answers;
     for (int s : succ) answers.push_back(valuation(s));
-    const std::size_t pick = player.choose(g, here, answers);
+    const std::size_t pick = player.choose(g, pursued(state), here, answers);
     PlayStep next;
     next.valuation = answers[pick];
     next.state = succ[pick];
@@ -440,7 +438,7 @@ BestPlay best_passive_run(SentenceGame& game, int goal, std::size_t max_steps) {
   }
   PlayStep first;
   first.goal = goal;
-  first.valuation = answers[player.choose(goal, none, answers)];
+  first.valuation = answers[player.choose(goal, -2, none, answers)];
   first.options = player.options(answers);
   first.distance = player.distance(goal, first.valuation);
   play.steps.push_back(first);
@@ -455,7 +453,7 @@ BestPlay best_passive_run(SentenceGame& game, int goal, std::size_t max_steps) {
     }
     PlayStep next;
     next.goal = goal;
-    next.valuation = answers[player.choose(goal, here, answers)];
+    next.valuation = answers[player.choose(goal, -2, here, answers)];
     next.options = player.options(answers);
     next.distance = player.distance(goal, next.valuation);
     next.stands_still = player.same_place(here, next.valuation);

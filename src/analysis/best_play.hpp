@@ -37,7 +37,7 @@ struct PlayStep {
   std::vector<bool> valuation;       // in spec variable order: the environment's move, the robot's answer
   int state = -1;                    // the counterstrategy's state (-1 in a passive run)
   std::vector<std::string> options;  // what the robot could choose: regions (tasks) or answers
-  int goal = -1;                     // the goal pursued in taking it (spec[SysLiveness] index)
+  int goal = -1;                     // the goal pursued first in taking it (spec[SysLiveness] index)
   int distance = -1;                 // to that goal, in the relaxed game; -1: out of reach
   bool stands_still = false;         // the same region (tasks) or the same outputs as before
   std::vector<Citation> why;         // why it could not do better
@@ -57,10 +57,11 @@ struct BestPlay {
   bool truncated = false;
 };
 
-// Against a counterstrategy the robot pursues, at each state, the goal the state's rank "(i,j)"
-// says the environment blocks from there (the layer's j), `goal` (the blamed one,
-// Classification::goals, or -1) where the rank names none; the passive run pursues `goal`. Needs
-// the game with every sentence selected.
+// goal: the blamed goal (Classification::goals), or -1 where none is blamed. Against a
+// counterstrategy the robot takes the answer closest to it, and among those the one closest to the
+// goal the state's rank "(i,j)" says the environment blocks from there (the layer's j), which it
+// pursues alone where no goal is blamed; the passive run pursues `goal`. Needs the game with every
+// sentence selected.
 BestPlay best_play(SentenceGame& game, const Counterstrategy& counterstrategy, int goal,
                    std::size_t max_steps = 40);
 BestPlay best_passive_run(SentenceGame& game, int goal, std::size_t max_steps = 40);

@@ -105,8 +105,10 @@ Explanation explain(const Problem& problem, const ExplainOptions& options) {
     // The robot pursues the blamed goal; against the counterstrategy, or, where even the
     // environment's help would not do, against a passive environment.
     const int goal = e.classification.goals.empty() ? -1 : e.classification.goals.front();
-    e.best_play = e.classification.cause == Cause::SysLivenessUnsat ? best_passive_run(game, goal)
-                                                                   : best_play(game, *e.counterstrategy, goal);
+    if (e.classification.cause == Cause::SysLivenessUnsat) e.best_play = best_passive_run(game, goal);
+    // Too many outputs to enumerate a passive environment's run: the counterstrategy's play is a
+    // loss all the same.
+    if (!e.best_play || (e.best_play->steps.empty() && e.best_play->truncated)) e.best_play = best_play(game, *e.counterstrategy, goal);
     e.play = tell_play(problem, *e.best_play);
     e.counterstrategy_seconds = seconds_since(start);
   }

@@ -2,3 +2,6 @@
 # with the built `mnemo` and prints what the document shows; README's exit codes match --help.
 mnemo_test(test_docs SOURCES doc_blocks.cpp test_docs.cpp test_exit_codes.cpp)
 add_dependencies(test_docs mnemo)
+# GCC 12 under ASan/UBSan sees a false 'maybe uninitialized' inside std::regex's std::function
+# (libstdc++'s own code, as for Boost in src/decompose); the Release build has no such warning.
+target_compile_options(test_docs PRIVATE -Wno-maybe-uninitialized)

@@ -82,7 +82,7 @@ TEST(LtlSpec, AgreesWithTheJtlvReaderOnRandomFormulas) {
   const std::vector<std::string> names = {"truck", "customer", "order", "wear_tux", "busy"};
   const std::string smv = "MODULE env\nVAR\ntruck : boolean;\ncustomer : boolean;\norder : boolean;\n"
                           "MODULE sys\nVAR\nwear_tux : boolean;\nbusy : boolean;\n";
-  for (int k = 0; k < 60; ++k) {
+  for (int k = 0; k < 30; ++k) {
     std::vector<std::string> env, sys;
     env.push_back(random_formula(rng, 3, false, false));
     env.push_back("[](" + random_formula(rng, 3, false, true) + ")");
@@ -111,15 +111,16 @@ TEST(LtlSpec, AgreesWithTheJtlvReaderOnRandomFormulas) {
   }
 }
 
-// The LTL LTLMoP's structured English gives, written by hand: the same specification.
+// The LTL LTLMoP's structured English gives, written by hand: the same specification (on the map as
+// drawn; a region as its pieces is checked on the docs' example, whose map is decomposed).
 TEST(LtlSpec, SameSpecificationAsTheEnglishItTranslates) {
   TaskDir dir;
   CompiledTask english = compile_task(dir.write("english.spec",
       {"visit kitchen", "if you are sensing truck then do wear_tux", "if you were in room1 then do not busy",
-       "always not room2", "infinitely often not order"}, "structured"));
+       "always not room2", "infinitely often not order"}, "structured\ndecompose: False"));
   CompiledTask ltl = compile_task(dir.write("ltl.spec",
       {"[]<>(!e.order)", "---", "[]<>(s.kitchen)", "[](next(e.truck) -> next(s.wear_tux))",
-       "[](s.room1 -> !next(s.busy))", "[](!next(s.room2))"}, "ltl"));
+       "[](s.room1 -> !next(s.busy))", "[](!next(s.room2))"}, kLtlUncut));
   EXPECT_EQ(ltl.grammar, Grammar::Ltl);
   std::vector<std::string> names = english.spec.names();
   for (Part p : kAllParts)

@@ -14,17 +14,7 @@ namespace {
 
 using nlohmann::json;
 
-// The JSON pointer of a member (RFC 6901 escaping), as the located reader keys its places. Built
-// with += because GCC 12 sees a false -Wrestrict in "/" + std::string.
-std::string member(std::string ptr, const std::string& key) {
-  ptr += '/';
-  for (char ch : key) {
-    if (ch == '~') ptr += "~0";
-    else if (ch == '/') ptr += "~1";
-    else ptr += ch;
-  }
-  return ptr;
-}
+using sim::member_pointer;
 
 std::string joined(const std::vector<std::string>& names) {
   std::string all;
@@ -53,7 +43,7 @@ class Reader {
     if (!v.is_object()) fail(ptr, "expected an object here");
     for (auto it = v.begin(); it != v.end(); ++it)
       if (std::find(keys.begin(), keys.end(), it.key()) == keys.end())
-        unknown_name(doc_.key_at(member(ptr, it.key())), "key", it.key(), keys);
+        unknown_name(doc_.key_at(member_pointer(ptr, it.key())), "key", it.key(), keys);
     return v;
   }
   double number(const std::string& ptr, const json& v, double min, bool strictly_above) const {
@@ -206,7 +196,7 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
                                "address", "command", "scenario", "time_scale", "speed", "timeout_s", "rate"});
   RobotConfig c;
   c.path = path;
-  for (auto it = top.begin(); it != top.end(); ++it) c.where[it.key()] = rd.key_at(member("", it.key()));
+  for (auto it = top.begin(); it != top.end(); ++it) c.where[it.key()] = rd.key_at(member_pointer("", it.key()));
   if (!top.contains("transport"))
     throw InputError(SourceLocation::whole_file(path), "no \"transport\"", {"expected \"transport\": \"rosbridge\", \"jsonl\" or \"sim\""});
   const std::string transport = rd.one_of("/transport", top["transport"], {"rosbridge", "jsonl", "sim"});
@@ -222,7 +212,7 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
       {"time_scale", {Transport::Sim}},         {"speed", {Transport::Sim}}};
   for (const auto& [key, transports] : owner)
     if (top.contains(key) && std::find(transports.begin(), transports.end(), c.transport) == transports.end())
-      throw InputError(rd.key_at(member("", key)), "\"" + key + "\" is not used by the " + transport + " transport");
+      throw InputError(rd.key_at(member_pointer("", key)), "\"" + key + "\" is not used by the " + transport + " transport");
 
   if (top.contains("url")) {
     c.url = rd.string("/url", top["url"]);
@@ -234,7 +224,7 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
     const json& m = top[key];
     if (!m.is_object()) rd.fail(ptr, "expected an object naming each proposition");
     for (auto it = m.begin(); it != m.end(); ++it) {
-      const std::string p = member(ptr, it.key());
+      const std::string p = member_pointer(ptr, it.key());
       if (std::string(key) == "sensors")
         c.sensors.push_back(read_sensor(rd, p, it.key(), it.value()));
       else

@@ -5,19 +5,16 @@
 
 namespace mnemo::sim {
 
-namespace {
-
-std::string pointer_escape(const std::string& key) {
-  std::string out;
+// Built with += because GCC 12 sees a false -Wrestrict in "/" + std::string.
+std::string member_pointer(std::string pointer, const std::string& key) {
+  pointer += '/';
   for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~') pointer += "~0";
+    else if (c == '/') pointer += "~1";
+    else pointer += c;
   }
-  return out;
+  return pointer;
 }
-
-}  // namespace
 
 class JsonReader {
  public:
@@ -73,7 +70,7 @@ class JsonReader {
       if (i_ >= s_.size() || s_[i_] != '"') fail("expected a quoted key");
       std::size_t key_at = i_;
       std::string key = string();
-      std::string member = ptr + "/" + pointer_escape(key);
+      std::string member = member_pointer(ptr, key);
       if (obj.contains(key)) throw InputError(out_.at_offset(key_at, static_cast<int>(i_ - key_at)), "duplicate key '" + key + "'");
       out_.keys_[member] = {key_at, static_cast<int>(i_ - key_at)};
       expect(':');

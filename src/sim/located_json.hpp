@@ -14,6 +14,10 @@
 
 namespace mnemo::sim {
 
+// The JSON pointer of member `key` of the value at `pointer` (RFC 6901: '~' and '/' escaped), as
+// LocatedJson keys its places.
+std::string member_pointer(std::string pointer, const std::string& key);
+
 class LocatedJson {
  public:
   // Throws InputError at the offending character on malformed JSON.

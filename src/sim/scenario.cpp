@@ -34,7 +34,7 @@ class Reader {
         std::string all;
         for (const auto& k : keys) all += (all.empty() ? "" : ", ") + k;
         notes.push_back("expected one of: " + all);
-        throw InputError(doc_.key_at(ptr + "/" + it.key()), "unknown key '" + it.key() + "'", notes);
+        throw InputError(doc_.key_at(member_pointer(ptr, it.key())), "unknown key '" + it.key() + "'", notes);
       }
     return v;
   }
@@ -163,9 +163,9 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     const json& m = top[key];
     if (!m.is_object()) rd.fail(ptr, "expected an object of names and true/false");
     for (auto it = m.begin(); it != m.end(); ++it) {
-      bool v = rd.boolean(ptr + "/" + it.key(), it.value());
+      bool v = rd.boolean(member_pointer(ptr, it.key()), it.value());
       (std::string(key) == "actions" ? sc.initial_actions : sc.initial_sensors)[it.key()] = v;
-      sc.name_where[std::string(key) + ":" + it.key()] = rd.key_at(ptr + "/" + it.key());
+      sc.name_where[std::string(key) + ":" + it.key()] = rd.key_at(member_pointer(ptr, it.key()));
     }
   }
   if (top.contains("events")) {

@@ -180,7 +180,7 @@ TEST(Scenario, StartInAnObstacleNamesIt) {
 TEST(Scenario, MalformedTextNeverCrashes) {
   const std::string good = R"({"duration": 5, "start": {"region": "r1"}, "events": [{"sensor": "truck", "at": 1.5, "value": true}, {"sensor": "order", "random": {"mean_gap": 2, "length": 0.1}}]})";
   std::mt19937_64 rng(1);
-  int errors = 0, unlocated_keys = 0;
+  int errors = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     std::string t = good;
     int edits = 1 + static_cast<int>(rng() % 3);
@@ -200,12 +200,6 @@ TEST(Scenario, MalformedTextNeverCrashes) {
       // its end for "ends too early"), and a message.
       const Diagnostic& d = e.diagnostic();
       SCOPED_TRACE(t);
-      // A known fault, not fixed here: an unknown key holding '~' or '/' is looked up as a JSON
-      // pointer without escaping them (src/sim/scenario.cpp), so its error names no line.
-      if (d.message.rfind("unknown key '", 0) == 0 && d.message.find_first_of("~/") != std::string::npos) {
-        ++unlocated_keys;
-        continue;
-      }
       EXPECT_EQ(d.where.file, "m.json");
       EXPECT_FALSE(d.message.empty());
       std::vector<std::string> lines{""};
@@ -221,8 +215,18 @@ TEST(Scenario, MalformedTextNeverCrashes) {
     }
   }
   EXPECT_GT(errors, 1000);
-  EXPECT_LT(unlocated_keys, errors / 20);
   EXPECT_THROW(parse_scenario(std::string(100000, '['), "deep.json"), InputError);
+}
+
+TEST(Scenario, AnUnknownKeyWithASlashOrTildeIsLocatedAtItsLine) {
+  try {
+    parse_scenario("{\"duration\": 5,\n  \"a/b~c\": 1}", "k.json");
+    FAIL() << "accepted an unknown key";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostic().message, "unknown key 'a/b~c'");
+    EXPECT_EQ(e.diagnostic().where.line, 2);
+    EXPECT_EQ(e.diagnostic().where.column, 3);
+  }
 }
 
 TEST(LocatedJson, ReadsWhatNlohmannReads) {

@@ -26,6 +26,7 @@ Problem problem_from_task(english::CompiledTask task) {
       if (r.origin >= 0 && r.origin <= largest) r.origin = renumber[static_cast<std::size_t>(r.origin)];
       else r.origin = -1;
   p.regions = task.regions;
+  p.warnings = std::move(task.warnings);
   for (const auto& m : task.memories) {
     std::string words = m.remembers;
     if (words.rfind("that ", 0) == 0) words = words.substr(5);

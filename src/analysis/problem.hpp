@@ -37,6 +37,8 @@ struct Problem {
     std::string remembers;
   };
   std::vector<Memory> memories;
+  // What the compiler said on the way (english/option_warnings.hpp), for the face to print.
+  std::vector<Diagnostic> warnings;
 
   int num_sentences() const { return static_cast<int>(sentences.size()); }
   // The region a valuation is in, "" when the task has no regions or the code names none.

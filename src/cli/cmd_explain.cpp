@@ -10,6 +10,7 @@
 
 #include "analysis/explain.hpp"
 #include "cli/commands.hpp"
+#include "cli/load_spec.hpp"
 #include "io/aut.hpp"
 #include "io/controller_json.hpp"
 #include "io/text_file.hpp"
@@ -28,6 +29,7 @@ struct ExplainArgs {
 
 int run_explain(const ExplainArgs& args) {
   analysis::Problem problem = analysis::load_problem(args.spec);
+  report_warnings(problem.warnings);  // as compile and synth do: no CompileOption ignored in silence
   problem.semantics = chosen_semantics(args.semantics, problem.semantics);
   analysis::ExplainOptions options;
   options.find_core = !args.no_core;

@@ -8,6 +8,6 @@ target_link_libraries(bench_core PRIVATE mnemo_analysis)
 target_compile_definitions(bench_core PRIVATE MNEMO_SHARED_DIR="${MNEMO_SHARED_DIR}")
 # The explain subcommand's own file, driven through CLI11 without the rest of the command line.
 mnemo_test(test_analysis_cli SOURCES test_explain_cli.cpp ${CMAKE_SOURCE_DIR}/src/cli/cmd_explain.cpp
-  DEPS mnemo_analysis CLI11::CLI11)
+  ${CMAKE_SOURCE_DIR}/src/cli/load_spec.cpp DEPS mnemo_analysis CLI11::CLI11)
 # The told play: real, a best effort, and citing the core (issue 22).
 mnemo_test(test_analysis_best_play SOURCES test_best_play.cpp DEPS mnemo_analysis)

@@ -134,6 +134,35 @@ TEST_F(ExplainCommand, BadInputIsLocated) {
   EXPECT_THROW(run({write("x.txt", "")}, out), InputError);
 }
 
+// No CompileOption is ignored in silence (issue #20): explain says what compile and synth say, on
+// standard error, and the verdict and exit code stay those of the task.
+TEST_F(ExplainCommand, ACompileOptionNotImplementedIsAWarningAtItsLine) {
+  const std::string data = std::string(MNEMO_SOURCE_DIR) + "/tests/analysis/data/";
+  std::filesystem::copy_file(data + "wing.regions", path("wing.regions"));
+  std::ifstream in(data + "no_pharmacy.spec");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string spec_text = text.str();
+  const std::string options = "CompileOptions:\n";
+  spec_text.insert(spec_text.find(options) + options.size(), "fastslow: True\n");
+  std::string spec = write("t.spec", spec_text);
+  std::ostringstream err;
+  std::streambuf* old = std::cerr.rdbuf(err.rdbuf());
+  std::string out;
+  int code = -1;
+  try {
+    code = run({spec, "--no-core"}, out);
+  } catch (...) {
+    std::cerr.rdbuf(old);
+    throw;
+  }
+  std::cerr.rdbuf(old);
+  EXPECT_EQ(code, 1);
+  EXPECT_NE(out.find("RESULT: unrealizable"), std::string::npos) << out;
+  EXPECT_NE(err.str().find(spec + ":8:1: warning:"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("fastslow"), std::string::npos) << err.str();
+}
+
 TEST(UnrealizabilityReport, ForSynth) {
   Gr1Spec spec = parse_slugsin(kUnrealizable, "u.slugsin");
   std::string report = unrealizability_report(spec, InitSemantics::Standard);

@@ -436,11 +436,16 @@ BestPlay best_passive_run(SentenceGame& game, int goal, std::size_t max_steps) {
     play.no_start = true;
     return play;
   }
-  PlayStep first;
-  first.goal = goal;
-  first.valuation = answers[player.choose(goal, -2, none, answers)];
-  first.options = player.options(answers);
-  first.distance = player.distance(goal, first.valuation);
+  // The robot's best answer among `answers`, the environment having moved from `here`.
+  auto best_answer = [&](const Valuation& here) {
+    PlayStep s;
+    s.goal = goal;
+    s.valuation = answers[player.choose(goal, -2, here, answers)];
+    s.options = player.options(answers);
+    s.distance = player.distance(goal, s.valuation);
+    return s;
+  };
+  PlayStep first = best_answer(none);
   play.steps.push_back(first);
   std::map<Valuation, std::size_t> seen{{first.valuation, 0}};
   for (std::size_t step = 0; step < max_steps; ++step) {
@@ -451,11 +456,7 @@ BestPlay best_passive_run(SentenceGame& game, int goal, std::size_t max_steps) {
       if (!move.empty()) play.dead_end_why = player.why_not_better(goal, here, move, nullptr);
       return play;
     }
-    PlayStep next;
-    next.goal = goal;
-    next.valuation = answers[player.choose(goal, -2, here, answers)];
-    next.options = player.options(answers);
-    next.distance = player.distance(goal, next.valuation);
+    PlayStep next = best_answer(here);
     next.stands_still = player.same_place(here, next.valuation);
     next.why = player.why_not_better(goal, here, next.valuation, &next.valuation);
     play.steps.push_back(std::move(next));

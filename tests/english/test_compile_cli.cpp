@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cli/commands.hpp"
 #include "diag/diagnostic.hpp"
 #include "io/slugsin.hpp"
 #include "ltlmop/jtlv.hpp"
@@ -14,30 +13,19 @@
 #include "english/compile.hpp"
 #include "io/text_file.hpp"
 #include "english/decomposed_files.hpp"
+#include "compile_command.hpp"
 #include "task_files.hpp"
-
-namespace mnemo::cli {
-Command add_compile_command(CLI::App& parent);
-}
 
 namespace mnemo::english {
 namespace {
 
+using testing::run_compile;
 using testing::TaskDir;
-
-int run(std::vector<std::string> args) {
-  CLI::App app{"mnemo"};
-  cli::Command c = cli::add_compile_command(app);
-  args.insert(args.begin(), "compile");
-  std::reverse(args.begin(), args.end());  // CLI11 takes a vector in reverse order
-  app.parse(args);
-  return c.run();
-}
 
 TEST(CompileCommand, WritesSlugsinAndTheJtlvPair) {
   TaskDir d;
   std::string spec = testing::restaurant_dir() + "/restaurant.spec";
-  ASSERT_EQ(run({spec, "--slugsin", d.path("r.slugsin"), "--ltl", d.path("r.ltl"), "--smv", d.path("r.smv")}), 0);
+  ASSERT_EQ(run_compile({spec, "--slugsin", d.path("r.slugsin"), "--ltl", d.path("r.ltl"), "--smv", d.path("r.smv")}), 0);
   Gr1Spec back = read_slugsin(d.path("r.slugsin"));
   EXPECT_NE(back.find("m_order_kitchen"), std::nullopt);
   EXPECT_EQ(back.inputs().size(), 3u);
@@ -52,29 +40,29 @@ TEST(CompileCommand, BadInputWritesNoOutputFile) {
                                       std::string("Visit all rooms.")}) {
     SCOPED_TRACE(sentence);
     std::string spec = d.write("bad.spec", {"Go to kitchen.", sentence});
-    EXPECT_THROW(run({spec, "--slugsin", d.path("o.slugsin"), "--ltl", d.path("o.ltl"), "--smv", d.path("o.smv")}),
+    EXPECT_THROW(run_compile({spec, "--slugsin", d.path("o.slugsin"), "--ltl", d.path("o.ltl"), "--smv", d.path("o.smv")}),
                  InputError);
     EXPECT_FALSE(std::filesystem::exists(d.path("o.slugsin")));
     EXPECT_FALSE(std::filesystem::exists(d.path("o.ltl")));
     EXPECT_FALSE(std::filesystem::exists(d.path("o.smv")));
   }
   std::string missing = d.write("m.spec", {"Go to kitchen."}, "memory", "gone.regions");
-  EXPECT_THROW(run({missing, "--slugsin", d.path("o.slugsin")}), InputError);
+  EXPECT_THROW(run_compile({missing, "--slugsin", d.path("o.slugsin")}), InputError);
   EXPECT_FALSE(std::filesystem::exists(d.path("o.slugsin")));
 }
 
 TEST(CompileCommand, LtlWithoutSmvIsBadUsage) {
   TaskDir d;
-  EXPECT_THROW(run({testing::restaurant_dir() + "/restaurant.spec", "--ltl", d.path("x.ltl")}), InputError);
+  EXPECT_THROW(run_compile({testing::restaurant_dir() + "/restaurant.spec", "--ltl", d.path("x.ltl")}), InputError);
   EXPECT_FALSE(std::filesystem::exists(d.path("x.ltl")));
 }
 
 TEST(CompileCommand, GrammarAndNoStayThereOptions) {
   TaskDir d;
   std::string spec = d.write("g.spec", {"After each time you have sensed order, go to kitchen."}, "structured");
-  EXPECT_THROW(run({spec}), InputError);
-  ASSERT_EQ(run({spec, "--grammar", "memory", "--slugsin", d.path("with.slugsin")}), 0);
-  ASSERT_EQ(run({spec, "--grammar", "memory", "--no-stay-there", "--slugsin", d.path("without.slugsin")}), 0);
+  EXPECT_THROW(run_compile({spec}), InputError);
+  ASSERT_EQ(run_compile({spec, "--grammar", "memory", "--slugsin", d.path("with.slugsin")}), 0);
+  ASSERT_EQ(run_compile({spec, "--grammar", "memory", "--no-stay-there", "--slugsin", d.path("without.slugsin")}), 0);
   EXPECT_EQ(read_slugsin(d.path("with.slugsin"))[Part::SysTrans].size(),
             read_slugsin(d.path("without.slugsin"))[Part::SysTrans].size() + 1);
 }
@@ -94,7 +82,7 @@ TEST(CompileCommand, DecomposedWritesLtlmopsRegionMappingAndPiecesThatReadBack) 
   TaskDir d;
   std::string spec = overlap_task(d);
   std::filesystem::create_directories(d.path("out"));
-  ASSERT_EQ(run({spec, "--decomposed", d.path("out")}), 0);
+  ASSERT_EQ(run_compile({spec, "--decomposed", d.path("out")}), 0);
   CompiledTask task = compile_task(spec);
   const auto& dec = task.decomposition;
 
@@ -121,7 +109,7 @@ TEST(CompileCommand, DecomposedWritesLtlmopsRegionMappingAndPiecesThatReadBack) 
 
   // a second run rewrites the section instead of adding one, and compiles to the same mapping
   std::filesystem::copy_file(d.path("two.regions"), d.path("out/two.regions"));
-  ASSERT_EQ(run({d.path("out/two.spec"), "--decomposed", d.path("out")}), 0);
+  ASSERT_EQ(run_compile({d.path("out/two.spec"), "--decomposed", d.path("out")}), 0);
   ltlmop::SpecFile again = ltlmop::read_spec_file(d.path("out/two.spec"));
   EXPECT_EQ(again.region_mapping, back.region_mapping);
   EXPECT_EQ(again.spec.size(), back.spec.size());
@@ -130,10 +118,10 @@ TEST(CompileCommand, DecomposedWritesLtlmopsRegionMappingAndPiecesThatReadBack) 
 TEST(CompileCommand, DecomposedIntoAMissingFolderOrOnBadInputWritesNothing) {
   TaskDir d;
   std::string spec = overlap_task(d);
-  EXPECT_THROW(run({spec, "--decomposed", d.path("nowhere")}), InputError);
+  EXPECT_THROW(run_compile({spec, "--decomposed", d.path("nowhere")}), InputError);
   std::filesystem::create_directories(d.path("out"));
   std::string bad = d.write("bad.spec", {"Visit between a and cc."}, "structured", "two.regions");
-  EXPECT_THROW(run({bad, "--decomposed", d.path("out"), "--slugsin", d.path("out/bad.slugsin")}), InputError);
+  EXPECT_THROW(run_compile({bad, "--decomposed", d.path("out"), "--slugsin", d.path("out/bad.slugsin")}), InputError);
   EXPECT_TRUE(std::filesystem::is_empty(d.path("out")));
 }
 

@@ -6,18 +6,15 @@
 
 #include <filesystem>
 
-#include "cli/commands.hpp"
 #include "english/compile.hpp"
 #include "english/option_warnings.hpp"
+#include "compile_command.hpp"
 #include "task_files.hpp"
-
-namespace mnemo::cli {
-Command add_compile_command(CLI::App& parent);
-}
 
 namespace mnemo::english {
 namespace {
 
+using testing::run_compile;
 using testing::TaskDir;
 
 constexpr int kParserLine = 10;  // TaskDir's `parser:` line; the options given follow it
@@ -27,15 +24,6 @@ std::string task_with(const TaskDir& dir, const std::vector<std::string>& option
   std::string parser = "structured";
   for (const auto& o : options) parser += "\n" + o;
   return dir.write("options.spec", {"visit kitchen"}, parser);
-}
-
-int run_compile(std::vector<std::string> args) {
-  CLI::App app{"mnemo"};
-  cli::Command c = cli::add_compile_command(app);
-  args.insert(args.begin(), "compile");
-  std::reverse(args.begin(), args.end());  // CLI11 takes a vector in reverse order
-  app.parse(args);
-  return c.run();
 }
 
 TEST(OptionWarnings, LtlmopsDefaultsSayNothing) {

@@ -3,3 +3,4 @@ mnemo_library(mnemo_analysis
   SOURCES problem.cpp sentence_game.cpp game_checks.cpp classify.cpp core.cpp counterstrategy.cpp
           counterstrategy_check.cpp best_play.cpp play_check.cpp play.cpp explain.cpp
   DEPS mnemo_english mnemo_synth mnemo_io mnemo_gr1 nlohmann_json::nlohmann_json)
+add_subdirectory(checks)

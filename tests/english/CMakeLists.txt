@@ -20,3 +20,5 @@ mnemo_test(test_english_group_locatives SOURCES test_group_locatives.cpp DEPS mn
 mnemo_test(test_english_option_warnings SOURCES test_option_warnings.cpp ${CMAKE_SOURCE_DIR}/src/cli/cmd_compile.cpp
   ${CMAKE_SOURCE_DIR}/src/cli/outputs.cpp ${CMAKE_SOURCE_DIR}/src/cli/load_spec.cpp
   DEPS mnemo_english mnemo_io CLI11::CLI11)
+# Issue #21: the mission patterns' meaning against an explicit lasso oracle (the catalogue's LTL).
+mnemo_test(test_english_mission_meaning SOURCES test_mission_meaning.cpp lasso_oracle.cpp mission_patterns.cpp DEPS mnemo_english)

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "io/text_file.hpp"
+#include "sim/json_fields.hpp"
 #include "sim/located_json.hpp"
 
 namespace mnemo::robot {
@@ -16,85 +17,28 @@ using nlohmann::json;
 
 using sim::member_pointer;
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string all;
-  for (const auto& k : names) all += (all.empty() ? "" : ", ") + k;
-  return all;
+using sim::JsonFields;
+using sim::unknown_name;
+
+std::string topic(const JsonFields& rd, const std::string& ptr, const json& v) {
+  std::string t = rd.string(ptr, v);
+  if (t.find_first_of(" \t\n") != std::string::npos) rd.fail(ptr, "'" + t + "' is not a ROS name", {"expected e.g. \"/order\""});
+  return t;
 }
 
-[[noreturn]] void unknown_name(const SourceLocation& where, const std::string& what, const std::string& name,
-                               const std::vector<std::string>& known, std::vector<std::string> extra = {}) {
-  std::vector<std::string> notes = std::move(extra);
-  const std::string near = closest_name(name, known);
-  if (!near.empty()) notes.insert(notes.begin(), "did you mean '" + near + "'?");
-  notes.push_back(known.empty() ? "there is no " + what + " here" : "expected one of: " + joined(known));
-  throw InputError(where, "unknown " + what + " '" + name + "'", notes);
+Pose point(const JsonFields& rd, const std::string& ptr, const json& v) {
+  if (!v.is_array() || v.size() != 2) rd.fail(ptr, "expected a point [x, y]");
+  return {rd.any_number(ptr + "/0", v[0]), rd.any_number(ptr + "/1", v[1])};
 }
 
-// Typed access to the document, every failure located at the value (or key) at fault.
-class Reader {
- public:
-  explicit Reader(const sim::LocatedJson& doc) : doc_(doc) {}
 
-  [[noreturn]] void fail(const std::string& ptr, const std::string& message, std::vector<std::string> notes = {}) const {
-    throw InputError(doc_.at(ptr), message, std::move(notes));
-  }
-  const json& object(const std::string& ptr, const json& v, const std::vector<std::string>& keys) const {
-    if (!v.is_object()) fail(ptr, "expected an object here");
-    for (auto it = v.begin(); it != v.end(); ++it)
-      if (std::find(keys.begin(), keys.end(), it.key()) == keys.end())
-        unknown_name(doc_.key_at(member_pointer(ptr, it.key())), "key", it.key(), keys);
-    return v;
-  }
-  double number(const std::string& ptr, const json& v, double min, bool strictly_above) const {
-    if (!v.is_number()) fail(ptr, "expected a number");
-    const double d = v.get<double>();
-    if (d < min || (strictly_above && d <= min))
-      fail(ptr, "value " + v.dump() + " out of range",
-           {fmt::format("expected a number {} {:g}", strictly_above ? "above" : "at least", min)});
-    return d;
-  }
-  double any_number(const std::string& ptr, const json& v) const {
-    if (!v.is_number()) fail(ptr, "expected a number");
-    return v.get<double>();
-  }
-  bool boolean(const std::string& ptr, const json& v) const {
-    if (!v.is_boolean()) fail(ptr, "expected true or false");
-    return v.get<bool>();
-  }
-  std::string string(const std::string& ptr, const json& v) const {
-    if (!v.is_string() || v.get<std::string>().empty()) fail(ptr, "expected a non-empty string");
-    return v.get<std::string>();
-  }
-  std::string topic(const std::string& ptr, const json& v) const {
-    std::string t = string(ptr, v);
-    if (t.find_first_of(" \t\n") != std::string::npos) fail(ptr, "'" + t + "' is not a ROS name", {"expected e.g. \"/order\""});
-    return t;
-  }
-  std::string one_of(const std::string& ptr, const json& v, const std::vector<std::string>& allowed) const {
-    std::string s = string(ptr, v);
-    if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) unknown_name(doc_.at(ptr), "value", s, allowed);
-    return s;
-  }
-  Pose point(const std::string& ptr, const json& v) const {
-    if (!v.is_array() || v.size() != 2) fail(ptr, "expected a point [x, y]");
-    return {any_number(ptr + "/0", v[0]), any_number(ptr + "/1", v[1])};
-  }
-  SourceLocation at(const std::string& ptr) const { return doc_.at(ptr); }
-  SourceLocation key_at(const std::string& ptr) const { return doc_.key_at(ptr); }
-
- private:
-  const sim::LocatedJson& doc_;
-};
-
-
-SensorTopic read_sensor(const Reader& rd, const std::string& ptr, const std::string& name, const json& v) {
+SensorTopic read_sensor(const JsonFields& rd, const std::string& ptr, const std::string& name, const json& v) {
   SensorTopic s;
   s.name = name;
   s.where = rd.key_at(ptr);
   rd.object(ptr, v, {"topic", "type", "field", "op", "value", "timeout_s"});
   if (!v.contains("topic")) rd.fail(ptr, "sensor '" + name + "' without a \"topic\"", {"expected e.g. {\"topic\": \"/" + name + "\"}"});
-  s.topic = rd.topic(ptr + "/topic", v["topic"]);
+  s.topic = topic(rd, ptr + "/topic", v["topic"]);
   if (v.contains("type")) s.type = rd.string(ptr + "/type", v["type"]);
   if (v.contains("field")) s.field = rd.string(ptr + "/field", v["field"]);
   if (v.contains("op")) {
@@ -112,7 +56,7 @@ SensorTopic read_sensor(const Reader& rd, const std::string& ptr, const std::str
   return s;
 }
 
-ActionTopic read_action(const Reader& rd, const std::string& ptr, const std::string& name, const json& v, Transport t) {
+ActionTopic read_action(const JsonFields& rd, const std::string& ptr, const std::string& name, const json& v, Transport t) {
   ActionTopic a;
   a.name = name;
   a.where = rd.key_at(ptr);
@@ -124,17 +68,17 @@ ActionTopic read_action(const Reader& rd, const std::string& ptr, const std::str
   rd.object(ptr, v, {"topic", "type", "field", "service", "safe"});
   if (v.contains("topic") == v.contains("service"))
     rd.fail(ptr, "action '" + name + "' needs a \"topic\" or a \"service\" (one of them)");
-  if (v.contains("topic")) a.topic = rd.topic(ptr + "/topic", v["topic"]);
+  if (v.contains("topic")) a.topic = topic(rd, ptr + "/topic", v["topic"]);
   if (v.contains("type")) a.type = rd.string(ptr + "/type", v["type"]);
   if (v.contains("field")) a.field = rd.string(ptr + "/field", v["field"]);
   if (v.contains("service")) {
     const std::string sp = ptr + "/service";
     if (v["service"].is_string()) {
-      a.service = rd.topic(sp, v["service"]);
+      a.service = topic(rd, sp, v["service"]);
     } else {
       const json& s = rd.object(sp, v["service"], {"name", "type", "field"});
       if (!s.contains("name")) rd.fail(sp, "a service without a \"name\"");
-      a.service = rd.topic(sp + "/name", s["name"]);
+      a.service = topic(rd, sp + "/name", s["name"]);
       if (s.contains("type")) a.service_type = rd.string(sp + "/type", s["type"]);
       if (s.contains("field")) a.service_field = rd.string(sp + "/field", s["field"]);
     }
@@ -143,7 +87,7 @@ ActionTopic read_action(const Reader& rd, const std::string& ptr, const std::str
   return a;
 }
 
-Affine2 read_calibration(const Reader& rd, const json& v) {
+Affine2 read_calibration(const JsonFields& rd, const json& v) {
   const std::string ptr = "/calibration";
   rd.object(ptr, v, {"matrix", "points"});
   if (v.contains("matrix") == v.contains("points"))
@@ -166,7 +110,7 @@ Affine2 read_calibration(const Reader& rd, const json& v) {
     const std::string ip = pp + "/" + std::to_string(i);
     const json& p = rd.object(ip, pts[i], {"map", "robot"});
     if (!p.contains("map") || !p.contains("robot")) rd.fail(ip, "a point pair needs \"map\" and \"robot\"");
-    pairs.emplace_back(rd.point(ip + "/map", p["map"]), rd.point(ip + "/robot", p["robot"]));
+    pairs.emplace_back(point(rd, ip + "/map", p["map"]), point(rd, ip + "/robot", p["robot"]));
   }
   if (pairs.size() < 3) rd.fail(pp, fmt::format("{} point pairs cannot fix a calibration", pairs.size()), {"expected at least 3"});
   auto t = fit_affine(pairs);
@@ -190,7 +134,7 @@ const ActionTopic* RobotConfig::action(const std::string& name) const {
 
 RobotConfig parse_robot_config(const std::string& text, const std::string& path) {
   sim::LocatedJson doc(text, path);
-  Reader rd(doc);
+  JsonFields rd(doc);
   const json& top = rd.object("", doc.value(),
                               {"transport", "url", "sensors", "actions", "pose", "motion", "calibration", "frame_id",
                                "address", "command", "scenario", "time_scale", "speed", "timeout_s", "rate"});
@@ -233,7 +177,7 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
   }
   if (top.contains("pose")) {
     const json& p = rd.object("/pose", top["pose"], {"topic", "type"});
-    if (p.contains("topic")) c.pose.topic = rd.topic("/pose/topic", p["topic"]);
+    if (p.contains("topic")) c.pose.topic = topic(rd, "/pose/topic", p["topic"]);
     if (p.contains("type"))
       c.pose.type = rd.one_of("/pose/type", p["type"],
                               {"geometry_msgs/PoseWithCovarianceStamped", "geometry_msgs/PoseStamped", "nav_msgs/Odometry"});
@@ -245,7 +189,7 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
       rd.fail("/motion", "the motion needs a \"goal_topic\" (Nav2) or a \"cmd_vel\" (mnemo steers), one of them");
     const bool goal = m.contains("goal_topic");
     c.motion.kind = goal ? Motion::Kind::Goal : Motion::Kind::CmdVel;
-    c.motion.topic = rd.topic(goal ? "/motion/goal_topic" : "/motion/cmd_vel", m[goal ? "goal_topic" : "cmd_vel"]);
+    c.motion.topic = topic(rd, goal ? "/motion/goal_topic" : "/motion/cmd_vel", m[goal ? "goal_topic" : "cmd_vel"]);
     for (const char* k : goal ? std::vector<const char*>{"max_linear", "max_angular"}
                               : std::vector<const char*>{"cancel_service", "tolerance"})
       if (m.contains(k)) throw InputError(rd.key_at(std::string("/motion/") + k),
@@ -253,7 +197,7 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
     if (m.contains("cancel_service"))
       c.motion.cancel_service = m["cancel_service"].is_string() && m["cancel_service"].get<std::string>().empty()
                                     ? std::string()
-                                    : rd.topic("/motion/cancel_service", m["cancel_service"]);
+                                    : topic(rd, "/motion/cancel_service", m["cancel_service"]);
     if (m.contains("tolerance")) c.motion.tolerance = rd.number("/motion/tolerance", m["tolerance"], 0, true);
     if (m.contains("max_linear")) c.motion.max_linear = rd.number("/motion/max_linear", m["max_linear"], 0, true);
     if (m.contains("max_angular")) c.motion.max_angular = rd.number("/motion/max_angular", m["max_angular"], 0, true);

@@ -8,6 +8,7 @@
 
 #include "io/text_file.hpp"
 #include "sim/geometry.hpp"
+#include "sim/json_fields.hpp"
 #include "sim/located_json.hpp"
 
 namespace mnemo::sim {
@@ -16,54 +17,8 @@ namespace {
 
 using nlohmann::json;
 
-class Reader {
- public:
-  explicit Reader(const LocatedJson& doc) : doc_(doc) {}
 
-  [[noreturn]] void fail(const std::string& ptr, const std::string& message, std::vector<std::string> notes = {}) const {
-    throw InputError(doc_.at(ptr), message, std::move(notes));
-  }
-
-  const json& object(const std::string& ptr, const json& v, const std::vector<std::string>& keys) const {
-    if (!v.is_object()) fail(ptr, "expected an object here");
-    for (auto it = v.begin(); it != v.end(); ++it)
-      if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) {
-        std::vector<std::string> notes;
-        std::string near = closest_name(it.key(), keys);
-        if (!near.empty()) notes.push_back("did you mean '" + near + "'?");
-        std::string all;
-        for (const auto& k : keys) all += (all.empty() ? "" : ", ") + k;
-        notes.push_back("expected one of: " + all);
-        throw InputError(doc_.key_at(member_pointer(ptr, it.key())), "unknown key '" + it.key() + "'", notes);
-      }
-    return v;
-  }
-
-  double number(const std::string& ptr, const json& v, double min, bool strictly_above = false) const {
-    if (!v.is_number()) fail(ptr, "expected a number");
-    double d = v.get<double>();
-    if (d < min || (strictly_above && d <= min))
-      fail(ptr, "value " + v.dump() + " out of range",
-           {std::string("expected a number ") + (strictly_above ? "above " : "at least ") + json(min).dump()});
-    return d;
-  }
-  bool boolean(const std::string& ptr, const json& v) const {
-    if (!v.is_boolean()) fail(ptr, "expected true or false");
-    return v.get<bool>();
-  }
-  std::string string(const std::string& ptr, const json& v) const {
-    if (!v.is_string() || v.get<std::string>().empty()) fail(ptr, "expected a non-empty string (a name)");
-    return v.get<std::string>();
-  }
-
-  SourceLocation at(const std::string& ptr) const { return doc_.at(ptr); }
-  SourceLocation key_at(const std::string& ptr) const { return doc_.key_at(ptr); }
-
- private:
-  const LocatedJson& doc_;
-};
-
-SensorEvent read_event(const Reader& rd, const std::string& ptr, const json& e) {
+SensorEvent read_event(const JsonFields& rd, const std::string& ptr, const json& e) {
   SensorEvent ev;
   ev.where = rd.at(ptr);
   if (!e.is_object()) rd.fail(ptr, "expected an event object", {"expected e.g. {\"sensor\": \"truck\", \"at\": 3.0, \"value\": true}"});
@@ -125,7 +80,7 @@ SensorEvent read_event(const Reader& rd, const std::string& ptr, const json& e) 
 
 Scenario parse_scenario(const std::string& text, const std::string& path) {
   LocatedJson doc(text, path);
-  Reader rd(doc);
+  JsonFields rd(doc);
   const json& top = rd.object("", doc.value(),
                               {"duration", "rate", "speed", "seed", "start", "actions", "sensors", "events"});
   Scenario sc;

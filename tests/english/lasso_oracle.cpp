@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <initializer_list>
+#include <set>
 #include <stdexcept>
 
 namespace mnemo::english::oracle {
@@ -175,6 +176,27 @@ bool holds(const Ltl& f, const Lasso& lasso, int position) {
   std::size_t k = 0;
   for (int i = 0; i < position; ++i) k = w.succ(k);
   return v[k];
+}
+
+bool entry_counts_within_one(const Lasso& lasso, const std::vector<int>& places, int position) {
+  Word w = word_of(lasso, true);
+  std::size_t k = 0;
+  for (int i = 0; i < position; ++i) k = w.succ(k);
+  std::vector<int> counts(places.size(), 0);
+  std::set<std::pair<std::size_t, std::vector<int>>> seen;
+  while (seen.emplace(k, counts).second) {
+    // position k's predecessor: k - 1, also at the loop's start (the unrolled word's loop comes
+    // back from a step with the same place as the one before its start)
+    const int before = k > 0 ? w.steps[k - 1].place : -2;
+    for (std::size_t p = 0; p < places.size(); ++p)
+      if (w.steps[k].place == places[p] && before != places[p]) ++counts[p];
+    auto [lo, hi] = std::minmax_element(counts.begin(), counts.end());
+    if (*hi - *lo > 1) return false;
+    int low = *lo;
+    for (int& c : counts) c -= low;
+    k = w.succ(k);
+  }
+  return true;
 }
 
 bool extendable(const Translation& translation, const Lasso& lasso) {

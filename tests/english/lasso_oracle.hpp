@@ -72,6 +72,12 @@ std::string to_text(const Lasso& lasso, const Vocabulary& vocabulary);
 // The truth value of f on the lasso's word from its position `position` (0: the first step).
 bool holds(const Ltl& f, const Lasso& lasso, int position = 0);
 
+// Whether, from `position` on, the numbers of entries into `places` never differ by more than one
+// (an entry: the robot is in the place and was not at the position before). Checked by walking the
+// lasso with the differences of the counts, which stay in {0, 1} above their minimum or fail, until
+// a (position, differences) pair repeats.
+bool entry_counts_within_one(const Lasso& lasso, const std::vector<int>& places, int position);
+
 // Whether memory values exist that make the lasso a run of every initial, transition and liveness
 // formula of the translation (environment and system parts as one conjunction).
 bool extendable(const Translation& translation, const Lasso& lasso);

@@ -100,15 +100,20 @@ std::vector<MissionPattern> mission_patterns() {
   out.push_back({"sequenced patrolling", 2, 4, false,
                  [](const PatternInstance& p) { return "Patrol " + listed(p.names, " and ") + " in sequence."; },
                  [](const PatternInstance& p) { return first_move(G(sequence(p.places))); }});
-  // Ordered patrolling adds G(l_{i+1} -> X((!l_{i+1}) U l_i)) cyclically: read on entries, as for
-  // the strict ordered visit (waiting in a place is not visiting it again).
-  auto ordered_patrol = [](const PatternInstance& p) {
-    const std::size_t n = p.places.size();
+  // Ordered and strict ordered patrolling. The catalogue's text indexes l_{(i+1)%n} with i from 1,
+  // which names an l_0 that does not exist and makes its ordered and strict formulas coincide for
+  // two places; its examples say what is meant, and that is what is written here:
+  // ordered (l1 l1 l2 l4 l4 l3 (l1 l2 l3)^w satisfies, l3 before l2 violates): the sequence, no
+  // place before its predecessor at first, and l_{i+1} not visited again before l_i, for i < n;
+  // strict ("l1 visited twice before l2" violates): also l_i not visited again before l_{i+1},
+  // cyclically (l_n not again before l_1: each round visits each place once).
+  // "Again" is read on entries (waiting in a place is one visit), the first visit on states.
+  auto again_before = [](int place, int other) {
+    return G(l_implies(entered(place), X(U(l_not(entered(place)), in(other)))));
+  };
+  auto ordered_patrol = [again_before](const PatternInstance& p) {
     std::vector<Ltl> parts{G(sequence(p.places)), no_place_before_its_predecessor(p.places)};
-    for (std::size_t i = 0; i < n; ++i) {
-      int next = p.places[(i + 1) % n];
-      parts.push_back(G(l_implies(entered(next), X(U(l_not(entered(next)), in(p.places[i]))))));
-    }
+    for (std::size_t i = 0; i + 1 < p.places.size(); ++i) parts.push_back(again_before(p.places[i + 1], p.places[i]));
     return parts;
   };
   out.push_back({"ordered patrolling", 2, 4, false,
@@ -116,29 +121,24 @@ std::vector<MissionPattern> mission_patterns() {
                  [ordered_patrol](const PatternInstance& p) { return first_move(l_and(ordered_patrol(p))); }});
   out.push_back({"strict ordered patrolling", 2, 4, false,
                  [](const PatternInstance& p) { return "Patrol " + listed(p.names, " and ") + " in strict order."; },
-                 [ordered_patrol](const PatternInstance& p) {
+                 [ordered_patrol, again_before](const PatternInstance& p) {
                    const std::size_t n = p.places.size();
                    auto parts = ordered_patrol(p);
-                   for (std::size_t i = 0; i + 1 < n; ++i) {
-                     int here = p.places[i];
-                     parts.push_back(G(l_implies(entered(here), X(U(l_not(entered(here)), in(p.places[i + 1]))))));
-                   }
+                   for (std::size_t i = 0; i < n; ++i) parts.push_back(again_before(p.places[i], p.places[(i + 1) % n]));
                    return first_move(l_and(parts));
                  }});
-  // Fair patrolling: the catalogue's G(l_i -> X(!l_i W l_{i+1})) asks the next place only, "a
-  // necessary approximation" of "the numbers of visits never differ by more than one" (the
-  // issue's words). Taken for every other place, on entries, it is exact: between two visits of l_i
-  // every other place is visited, which is what keeps every difference of counts within one.
+  // Fair patrolling: the catalogue's G(l_i -> X(!l_i W l_{i+1})) is, in its own words, "a necessary
+  // approximation since LTL does not allow counting"; the issue asks the property itself, "the
+  // numbers of visits never differ by more than one". G F l_i is the template; the counts (of
+  // entries, from the first move) are checked explicitly beside it (counts_within_one).
   out.push_back({"fair patrolling", 2, 4, false,
                  [](const PatternInstance& p) { return "Patrol " + listed(p.names, " and ") + " fairly."; },
                  [](const PatternInstance& p) {
                    std::vector<Ltl> parts;
                    for (int v : p.places) parts.push_back(G(F(in(v))));
-                   for (int i : p.places)
-                     for (int j : p.places)
-                       if (i != j) parts.push_back(G(l_implies(entered(i), X(W(l_not(entered(i)), in(j))))));
                    return first_move(l_and(parts));
-                 }});
+                 },
+                 [](const Lasso& l, const PatternInstance& p) { return entry_counts_within_one(l, p.places, 1); }});
   // ---- avoidance ----
   // Restricted avoidance counts visits, so entries (the catalogue's "enter l1 exactly 3 times").
   out.push_back({"upper restricted avoidance", 1, 1, true,

@@ -38,6 +38,8 @@ struct MissionPattern {
   bool counted = false;                                              // reads N
   std::function<std::string(const PatternInstance&)> sentence;       // English, memory grammar
   std::function<oracle::Ltl(const PatternInstance&)> ltl;            // catalogue template (from the first move)
+  // Beside the template, where the property is not the template's LTL (fair patrolling's counts).
+  std::function<bool(const oracle::Lasso&, const PatternInstance&)> also = nullptr;
 };
 
 // "A, B and C" / "A, then B, then C"

@@ -40,38 +40,50 @@ Vocabulary mission_vocabulary() {
   return v;
 }
 
-// Small lassos, drawn three ways so that both verdicts are common: uniformly; mostly among the
-// instance's places; and walking the instance's places in their order with waits and detours.
+// Small lassos, drawn four ways so that both verdicts are common: uniformly; mostly among the
+// instance's places; walking the instance's places in their order with waits and detours; and as
+// a loop of whole rounds of the places in order (what a patrol does), with a detour now and then.
 Lasso random_lasso(std::mt19937& rng, const Vocabulary& v, const PatternInstance& inst) {
   auto coin = [&](double p) { return std::uniform_real_distribution<double>(0, 1)(rng) < p; };
   auto pick = [&](std::size_t n) { return static_cast<std::size_t>(std::uniform_int_distribution<std::size_t>(0, n - 1)(rng)); };
-  const int mode = static_cast<int>(pick(3));
+  const int mode = static_cast<int>(pick(inst.places.empty() ? 1 : 4));
   std::vector<int> all;
   for (const auto& p : kPlaces) all.push_back(v.find(p));
   all.push_back(-1);
   std::size_t cursor = 0;
   double sensed = coin(0.5) ? 0.1 : 0.35;
-  auto step = [&]() {
+  auto step = [&](int place) {
     Step s;
+    s.place = place;
     s.props.assign(v.propositions().size(), false);
-    if (mode == 0 || inst.places.empty() || coin(0.15)) {
-      s.place = all[pick(all.size())];
-    } else if (mode == 1) {
-      s.place = inst.places[pick(inst.places.size())];
-    } else {
-      s.place = inst.places[cursor % inst.places.size()];
-      if (coin(0.6)) ++cursor;
-    }
     s.props[static_cast<std::size_t>(v.find("s"))] = coin(sensed);
     s.props[static_cast<std::size_t>(v.find("t"))] = coin(0.3);
     s.props[static_cast<std::size_t>(v.find("a"))] = coin(0.5);
     s.props[static_cast<std::size_t>(v.find("b"))] = coin(0.3);
     return s;
   };
+  auto place = [&]() {
+    if (mode == 0 || coin(0.15)) return all[pick(all.size())];
+    if (mode == 1) return inst.places[pick(inst.places.size())];
+    int p = inst.places[cursor % inst.places.size()];
+    if (coin(0.6)) ++cursor;
+    return p;
+  };
   Lasso l;
-  const std::size_t prefix = pick(7), loop = 1 + pick(6);
-  for (std::size_t k = 0; k < prefix; ++k) l.prefix.push_back(step());
-  for (std::size_t k = 0; k < loop; ++k) l.loop.push_back(step());
+  const std::size_t prefix = pick(7);
+  for (std::size_t k = 0; k < prefix; ++k) l.prefix.push_back(step(place()));
+  if (mode == 3) {
+    const std::size_t rounds = 1 + pick(2);
+    for (std::size_t r = 0; r < rounds; ++r)
+      for (int p : inst.places) {
+        if (coin(0.2)) l.loop.push_back(step(all[pick(all.size())]));
+        l.loop.push_back(step(p));
+        if (coin(0.2)) l.loop.push_back(step(p));
+      }
+    return l;
+  }
+  const std::size_t loop = 1 + pick(6);
+  for (std::size_t k = 0; k < loop; ++k) l.loop.push_back(step(place()));
   return l;
 }
 
@@ -107,7 +119,7 @@ void differential(const MissionPattern& pattern, int lassos, unsigned seed) {
     const Translation& tr = it->second;
     Lasso lasso = random_lasso(rng, vocabulary, inst);
     Ltl ltl = pattern.ltl(inst);
-    bool by_template = holds(ltl, lasso);
+    bool by_template = holds(ltl, lasso) && (!pattern.also || pattern.also(lasso, inst));
     bool by_compiler = extendable(tr, lasso);
     (by_template ? satisfied : violated)++;
     if (by_template != by_compiler) {

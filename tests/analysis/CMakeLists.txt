@@ -11,3 +11,6 @@ mnemo_test(test_analysis_cli SOURCES test_explain_cli.cpp ${CMAKE_SOURCE_DIR}/sr
   ${CMAKE_SOURCE_DIR}/src/cli/load_spec.cpp DEPS mnemo_analysis CLI11::CLI11)
 # The told play: real, a best effort, and citing the core (issue 22).
 mnemo_test(test_analysis_best_play SOURCES test_best_play.cpp DEPS mnemo_analysis)
+# mnemo check's game checks (issue 19): tasks that trigger them and tasks that must not, and an
+# explicit-state oracle on random specifications.
+mnemo_test(test_analysis_checks_game SOURCES test_checks_game.cpp DEPS mnemo_checks)

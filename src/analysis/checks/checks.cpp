@@ -2,11 +2,18 @@
 
 #include <algorithm>
 
+#include "analysis/checks/stay_blocks_goal.hpp"
+#include "analysis/checks/vacuity.hpp"
+#include "analysis/checks/well_separation.hpp"
+
 namespace mnemo::analysis {
 
 const std::vector<CheckInfo>& all_checks() {
   // One line per check, added by the file that implements it.
   static const std::vector<CheckInfo> checks = {
+      {kNotWellSeparated, "the robot can force the environment to break its assumptions", check_well_separation},
+      {kVacuousRequirement, "a sentence implied by the others, or whose condition never holds", check_vacuity},
+      {kStayBlocksGoal, "a stay-there condition that lets the sensors keep the robot from a goal", check_stay_blocks_goal},
   };
   return checks;
 }

@@ -1,0 +1,37 @@
+// vacuous-requirement: a sentence of the user's that constrains nothing.
+//
+// Two kinds, both about sentences the user wrote (origin >= 0):
+//  (a) implied: the task is realizable, and without a sentence with system requirements it still
+//      is, with the same winning states Z, the same winning initial states (theta_e & theta_s & Z)
+//      and the same moves a controller may make, those of the maximal winning strategy,
+//        M = Z & rho_e & rho_s & Z'
+//      (BDDs compared with and without the sentence): the other sentences imply it.
+//  (b) never triggered: a condition of the sentence can never hold in a run the assumptions and
+//      the other sentences allow. A condition is the antecedent of a top-level implication (a
+//      guard: `if c then r`), and for a sentence that made a memory proposition the memory's
+//      setting (its update is X m <-> ((set | m) & !reset), english/memory.hpp). A run is here a
+//      path from an initial state that keeps both safeties without the sentence and can go on
+//      doing so for ever (game_support.hpp's live_states): livenesses are left out, so the check
+//      only warns when not even such a run meets the condition (initial conditions: no initial
+//      state does).
+// A sentence found by (b) is not reported again by (a).
+#pragma once
+
+#include <vector>
+
+#include "analysis/checks/finding.hpp"
+
+namespace mnemo::analysis {
+
+inline constexpr const char* kVacuousRequirement = "vacuous-requirement";
+
+// Per sentence: which kind of vacuity holds (for tests and the oracle).
+struct Vacuity {
+  std::vector<bool> implied;          // (a)
+  std::vector<bool> never_triggered;  // (b)
+};
+Vacuity vacuity(const Problem& problem);
+
+std::vector<Finding> check_vacuity(const Problem& problem);
+
+}  // namespace mnemo::analysis

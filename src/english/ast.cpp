@@ -16,6 +16,8 @@ const char* memory_type(Form f) {
   }
 }
 
+bool is_mission(Form f) { return f >= Form::SequencedVisit && f <= Form::BoundReaction; }
+
 const char* form_name(Form f) {
   switch (f) {
     case Form::Group: return "group definition";
@@ -35,6 +37,22 @@ const char* form_name(Form f) {
     case Form::Until: return "type 4 (... until ...)";
     case Form::EachTime: return "type *4 (after each time ...)";
     case Form::FirstTime: return "type *5 (after the first time ...)";
+    case Form::SequencedVisit: return "mission pattern: sequenced visit";
+    case Form::OrderedVisit: return "mission pattern: ordered visit";
+    case Form::StrictOrderedVisit: return "mission pattern: strict ordered visit";
+    case Form::Patrolling: return "mission pattern: patrolling";
+    case Form::SequencedPatrolling: return "mission pattern: sequenced patrolling";
+    case Form::OrderedPatrolling: return "mission pattern: ordered patrolling";
+    case Form::StrictOrderedPatrolling: return "mission pattern: strict ordered patrolling";
+    case Form::FairPatrolling: return "mission pattern: fair patrolling";
+    case Form::AtMostVisits: return "mission pattern: restricted avoidance (at most N times)";
+    case Form::AtLeastVisits: return "mission pattern: at least N visits";
+    case Form::ExactlyVisits: return "mission pattern: exactly N visits";
+    case Form::PastAvoidance: return "mission pattern: past avoidance";
+    case Form::Wait: return "mission pattern: wait";
+    case Form::DelayedReaction: return "mission pattern: delayed reaction";
+    case Form::PromptReaction: return "mission pattern: prompt reaction";
+    case Form::BoundReaction: return "mission pattern: bound reaction";
   }
   return "";
 }

@@ -74,6 +74,25 @@ enum class Form {
   Until,          // type 4: after/once C1 then R until C2
   EachTime,       // type *4: after each time C, R
   FirstTime,      // type *5: after the first time C, R
+  // Mission patterns of Menghi et al., "Specification Patterns for Robotic Missions" (TSE 2019),
+  // mission_parser.cpp / mission_patterns.cpp. Future avoidance is type 1 ("once you have visited
+  // A, never go to B"), instantaneous reaction is IfThen ("whenever C, R").
+  SequencedVisit,          // visit A, then B, then C
+  OrderedVisit,            // visit A, B and C in this order
+  StrictOrderedVisit,      // visit A, B and C in strict order
+  Patrolling,              // patrol A, B and C
+  SequencedPatrolling,     // patrol A, B and C in sequence
+  OrderedPatrolling,       // patrol A, B and C in this order
+  StrictOrderedPatrolling, // patrol A, B and C in strict order
+  FairPatrolling,          // patrol A, B and C fairly
+  AtMostVisits,            // visit A at most N times (restricted avoidance)
+  AtLeastVisits,           // visit A at least N times
+  ExactlyVisits,           // visit A exactly N times
+  PastAvoidance,           // never R before C
+  Wait,                    // stay in A until C
+  DelayedReaction,         // after each time C, R eventually
+  PromptReaction,          // after each time C, R next
+  BoundReaction,           // after each time C, R within N steps
 };
 
 struct NameRef {
@@ -92,7 +111,12 @@ struct Sentence {
   std::vector<ExprPtr> member_exprs;  // Group: per member, its Locative node, or null for a name
   ExprPtr init_region;      // RobotStarts: in ...
   ExprPtr init_with;        // EnvStarts / RobotStarts: with ... (True/False nodes mean "all")
+  std::vector<ExprPtr> places;  // mission patterns: the places, in the sentence's order
+  int count = 0;                // AtMost/AtLeast/ExactlyVisits: N; BoundReaction: the steps
 };
+
+// A mission pattern's form (SequencedVisit ... BoundReaction): compiled by mission_patterns.cpp.
+bool is_mission(Form f);
 
 // The Table I type of a form, as the paper writes it ("1", "*4"), or "" for the base grammar.
 const char* memory_type(Form f);

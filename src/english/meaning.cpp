@@ -19,7 +19,8 @@ Translation Translator::run(const std::vector<Sentence>& sentences) {
   for (std::size_t i = 0; i < sentences.size(); ++i) {
     out_ = &t.sentences[i];
     const Sentence& s = sentences[i];
-    if (*memory_type(s.form) != '\0') memory_form(s);
+    if (is_mission(s.form)) mission(s);
+    else if (*memory_type(s.form) != '\0') memory_form(s);
     else base(s);
   }
   out_ = nullptr;

@@ -1,5 +1,7 @@
 #include "english/memory.hpp"
 
+#include <stdexcept>
+
 namespace mnemo::english {
 
 namespace {
@@ -36,6 +38,32 @@ const MemoryProposition& MemoryRegistry::get(Vocabulary& vocabulary, const std::
   return memories_.back();
 }
 
+int MemoryRegistry::reserve(Vocabulary& vocabulary, const std::string& name, const std::string& remembers,
+                            int sentence) {
+  MemoryProposition m;
+  m.var = vocabulary.add_memory(name);
+  m.name = vocabulary[m.var].name;
+  m.remembers = remembers;
+  m.sentence = sentence;
+  keys_.push_back("reserved " + m.name);  // a key no setting has: never shared
+  memories_.push_back(std::move(m));
+  return memories_.back().var;
+}
+
+const MemoryProposition& MemoryRegistry::define(int var, const Formula& set, const Formula& reset,
+                                                const Vocabulary& vocabulary, const Formula& stay_when) {
+  for (auto& m : memories_)
+    if (m.var == var) {
+      m.set = set;
+      m.reset = reset;
+      m.stay_when = stay_when;
+      m.stay = stay_when ? stay_when->op != Op::False
+                         : reads(set, vocabulary, PropKind::Sensor) && !reads(set, vocabulary, PropKind::Region);
+      return m;
+    }
+  throw std::logic_error("define: no reserved memory " + std::to_string(var));
+}
+
 std::vector<MemoryRequirement> MemoryRegistry::definition(const MemoryProposition& m, const Vocabulary& vocabulary,
                                                           bool stay_there) {
   Formula now = f_atom(m.var), next = f_atom(m.var, true);
@@ -51,6 +79,7 @@ std::vector<MemoryRequirement> MemoryRegistry::definition(const MemoryPropositio
     Formula turns_true = f_and(f_not(now), m.set);
     if (m.reset->op != Op::False && !reads(m.reset, vocabulary, PropKind::Region))
       turns_true = f_and(turns_true, f_not(m.reset));
+    if (m.stay_when) turns_true = m.stay_when;
     out.push_back({Part::SysTrans, f_implies(turns_true, f_atom(vocabulary.stay()))});
   }
   return out;

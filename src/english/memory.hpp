@@ -29,6 +29,9 @@ struct MemoryProposition {
   Formula set, reset;      // over the Vocabulary, primed where the memory reads the next state
   int sentence = -1;       // the first sentence that needed it
   bool stay = false;       // sensor-triggered: gets a stay-there condition
+  // When set, the step that must be motionless instead of (!m & set & !reset): a counter's bit
+  // turns true on counting too, and only the count's start is a sensor's.
+  Formula stay_when;
 };
 
 struct MemoryRequirement {
@@ -43,6 +46,13 @@ class MemoryRegistry {
   const MemoryProposition& get(Vocabulary& vocabulary, const std::string& stem, const Formula& set,
                                const Formula& reset, const std::string& remembers, int sentence,
                                bool& created);
+
+  // A memory whose update reads memories made after it, or itself (the bits of a counter, the
+  // places of a round): named now, defined by define() once they all exist; never shared.
+  int reserve(Vocabulary& vocabulary, const std::string& name, const std::string& remembers, int sentence);
+  // `stay_when`: null for the usual trigger; a formula (false: none) for a stay of its own.
+  const MemoryProposition& define(int var, const Formula& set, const Formula& reset, const Vocabulary& vocabulary,
+                                  const Formula& stay_when = nullptr);
 
   const std::vector<MemoryProposition>& memories() const { return memories_; }
 

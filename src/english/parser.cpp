@@ -1,5 +1,7 @@
 #include "english/parser.hpp"
 
+#include "english/parse_cursor.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -37,6 +39,14 @@ const FormHint kForms[] = {
     {"only", "only once|only after <condition> then <requirement>", true},
     {"while", "while <condition> then <requirement> [at least once]", true},
     {"eventually", "eventually <requirement> only once", true},
+    {"whenever", "whenever <condition>, <requirement>", false},
+    {"visit", "visit <a>, then <b>, then <c>", true},
+    {"visit", "visit <a>, <b> and <c> in this order|in strict order", true},
+    {"visit", "visit <region> at most|at least|exactly <N> times", true},
+    {"patrol", "patrol <a>, <b> and <c> [in sequence|in this order|in strict order|fairly]", true},
+    {"never", "never <formula> before <condition>", true},
+    {"stay", "stay in <region> until <condition>", true},
+    {"each", "after each time <condition>, <requirement> eventually|next|within <N> steps", true},
 };
 
 const std::set<std::string> kStopWords = {
@@ -46,7 +56,7 @@ const std::set<std::string> kStopWords = {
 
 const std::set<std::string> kLocatives = {"between", "near", "within"};
 
-class Parser {
+class Parser final : public ParseCursor {
  public:
   Parser(const SentenceSource& s, Grammar g) : s_(s), g_(g) {}
 
@@ -81,16 +91,24 @@ class Parser {
 
   std::size_t n() const { return s_.tokens.size(); }
   const Token& tok(std::size_t i) const { return s_.tokens[i]; }
-  bool is(std::size_t k, const char* w) const {
+  std::size_t position() const override { return pos_; }
+  std::size_t size() const override { return n(); }
+  const Token& token(std::size_t i) const override { return tok(i); }
+  bool accept_comma() override { return is_kind(0, TokenKind::Comma) && (++pos_, true); }
+  void advance() override { ++pos_; }
+  ExprPtr place() override { return unary(); }
+  ExprPtr condition() override { return cond(); }
+  Requirement requirement() override { return req(); }
+  bool is(std::size_t k, const char* w) const override {
     return pos_ + k < n() && tok(pos_ + k).kind == TokenKind::Word && tok(pos_ + k).word == w;
   }
   bool is_kind(std::size_t k, TokenKind kind) const { return pos_ + k < n() && tok(pos_ + k).kind == kind; }
-  bool accept(const char* w) {
+  bool accept(const char* w) override {
     if (!is(0, w)) return false;
     ++pos_;
     return true;
   }
-  bool accept_seq(std::initializer_list<const char*> ws) {
+  bool accept_seq(std::initializer_list<const char*> ws) override {
     std::size_t k = 0;
     for (const char* w : ws)
       if (!is(k++, w)) return false;
@@ -123,10 +141,10 @@ class Parser {
     for (auto& f : closest_forms()) notes.push_back(std::move(f));
     throw InputError(where, msg, std::move(notes));
   }
-  [[noreturn]] void fail(const std::string& msg, std::vector<std::string> notes = {}) {
+  [[noreturn]] void fail(const std::string& msg, std::vector<std::string> notes = {}) override {
     fail_at(pos_ < n() ? s_.at(tok(pos_)) : s_.after_end(), msg, std::move(notes));
   }
-  void need_memory(std::size_t at, const std::string& what) {
+  void need_memory(std::size_t at, const std::string& what) override {
     if (g_ == Grammar::Memory) return;
     throw InputError(s_.at(tok(at)), what + " belongs to the grammar with implicit memory",
                      {"this file is read with LTLMoP's structured grammar ('parser: structured' or no parser "
@@ -424,6 +442,7 @@ class Parser {
       if (!accept("do")) accept("sense");
       safety(false);
     } else if (accept("never")) {
+      if (!accept_seq({"go", "to"})) accept("visit");  // "never go to r": G(!r')
       safety(true);
     } else if (accept("visit") || accept_seq({"go", "to"})) {
       r.kind = Requirement::Visit;
@@ -517,7 +536,7 @@ class Parser {
       if (!out.init_region && !out.init_with) fail("expected 'in <region>' or 'with <formula>' after 'starts'");
       return;
     }
-    if (accept("if")) {
+    if (accept("if") || accept("whenever")) {  // "whenever": the catalogue's instantaneous reaction
       out.cond = cond();
       separator();
       out.req = req();
@@ -560,6 +579,7 @@ class Parser {
       out.cond = cond();
       separator();
       out.req = req();
+      if (out.form == Form::EachTime) parse_reaction_suffix(*this, out);
       if (out.form == Form::Once) {
         if (accept("until")) {
           out.form = Form::Until;
@@ -588,6 +608,7 @@ class Parser {
       }
       return;
     }
+    if (parse_mission(*this, out)) return;
     out.req = req();
     out.form = Form::Plain;
     if (out.req.eventually && is(0, "only") && is(1, "once")) {

@@ -21,6 +21,7 @@ std::vector<decompose::Locative> collect_locatives(const std::vector<Sentence>& 
   for (const auto& s : sentences) {
     for (const ExprPtr& e : {s.cond, s.cond2, s.req.expr, s.init_region, s.init_with}) collect(e, out);
     for (const ExprPtr& e : s.member_exprs) collect(e, out);  // a group's locative members
+    for (const ExprPtr& e : s.places) collect(e, out);        // a mission pattern's places
   }
   return out;
 }

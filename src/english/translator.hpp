@@ -45,6 +45,8 @@ class Translator {
   // grammar 2: the forms of Table I (table1.cpp)
   void memory_form(const Sentence& s);
   void at_least_once(const Sentence& s, bool only_once);
+  // the mission patterns of Menghi et al. (mission_patterns.cpp)
+  void mission(const Sentence& s);
 
   Formula read(const Sentence& s, const Expr& e, const Reading& r, bool prime = false);
   std::vector<Member> members(const Sentence& s, const Expr& e, const Reading& r);

@@ -26,12 +26,23 @@ Problem problem_from_task(english::CompiledTask task) {
       if (r.origin >= 0 && r.origin <= largest) r.origin = renumber[static_cast<std::size_t>(r.origin)];
       else r.origin = -1;
   p.regions = task.regions;
+  for (const auto& n : task.decomposition.names) p.region_names.push_back({n.text, n.locative, n.pieces});
   p.warnings = std::move(task.warnings);
   for (const auto& m : task.memories) {
     std::string words = m.remembers;
     if (words.rfind("that ", 0) == 0) words = words.substr(5);
-    p.memories.push_back({m.var, words});
+    const bool known = m.sentence >= 0 && m.sentence <= largest;
+    p.memories.push_back({m.var, words, known ? renumber[static_cast<std::size_t>(m.sentence)] : -1});
   }
+  auto declared = [&](const std::vector<ltlmop::DeclaredProposition>& props, const char* kind) {
+    for (const auto& d : props)
+      if (auto var = p.spec.find(d.name); d.enabled && var) p.declarations.push_back({*var, kind, d.where});
+  };
+  declared(task.file.sensors, "sensor");
+  declared(task.file.actions, "action");
+  declared(task.file.customs, "custom");
+  p.region_file_where = task.file.region_file_where;
+  p.file = task.file.path;
   for (int b = 0;; ++b) {
     auto v = p.spec.find("bit" + std::to_string(b));
     if (!v) break;
@@ -60,10 +71,51 @@ Problem problem_from_slugsin(Gr1Spec spec, InitSemantics semantics) {
   return p;
 }
 
+namespace {
+
+// Where each [INPUT] and [OUTPUT] proposition of a .slugsin file is declared: its line.
+std::vector<Problem::Declaration> slugsin_declarations(const std::string& path, const Gr1Spec& spec) {
+  std::vector<Problem::Declaration> out;
+  const std::string text = read_text_file(path);
+  const char* kind = nullptr;
+  int line_number = 0;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(begin, end - begin);
+    begin = end + 1;
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::string name = trim(line);
+    if (name.empty() || name[0] == '#') continue;
+    if (name[0] == '[') {
+      kind = name == "[INPUT]" ? "input" : name == "[OUTPUT]" ? "output" : nullptr;
+      continue;
+    }
+    if (!kind) continue;
+    if (auto var = spec.find(name))
+      out.push_back({*var, kind, {path, line_number, static_cast<int>(line.find(name)) + 1,
+                                  static_cast<int>(name.size()), line}});
+  }
+  return out;
+}
+
+}  // namespace
+
 Problem load_problem(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
-  if (extension == ".slugsin") return problem_from_slugsin(read_slugsin(path));
-  if (extension == ".spec") return problem_from_task(english::compile_task(path));
+  if (extension == ".slugsin") {
+    Problem p = problem_from_slugsin(read_slugsin(path));
+    p.file = path;
+    p.declarations = slugsin_declarations(path, p.spec);
+    return p;
+  }
+  if (extension == ".spec") {
+    Problem p = problem_from_task(english::compile_task(path));
+    p.file = path;
+    return p;
+  }
   throw InputError(SourceLocation::whole_file(path),
                    extension.empty() ? "cannot tell the format of a file without an extension"
                                      : "unknown specification format '" + extension + "'",

@@ -30,15 +30,36 @@ struct Problem {
   // significant), so that a play is told in places rather than bits. Empty for .slugsin.
   std::vector<std::string> regions;
   std::vector<int> region_bits;
+  // For LTLMoP tasks: each name of the map (its regions in file order, then the locatives, then
+  // `others`) with the region codes of its pieces (decompose/decomposition.hpp), so that findings
+  // speak of the user's regions rather than of pieces.
+  struct RegionName {
+    std::string name;  // for people: "kitchen", "others", "between r1 and r2"
+    bool locative = false;
+    std::vector<int> codes;  // indices into regions
+  };
+  std::vector<RegionName> region_names;
   // For tasks in the grammar with implicit memory: each memory proposition's variable and what it
   // remembers in words ("the robot has visited lab at least once"), to say why a memory blocks.
   struct Memory {
     int var = -1;
     std::string remembers;
+    int sentence = -1;  // the sentence that made it (-1: none known)
   };
   std::vector<Memory> memories;
   // What the compiler said on the way (english/option_warnings.hpp), for the face to print.
   std::vector<Diagnostic> warnings;
+  // Where each proposition is declared (for LTLMoP tasks its line under Sensors:, Actions:,
+  // Customs:; for a .slugsin file read by load_problem its line under [INPUT] or [OUTPUT]) and where
+  // the map is named (RegionFile:), so that findings about them can be located.
+  struct Declaration {
+    int var = -1;
+    std::string kind;  // "sensor", "action", "custom"; "input", "output"
+    SourceLocation where;
+  };
+  std::vector<Declaration> declarations;
+  SourceLocation region_file_where;
+  std::string file;  // the path it was loaded from (load_problem), for findings about the whole file
 
   int num_sentences() const { return static_cast<int>(sentences.size()); }
   // The region a valuation is in, "" when the task has no regions or the code names none.

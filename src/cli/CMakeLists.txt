@@ -15,3 +15,6 @@ target_sources(mnemo PRIVATE cmd_run.cpp)
 target_link_libraries(mnemo PRIVATE mnemo_robot)
 # `mnemo execute` (cmd_execute.cpp) and the controllers every run command loads or makes (controllers.cpp).
 target_sources(mnemo PRIVATE cmd_execute.cpp controllers.cpp)
+# `mnemo check` (cmd_check.cpp): what may be wrong with a realizable task (src/analysis/checks/).
+target_sources(mnemo PRIVATE cmd_check.cpp)
+target_link_libraries(mnemo PRIVATE mnemo_checks)

@@ -14,3 +14,4 @@ mnemo_test(test_analysis_best_play SOURCES test_best_play.cpp DEPS mnemo_analysi
 # mnemo check's game checks (issue 19): tasks that trigger them and tasks that must not, and an
 # explicit-state oracle on random specifications.
 mnemo_test(test_analysis_checks_game SOURCES test_checks_game.cpp DEPS mnemo_checks)
+mnemo_test(test_analysis_checks_oracle SOURCES test_checks_oracle.cpp DEPS mnemo_checks mnemo_explicit)

@@ -57,7 +57,10 @@ bool is_realizable(const Problem& p) {
 TEST(NotWellSeparated, FromAReachableStateNamesTheAssumptions) {
   const std::string file = kData + "not_separated.slugsin";
   Problem p = load_problem(file);
-  EXPECT_EQ(well_separation(p), Separation::FromReachable);
+  {
+    SentenceGame sg(p);
+    EXPECT_EQ(well_separation(sg).separation, Separation::FromReachable);
+  }
   auto found = check_well_separation(p);
   ASSERT_EQ(found.size(), 1u) << describe(found);
   const Finding& f = found[0];
@@ -88,7 +91,10 @@ TEST(NotWellSeparated, SilentWhereTheEnvironmentKeepsItsSide) {
   for (const std::string& file : {kExamples + "alarm_memory.slugsin", kExamples + "restaurant/restaurant.spec",
                                  kExamples + "tutorial/house.spec", kData + "implied_safety.slugsin"}) {
     Problem p = load_problem(file);
-    EXPECT_EQ(well_separation(p), Separation::WellSeparated) << file;
+    {
+      SentenceGame sg(p);
+      EXPECT_EQ(well_separation(sg).separation, Separation::WellSeparated) << file;
+    }
     EXPECT_TRUE(check_well_separation(p).empty()) << describe(check_well_separation(p));
   }
 }

@@ -5,6 +5,11 @@
 #include "analysis/checks/stay_blocks_goal.hpp"
 #include "analysis/checks/vacuity.hpp"
 #include "analysis/checks/well_separation.hpp"
+#include "analysis/checks/losing_initial_states.hpp"
+#include "analysis/checks/memory_never_set.hpp"
+#include "analysis/checks/trivial_controller.hpp"
+#include "analysis/checks/unreachable_region.hpp"
+#include "analysis/checks/unused_proposition.hpp"
 
 namespace mnemo::analysis {
 
@@ -14,6 +19,11 @@ const std::vector<CheckInfo>& all_checks() {
       {kNotWellSeparated, "the robot can force the environment to break its assumptions", check_well_separation},
       {kVacuousRequirement, "a sentence implied by the others, or whose condition never holds", check_vacuity},
       {kStayBlocksGoal, "a stay-there condition that lets the sensors keep the robot from a goal", check_stay_blocks_goal},
+      {kTrivialController, "the robot never has to move, or every goal holds from the start", check_trivial_controller},
+      {kUnreachableRegion, "a region of the map that no run the safety allows enters", check_unreachable_region},
+      {kUnusedProposition, "a sensor no sentence reads, an action no sentence requires or forbids", check_unused_proposition},
+      {kMemoryNeverSet, "a memory proposition that no run the safety allows ever sets", check_memory_never_set},
+      {kLosingInitialStates, "allowed initial states from which the robot loses (with an example)", check_losing_initial_states},
   };
   return checks;
 }

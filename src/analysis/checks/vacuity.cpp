@@ -93,12 +93,12 @@ bool goals_implied(SentenceGame& sg, int s) {
 
 }  // namespace
 
-Vacuity vacuity(const Problem& p) {
+Vacuity vacuity(SentenceGame& sg) {
+  const Problem& p = sg.problem();
   Vacuity v;
   const std::size_t n = p.sentences.size();
   v.implied.assign(n, false);
   v.never_triggered.assign(n, false);
-  SentenceGame sg(p);
   const std::vector<bool> system = sentences_of(p, Side::System);
   const std::vector<bool> environment = sentences_of(p, Side::Environment);
   std::vector<bool> keep(n, true);
@@ -118,11 +118,16 @@ Vacuity vacuity(const Problem& p) {
     v.implied[s] = same(whole, solve(sg)) && goals_implied(sg, static_cast<int>(s));
     keep[s] = true;
   }
+  sg.select_all();
   return v;
 }
 
 std::vector<Finding> check_vacuity(const Problem& p) {
-  const Vacuity v = vacuity(p);
+  Vacuity v;
+  {
+    SentenceGame sg(p);
+    v = vacuity(sg);
+  }
   std::vector<Finding> out;
   for (int s = 0; s < p.num_sentences(); ++s) {
     const auto k = static_cast<std::size_t>(s);

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "analysis/checks/finding.hpp"
+#include "analysis/sentence_game.hpp"
 
 namespace mnemo::analysis {
 
@@ -30,7 +31,8 @@ struct Vacuity {
   std::vector<bool> implied;          // (a)
   std::vector<bool> never_triggered;  // (b)
 };
-Vacuity vacuity(const Problem& problem);
+// On a game the caller owns; leaves it with all selected.
+Vacuity vacuity(SentenceGame& game);
 
 std::vector<Finding> check_vacuity(const Problem& problem);
 

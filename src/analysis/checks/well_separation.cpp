@@ -33,13 +33,9 @@ Judgement judge(SentenceGame& sg) {
 
 }  // namespace
 
-Separation well_separation(const Problem& problem) {
-  SentenceGame sg(problem);
-  return judge(sg).separation;
-}
-
-std::vector<Finding> check_well_separation(const Problem& problem) {
-  SentenceGame sg(problem);
+SeparationVerdict well_separation(SentenceGame& sg) {
+  const Problem& problem = sg.problem();
+  sg.select_all();
   const Judgement whole = judge(sg);
   if (whole.separation == Separation::WellSeparated) return {};
   // Removing assumptions one at a time, keeping the rest not well-separated: a 1-minimal set.
@@ -54,6 +50,18 @@ std::vector<Finding> check_well_separation(const Problem& problem) {
   std::vector<int> core;
   for (std::size_t s = 0; s < keep.size(); ++s)
     if (assumption[s] && keep[s]) core.push_back(static_cast<int>(s));
+  sg.select_all();
+  return {whole.separation, whole.safety, core};
+}
+
+std::vector<Finding> check_well_separation(const Problem& problem) {
+  SeparationVerdict whole;
+  {
+    SentenceGame sg(problem);
+    whole = well_separation(sg);
+  }
+  if (whole.separation == Separation::WellSeparated) return {};
+  const std::vector<int>& core = whole.core;
 
   std::string message = std::string("the robot can force the environment to break its ") +
                         (whole.safety ? "safety" : "liveness") + " assumptions " +

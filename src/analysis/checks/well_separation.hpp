@@ -16,14 +16,22 @@
 #include <vector>
 
 #include "analysis/checks/finding.hpp"
+#include "analysis/sentence_game.hpp"
 
 namespace mnemo::analysis {
 
 inline constexpr const char* kNotWellSeparated = "not-well-separated";
 
-// Where the environment can be forced out of its assumptions, on the full specification.
+// Where the environment can be forced out of its assumptions, on the full specification; whether
+// its safety alone is lost there (else a liveness is), and the core of assumption sentences.
 enum class Separation { WellSeparated, FromStart, FromReachable };
-Separation well_separation(const Problem& problem);
+struct SeparationVerdict {
+  Separation separation = Separation::WellSeparated;
+  bool safety = false;
+  std::vector<int> core;  // increasing; empty when well-separated
+};
+// On a game the caller owns (tests run several analyses on one); leaves it with all selected.
+SeparationVerdict well_separation(SentenceGame& game);
 
 std::vector<Finding> check_well_separation(const Problem& problem);
 

@@ -4,3 +4,8 @@ mnemo_library(mnemo_analysis
           counterstrategy_check.cpp best_play.cpp play_check.cpp play.cpp explain.cpp
   DEPS mnemo_english mnemo_synth mnemo_io mnemo_gr1 nlohmann_json::nlohmann_json)
 add_subdirectory(checks)
+# `mnemo play` (issue 19): the task played in the terminal, against the controller (exec's monitor
+# names broken assumptions) or against the counterstrategy.
+mnemo_library(mnemo_play
+  SOURCES play_session.cpp environment_game.cpp robot_game.cpp
+  DEPS mnemo_analysis mnemo_exec)

@@ -211,6 +211,23 @@ class Player {
     return out;
   }
 
+  Refusal refusal(const Valuation& here, const Valuation& w) const {
+    Refusal out;
+    for (std::size_t q = 0; q < relaxed_.size(); ++q) {
+      if (holds(Part::SysTrans, q, here, w)) continue;
+      if (relaxed_[q]) {
+        out.background = true;
+        continue;
+      }
+      const Reason r = reason(q, here, w);
+      if (r.sentence < 0) continue;
+      Citation c{r.sentence, words(r, {place(w)})};
+      if (std::none_of(out.why.begin(), out.why.end(), [&](const Citation& o) { return o.words == c.words; }))
+        out.why.push_back(std::move(c));
+    }
+    return out;
+  }
+
   const std::vector<int>& inputs() const { return inputs_; }
   const std::vector<int>& outputs() const { return outputs_; }
   const Problem& problem() const { return p_; }
@@ -319,6 +336,12 @@ int ranked_goal(SentenceGame& game, const std::string& rank, int fallback) {
 }
 
 }  // namespace
+
+Refusal refusal(SentenceGame& game, const std::vector<bool>& here, const std::vector<bool>& move) {
+  return Player(game).refusal(here, move);
+}
+
+int blocked_goal(SentenceGame& game, const std::string& rank, int fallback) { return ranked_goal(game, rank, fallback); }
 
 int relaxed_distance(SentenceGame& game, int goal, const std::vector<bool>& valuation) {
   Player player(game);

@@ -70,4 +70,19 @@ BestPlay best_passive_run(SentenceGame& game, int goal, std::size_t max_steps = 
 // spec[SysLiveness][goal] (-1 for the implicit `true`) in the relaxed game.
 int relaxed_distance(SentenceGame& game, int goal, const std::vector<bool>& valuation);
 
+// Why the robot may not answer `move` after `here` (both in spec variable order), in the play's
+// words, for `mnemo play`: each of the user's sentences whose safety the move breaks, with the
+// condition that triggered it, as the told play cites them ("pharmacy is forbidden by line 24:
+// Always not pharmacy"); `background` when the background (the map, valid region codes) or a
+// memory proposition's definition forbids it too.
+struct Refusal {
+  bool background = false;
+  std::vector<Citation> why;
+};
+Refusal refusal(SentenceGame& game, const std::vector<bool>& here, const std::vector<bool>& move);
+
+// The goal a counterstrategy state's rank "(i,j)" says the environment blocks from there (an index
+// into spec[SysLiveness]); `fallback` when the rank names none.
+int blocked_goal(SentenceGame& game, const std::string& rank, int fallback);
+
 }  // namespace mnemo::analysis

@@ -18,3 +18,6 @@ target_sources(mnemo PRIVATE cmd_execute.cpp controllers.cpp)
 # `mnemo check` (cmd_check.cpp): what may be wrong with a realizable task (src/analysis/checks/).
 target_sources(mnemo PRIVATE cmd_check.cpp)
 target_link_libraries(mnemo PRIVATE mnemo_checks)
+# `mnemo play` (cmd_play.cpp): the task played in the terminal (src/analysis/play_session.hpp).
+target_sources(mnemo PRIVATE cmd_play.cpp)
+target_link_libraries(mnemo PRIVATE mnemo_play)

@@ -28,6 +28,7 @@ Command add_execute_command(CLI::App& parent);
 Command add_studio_command(CLI::App& parent);
 Command add_run_command(CLI::App& parent);
 Command add_check_command(CLI::App& parent);
+Command add_play_command(CLI::App& parent);
 
 // `--semantics standard|robotics`; the chosen value, or the input format's default when absent.
 inline CLI::Option* add_semantics_option(CLI::App* app, std::string& value) {

@@ -75,7 +75,8 @@ int main(int argc, char** argv) {
                                                mnemo::cli::add_execute_command(app),
                                                mnemo::cli::add_studio_command(app),
                                                mnemo::cli::add_run_command(app),
-                                               mnemo::cli::add_check_command(app)};
+                                               mnemo::cli::add_check_command(app),
+                                               mnemo::cli::add_play_command(app)};
   // CLI11 would call an unknown command a missing one; say what was meant instead.
   if (argc > 1 && argv[1][0] != '-') {
     std::vector<std::string> names;

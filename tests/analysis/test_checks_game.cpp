@@ -126,6 +126,15 @@ TEST(VacuousRequirement, AConditionTheAssumptionsRuleOut) {
   EXPECT_TRUE(check_vacuity(without).empty()) << describe(check_vacuity(without));
 }
 
+TEST(VacuousRequirement, AMemoryTheAssumptionsNeverSet) {
+  const std::string file = kData + "vacuous_memory.spec";
+  Problem p = load_problem(file);
+  auto found = check_vacuity(p);
+  ASSERT_EQ(found.size(), 1u) << describe(found);
+  EXPECT_EQ(found[0].diagnostic.where.line, line_of(file, "After each time you have sensed alarm, go to lab."));
+  EXPECT_NE(found[0].diagnostic.message.find("can never hold"), std::string::npos);
+}
+
 TEST(VacuousRequirement, SilentOnTasksWhoseSentencesAllMatter) {
   for (const std::string& file : {kExamples + "alarm_memory.slugsin", kExamples + "restaurant/restaurant.spec",
                                  kExamples + "tutorial/house.spec", kData + "not_separated.slugsin"}) {

@@ -29,7 +29,7 @@ bool same(const Solution& a, const Solution& b) {
 }
 
 // The conditions of sentence s: guards of its requirements and the settings of memories it made,
-// each with whether it is read on the initial states only.
+// each with whether it is read on the initial states only. Vacuous when none of them ever holds.
 struct Condition {
   Formula formula;
   bool initial = false;
@@ -39,23 +39,25 @@ std::vector<Condition> conditions_of(const Problem& p, int s) {
   std::vector<bool> memory_var(p.spec.variables.size(), false);
   for (const auto& m : p.memories)
     if (m.var >= 0) memory_var[static_cast<std::size_t>(m.var)] = true;
-  std::vector<Condition> out;
+  std::vector<Condition> guards, settings;
   for (Part part : kAllParts) {
     const bool initial = part == Part::EnvInit || part == Part::SysInit;
     for (const Requirement& r : p.spec[part]) {
       if (r.origin != s) continue;
       for (const Formula& c : top_level_conjuncts(r.formula)) {
-        if (c->op == Op::Implies) out.push_back({c->lhs, initial});
+        if (c->op == Op::Implies) guards.push_back({c->lhs, initial});
         // A memory's update X m <-> ((set | m) & !reset): its setting is `set`.
         if (part == Part::SysTrans && c->op == Op::Iff && c->lhs->op == Op::Atom && c->lhs->primed &&
             memory_var[static_cast<std::size_t>(c->lhs->var)]) {
           Formula kept = c->rhs->op == Op::And ? c->rhs->lhs : c->rhs;
-          if (kept->op == Op::Or) out.push_back({kept->lhs, false});
+          if (kept->op == Op::Or) settings.push_back({kept->lhs, false});
         }
       }
     }
   }
-  return out;
+  // A sentence that made a memory asks something once the memory is set: its other guards read
+  // the memory (and its stay, the setting), which without the sentence nothing defines.
+  return settings.empty() ? guards : settings;
 }
 
 bool never_triggered(SentenceGame& sg, const std::vector<Condition>& conditions) {

@@ -5,11 +5,17 @@
 //      is, with the same winning states Z, the same winning initial states (theta_e & theta_s & Z)
 //      and the same moves a controller may make, those of the maximal winning strategy,
 //        M = Z & rho_e & rho_s & Z'
-//      (BDDs compared with and without the sentence): the other sentences imply it.
-//  (b) never triggered: a condition of the sentence can never hold in a run the assumptions and
+//      (BDDs compared with and without the sentence), and each of its goals (GF J) is met by every
+//      run the others allow: from an initial state, keeping both safeties, meeting every
+//      environment liveness and every other goal infinitely often (no such fair cycle avoids J,
+//      game_support.hpp's fair_states). The moves cannot tell a goal apart (rho_s is the same
+//      without it), hence the second condition, which for goals implies the first. Then the other
+//      sentences imply it.
+//  (b) never triggered: no condition of the sentence can ever hold in a run the assumptions and
 //      the other sentences allow. A condition is the antecedent of a top-level implication (a
-//      guard: `if c then r`), and for a sentence that made a memory proposition the memory's
-//      setting (its update is X m <-> ((set | m) & !reset), english/memory.hpp). A run is here a
+//      guard: `if c then r`), or, for a sentence that made a memory proposition, the memory's
+//      setting (its update is X m <-> ((set | m) & !reset), english/memory.hpp) alone: its other
+//      guards read the memory, which nothing defines without the sentence. A run is here a
 //      path from an initial state that keeps both safeties without the sentence and can go on
 //      doing so for ever (game_support.hpp's live_states): livenesses are left out, so the check
 //      only warns when not even such a run meets the condition (initial conditions: no initial

@@ -178,6 +178,9 @@ TEST_F(StayBlocksGoal, TheRestaurantWithoutItsKitchenAssumption) {
   // once the order's is gone).
   std::vector<int> expected = {line_of(file, "After each time you have sensed order, go to kitchen.")};
   EXPECT_EQ(lines(found), expected) << describe(found);
+  ASSERT_FALSE(found[0].diagnostic.notes.empty());
+  EXPECT_NE(found[0].diagnostic.notes[0].find("starts remembering that you have sensed order"), std::string::npos)
+      << describe(found);
   for (const Finding& f : found) {
     EXPECT_EQ(f.check, "stay-blocks-goal");
     bool names_a_goal = false;

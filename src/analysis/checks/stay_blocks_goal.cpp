@@ -70,9 +70,9 @@ std::vector<Finding> check_stay_blocks_goal(const Problem& p) {
     for (const auto& s : stays)
       if (s.sentence == at) remembers = p.memories[static_cast<std::size_t>(s.memory)].remembers;
     std::vector<std::string> notes;
-    notes.push_back("when " + remembers + " turns true the robot must stay where it is (the stay-there "
-                    "condition this sentence adds), and a sensor pattern the assumptions allow can keep "
-                    "it there for ever");
+    notes.push_back("the step in which the robot starts remembering that " + remembers +
+                    " must leave it where it is (the stay-there condition this sentence adds), and a sensor "
+                    "pattern the assumptions allow can bring such steps for ever");
     for (int goal : goals) notes.push_back("goal kept from being reached: " + cite(p, goal));
     if (blamed.size() > 1) notes.push_back("together with the stay-there of the other sentences warned about");
     notes.push_back("without the stay-there conditions the task is realizable; add an assumption that the "

@@ -150,27 +150,46 @@ class StayBlocksGoal : public ::testing::Test {
     std::filesystem::create_directories(folder_);
   }
   void TearDown() override { std::filesystem::remove_all(folder_); }
+  // examples/<dir><name>.spec without the line `drop`, beside its map in a folder of the test's;
+  // "" when the line is not there.
+  std::string without(const std::string& dir, const std::string& name, const std::string& drop) {
+    std::ifstream in(kExamples + dir + name + ".spec");
+    std::ostringstream out;
+    bool dropped = false;
+    for (std::string line; std::getline(in, line);) {
+      if (line == drop) {
+        dropped = true;
+        continue;
+      }
+      out << line << "\n";
+    }
+    if (!dropped) return "";
+    std::filesystem::create_directories(folder_ / name);
+    const std::string file = (folder_ / name / (name + ".spec")).string();
+    std::ofstream(file) << out.str();
+    for (const auto& e : std::filesystem::directory_iterator(kExamples + dir))
+      if (e.path().extension() == ".regions") std::filesystem::copy_file(e.path(), folder_ / name / e.path().filename());
+    return file;
+  }
   std::filesystem::path folder_;
 };
+
+TEST_F(StayBlocksGoal, TheTutorialsHouseWithoutItsBellAssumption) {
+  // The tutorial's comment: the bell could ring on every step the robot leaves the office, and each
+  // ring makes the robot stay where it is.
+  const std::string file = without("tutorial/", "house", "If you were in office then do not bell.");
+  ASSERT_FALSE(file.empty());
+  Problem p = load_problem(file);
+  auto found = check_stay_blocks_goal(p);
+  ASSERT_EQ(found.size(), 1u) << describe(found);
+  EXPECT_EQ(found[0].diagnostic.where.line, line_of(file, "After each time you have sensed bell, go to office."));
+}
 
 TEST_F(StayBlocksGoal, TheRestaurantWithoutItsKitchenAssumption) {
   // explain tells this story (test_best_play.cpp): an order sensed in the kitchen sets nothing and
   // its stay keeps the robot there; alternating with a customer's stay holds it for ever.
-  const std::string example = kExamples + "restaurant/";
-  std::ifstream in(example + "restaurant.spec");
-  std::ostringstream out;
-  bool dropped = false;
-  for (std::string line; std::getline(in, line);) {
-    if (line == "If you were in kitchen then do not order.") {
-      dropped = true;
-      continue;
-    }
-    out << line << "\n";
-  }
-  ASSERT_TRUE(dropped);
-  const std::string file = (folder_ / "restaurant.spec").string();
-  std::ofstream(file) << out.str();
-  std::filesystem::copy_file(example + "restaurant.regions", folder_ / "restaurant.regions");
+  const std::string file = without("restaurant/", "restaurant", "If you were in kitchen then do not order.");
+  ASSERT_FALSE(file.empty());
   Problem p = load_problem(file);
   auto found = check_stay_blocks_goal(p);
   ASSERT_FALSE(found.empty());

@@ -15,3 +15,10 @@ mnemo_test(test_analysis_best_play SOURCES test_best_play.cpp DEPS mnemo_analysi
 # explicit-state oracle on random specifications.
 mnemo_test(test_analysis_checks_game SOURCES test_checks_game.cpp DEPS mnemo_checks)
 mnemo_test(test_analysis_checks_oracle SOURCES test_checks_oracle.cpp DEPS mnemo_checks mnemo_explicit)
+# mnemo check's model checks (issue 19): tasks that trigger them and tasks that must not, and
+# brute force on random specifications.
+mnemo_test(test_analysis_checks_model SOURCES test_checks_model.cpp DEPS mnemo_checks)
+mnemo_test(test_analysis_checks_model_oracle SOURCES test_checks_model_oracle.cpp DEPS mnemo_checks mnemo_explicit)
+# The check subcommand's own file, driven through CLI11: text, JSON, exit codes.
+mnemo_test(test_analysis_check_cli SOURCES test_check_cli.cpp ${CMAKE_SOURCE_DIR}/src/cli/cmd_check.cpp
+  ${CMAKE_SOURCE_DIR}/src/cli/load_spec.cpp DEPS mnemo_checks CLI11::CLI11)

@@ -116,7 +116,14 @@ std::vector<Finding> check_unreachable_region(const Problem& problem) {
     for (int s : cut) notes.push_back("  " + cite(problem, s));
     notes.push_back(starts_only ? "connect it to where the robot starts, or remove it"
                                 : "if the robot should be able to go there, weaken one of them; otherwise the region is not needed");
-    out.push_back(warning(kUnreachableRegion, sentence_where(problem, cut.front()), message, std::move(notes), cut));
+    // At the sentence that does the cutting, rather than at the start it cuts from.
+    int at = cut.front();
+    for (int s : cut)
+      if (!only_initial(problem, s)) {
+        at = s;
+        break;
+      }
+    out.push_back(warning(kUnreachableRegion, sentence_where(problem, at), message, std::move(notes), cut));
   }
   return out;
 }

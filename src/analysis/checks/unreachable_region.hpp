@@ -5,7 +5,8 @@
 // (the map's adjacency is part of rho_s; the robot's and the environment's sentences cut further).
 // The finding names the sentences that cut the region off: a smallest set of the init and safety
 // sentences that, with the background, still keeps it out of reach (deletion-based minimization, as
-// the core of core.hpp: without any one of them it is reachable). When the background alone keeps
+// the core of core.hpp: without any one of them it is reachable), located at the first of them that
+// is not an initial condition. When the background alone keeps
 // it out of reach (the map), the finding is at the task's RegionFile line. A region that one of
 // those sentences forbids outright in every step ("Always not pharmacy") is left out: the user said so.
 #pragma once

@@ -71,6 +71,8 @@ std::vector<MemoryRequirement> MemoryRegistry::definition(const MemoryPropositio
   out.push_back({Part::SysInit, f_not(now)});
   Formula kept = f_or(m.set, now);
   if (m.reset->op != Op::False) kept = f_and(kept, f_not(m.reset));
+  // reset = !set: the memory is a function of the step, (set | m) & set = set (counters' bits)
+  if (m.reset->op == Op::Not && m.reset->lhs == m.set) kept = m.set;
   out.push_back({Part::SysTrans, f_iff(next, kept)});
   if (stay_there && m.stay) {
     // When the memory turns true: the paper's (!m & X phi_set), and not reset at once by a sensor

@@ -50,7 +50,8 @@ class MemoryRegistry {
   // A memory whose update reads memories made after it, or itself (the bits of a counter, the
   // places of a round): named now, defined by define() once they all exist; never shared.
   int reserve(Vocabulary& vocabulary, const std::string& name, const std::string& remembers, int sentence);
-  // `stay_when`: null for the usual trigger; a formula (false: none) for a stay of its own.
+  // `stay_when`: null for the usual trigger; a formula (false: none) for a stay of its own. A
+  // reset that is f_not(set) itself makes the update m' <-> set.
   const MemoryProposition& define(int var, const Formula& set, const Formula& reset, const Vocabulary& vocabulary,
                                   const Formula& stay_when = nullptr);
 

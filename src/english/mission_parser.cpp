@@ -48,7 +48,7 @@ int small_count(ParseCursor& c, const char* unit, const char* one, const std::st
   if (!number_at(c, c.position())) c.fail(std::string("expected a number of ") + unit + " here", notes);
   const std::string& text = c.token(c.position()).text;
   int n = text.size() > 3 ? 1000 : std::stoi(text);
-  if (n == 0) c.fail(std::string("0 ") + unit + " is not a count this pattern takes", {zero_note});
+  if (n == 0) c.fail(std::string("'0 ") + unit + "' is not a count this pattern takes", {zero_note});
   if (n > kMaxCount)
     c.fail("at most " + std::to_string(kMaxCount) + " " + unit + " can be counted",
            {"the count is kept in memory propositions, a binary counter, and each one doubles the state space"});

@@ -277,8 +277,8 @@ class Pattern {
       std::vector<Formula> carry = {enters};
       for (std::size_t l = 0; l < i; ++l) carry.push_back(f_atom(bits[l]));
       if (s_.form == Form::AtLeastVisits) carry.push_back(f_not(full));
-      Formula c = f_and(carry), b = f_atom(bits[i]);
-      define(bits[i], f_and(f_not(b), c), f_and(b, c));
+      Formula flips = f_xor(f_atom(bits[i]), f_and(carry));
+      define(bits[i], flips, f_not(flips));
     }
     if (s_.form != Form::AtLeastVisits) push(Part::SysTrans, f_implies(full, f_not(enters)));
     if (s_.form != Form::AtMostVisits) push(Part::SysLiveness, full);

@@ -15,6 +15,8 @@ mnemo_test(test_analysis_best_play SOURCES test_best_play.cpp DEPS mnemo_analysi
 # explicit-state oracle on random specifications.
 mnemo_test(test_analysis_checks_game SOURCES test_checks_game.cpp DEPS mnemo_checks)
 mnemo_test(test_analysis_checks_oracle SOURCES test_checks_oracle.cpp DEPS mnemo_checks mnemo_explicit)
+# `mnemo play`'s games driven by scripts: legal, refusals named, ending by themselves (issue 19).
+mnemo_test(test_analysis_play SOURCES test_play.cpp DEPS mnemo_play)
 # mnemo check's model checks (issue 19): tasks that trigger them and tasks that must not, and
 # brute force on random specifications.
 mnemo_test(test_analysis_checks_model SOURCES test_checks_model.cpp DEPS mnemo_checks)

@@ -261,8 +261,7 @@ class Player {
       stay = holds(Part::SysTrans, q, here, staying);
       for (std::size_t code = 0; code < p_.regions.size() && stay; ++code) {
         Valuation elsewhere = w;
-        for (std::size_t k = 0; k < p_.region_bits.size(); ++k)
-          elsewhere[static_cast<std::size_t>(p_.region_bits[k])] = (code >> (p_.region_bits.size() - 1 - k)) & 1;
+        p_.set_region(elsewhere, code);
         if (p_.region_of(elsewhere) != p_.region_of(here) && holds(Part::SysTrans, q, here, elsewhere)) stay = false;
       }
     }

@@ -43,7 +43,10 @@ Problem problem_from_task(english::CompiledTask task) {
   declared(task.file.customs, "custom");
   p.region_file_where = task.file.region_file_where;
   p.file = task.file.path;
-  for (int b = 0;; ++b) {
+  p.one_per_region = !task.region_props.empty();
+  for (const auto& name : task.region_props)
+    if (auto v = p.spec.find(name)) p.region_bits.push_back(*v);
+  for (int b = 0; !p.one_per_region; ++b) {
     auto v = p.spec.find("bit" + std::to_string(b));
     if (!v) break;
     p.region_bits.push_back(*v);
@@ -53,9 +56,24 @@ Problem problem_from_task(english::CompiledTask task) {
 
 std::string Problem::region_of(const std::vector<bool>& valuation) const {
   if (regions.empty() || region_bits.empty()) return "";
+  if (one_per_region) {
+    std::string found;
+    for (std::size_t k = 0; k < region_bits.size() && k < regions.size(); ++k) {
+      if (!valuation[static_cast<std::size_t>(region_bits[k])]) continue;
+      if (!found.empty()) return "";  // two at once: no place
+      found = regions[k];
+    }
+    return found;
+  }
   std::size_t code = 0;
   for (int b : region_bits) code = code * 2 + (valuation[static_cast<std::size_t>(b)] ? 1 : 0);
   return code < regions.size() ? regions[code] : "";
+}
+
+void Problem::set_region(std::vector<bool>& valuation, std::size_t code) const {
+  for (std::size_t k = 0; k < region_bits.size(); ++k)
+    valuation[static_cast<std::size_t>(region_bits[k])] =
+        one_per_region ? k == code : ((code >> (region_bits.size() - 1 - k)) & 1) != 0;  // bit0 most significant
 }
 
 Problem problem_from_slugsin(Gr1Spec spec, InitSemantics semantics) {

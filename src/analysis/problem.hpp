@@ -26,8 +26,9 @@ struct Problem {
   Gr1Spec spec;
   std::vector<UserSentence> sentences;
   InitSemantics semantics = InitSemantics::Standard;
-  // For LTLMoP tasks: the region names in code order and the bit variables (bit0 the most
-  // significant), so that a play is told in places rather than bits. Empty for .slugsin.
+  // For LTLMoP tasks: the region names in code order and the variables that say the region, so
+  // that a play is told in places rather than bits: the bits (bit0 the most significant) or, with
+  // `use_region_bit_encoding: False` (one_per_region), region i's proposition at i. Empty for .slugsin.
   std::vector<std::string> regions;
   std::vector<int> region_bits;
   // For LTLMoP tasks: each name of the map (its regions in file order, then the locatives, then
@@ -39,6 +40,7 @@ struct Problem {
     std::vector<int> codes;  // indices into regions
   };
   std::vector<RegionName> region_names;
+  bool one_per_region = false;
   // For tasks in the grammar with implicit memory: each memory proposition's variable and what it
   // remembers in words ("the robot has visited lab at least once"), to say why a memory blocks.
   struct Memory {
@@ -64,6 +66,8 @@ struct Problem {
   int num_sentences() const { return static_cast<int>(sentences.size()); }
   // The region a valuation is in, "" when the task has no regions or the code names none.
   std::string region_of(const std::vector<bool>& valuation) const;
+  // Sets the region variables of `valuation` to region `code` (an index into regions).
+  void set_region(std::vector<bool>& valuation, std::size_t code) const;
 };
 
 // Each formula line of a .slugsin specification becomes one sentence (its origin is overwritten).

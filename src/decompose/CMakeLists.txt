@@ -1,6 +1,6 @@
 # Map decomposition (issue #6): overlapping regions and locatives cut into pieces, with Boost.Geometry.
 mnemo_library(mnemo_decompose
-  SOURCES geometry.cpp locative.cpp piece_check.cpp decomposition.cpp mapping_text.cpp
+  SOURCES geometry.cpp locative.cpp piece_check.cpp decomposition.cpp mapping_text.cpp convex_pieces.cpp
   DEPS mnemo_ltlmop mnemo_diag Boost::headers fmt::fmt)
 # Boost 1.74's Geometry includes a deprecated header of its own; its pragma message is noise.
 # NO_ROBUSTNESS: Boost 1.74 rescales coordinates to integers inside every boolean operation, which

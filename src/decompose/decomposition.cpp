@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "decompose/convex_pieces.hpp"
 #include "decompose/geometry.hpp"
 #include "decompose/locative_area.hpp"
 #include "decompose/piece_check.hpp"
@@ -386,7 +387,8 @@ int Decomposition::find(const std::string& name) const {
 Decomposition decompose(const ltlmop::RegionMap& map, const std::vector<Locative>& locatives,
                         const Options& options) {
   try {
-    return decompose_map(map, locatives, options);
+    Decomposition d = decompose_map(map, locatives, options);
+    return options.convexify ? convexify(std::move(d)) : d;
   } catch (const bg::exception& e) {
     // Boost refuses polygons it cannot make valid (an outline crossing itself badly).
     throw InputError(SourceLocation::whole_file(map.path), "the map's regions cannot be decomposed", {e.what()});

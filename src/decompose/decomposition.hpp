@@ -12,7 +12,8 @@
 // Guarantees: pieces are disjoint, each lies in exactly the names `covered_by` says, and together
 // with the `dropped` slivers they tile the boundary minus the obstacles (areas add up); checked by
 // points after the cut (piece_check.hpp), since Boost 1.74's overlay can be wrong silently. Pieces
-// are not made convex: the motion planner (sim/motion_planner.hpp) drives through non-convex pieces.
+// are not made convex unless Options::convexify says so: the motion planner (sim/motion_planner.hpp)
+// drives through non-convex pieces.
 //
 // When no two regions overlap and there are no locatives, every named region is exactly one piece,
 // named as the region and in the map's order, so maps LTLMoP did not need to decompose keep their
@@ -66,6 +67,9 @@ struct Options {
   // false (the .spec says `decompose: False`): regions are taken as drawn, no `others`, and a
   // locative or two overlapping regions are an error.
   bool decompose = true;
+  // true (`convexify: True`): every non-convex piece is cut into convex ones (convex_pieces.hpp),
+  // each covered by its piece's names.
+  bool convexify = false;
 };
 
 // Throws InputError: at the locative's phrase when it names an unknown region (with the closest

@@ -90,6 +90,7 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
   // the file says `decompose: False`).
   decompose::Options cut;
   cut.decompose = decompose_option(file);
+  cut.convexify = convexify_option(file);
   task.decomposition = decompose::decompose(map, collect_locatives(sentences), cut);
   const decompose::Decomposition& d = task.decomposition;
 
@@ -128,15 +129,31 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
   declare(PropKind::Action, Owner::Sys);
   declare(PropKind::Custom, Owner::Sys);
   declare(PropKind::Memory, Owner::Sys);
-  // The bits encode pieces; a name is the disjunction of its pieces (english/regions.hpp).
-  ltlmop::RegionEncoding encoding(d.pieces, task.spec);
+  // The bits (or one proposition each) encode pieces; a name is the disjunction of its pieces
+  // (english/regions.hpp).
+  const bool on_bits = options.region_bits ? *options.region_bits : region_bit_encoding_option(file);
+  ltlmop::RegionEncoding encoding(d.pieces, task.spec,
+                                  on_bits ? ltlmop::RegionCoding::Bits : ltlmop::RegionCoding::OnePerRegion);
   task.regions = encoding.region_names();
+  if (!on_bits)
+    for (int var : encoding.bit_vars()) task.region_props.push_back(task.spec.variables[static_cast<std::size_t>(var)].name);
   NameMeanings meaning = name_meanings(d, encoding);
   std::vector<int> name_of(props.size(), -1);
   for (std::size_t i = 0; i < region_var.size(); ++i) name_of[static_cast<std::size_t>(region_var[i])] = static_cast<int>(i);
+  // The region variables a parser: ltl formula may name directly: the bits, or the pieces'
+  // propositions that are not names of the task already (a region named as its one piece is read
+  // as the region).
+  std::vector<std::string> direct;
+  std::vector<int> direct_var;
+  for (int b : encoding.bit_vars()) {
+    const std::string& name = task.spec.variables[static_cast<std::size_t>(b)].name;
+    if (t.vocabulary.find(name) >= 0) continue;
+    direct.push_back(name);
+    direct_var.push_back(b);
+  }
   Substitution encode([&](int var, bool primed) -> Formula {
     if (static_cast<std::size_t>(var) >= props.size())  // a region bit named in parser: ltl
-      return f_atom(encoding.bit_vars()[static_cast<std::size_t>(var) - props.size()], primed);
+      return f_atom(direct_var[static_cast<std::size_t>(var) - props.size()], primed);
     const TaskProposition& p = props[static_cast<std::size_t>(var)];
     if (p.kind == PropKind::Stay) return encoding.stay();
     if (p.kind == PropKind::Region) {
@@ -147,10 +164,8 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
   });
 
   if (task.grammar == Grammar::Ltl) {
-    std::vector<std::string> bits;
-    for (int b : encoding.bit_vars()) bits.push_back(task.spec.variables[static_cast<std::size_t>(b)].name);
-    task.task_names.insert(task.task_names.end(), bits.begin(), bits.end());
-    std::vector<LtlLine> lines = read_ltl_spec(file.spec, file.path, t.vocabulary, bits);
+    task.task_names.insert(task.task_names.end(), direct.begin(), direct.end());
+    std::vector<LtlLine> lines = read_ltl_spec(file.spec, file.path, t.vocabulary, direct);
     for (std::size_t i = 0; i < lines.size(); ++i) {
       CompiledSentence out;
       out.index = static_cast<int>(i);

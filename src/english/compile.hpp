@@ -5,7 +5,8 @@
 //   -> the map cut into pieces by its regions and the sentences' locatives (decompose/, unless the
 //      file says `decompose: False`)
 //   -> variables: sensors, then actions, customs, memory propositions, then the region bits
-//   -> pieces and "stay there" encoded on the bits (LTLMoP's use_region_bit_encoding), each region
+//   -> pieces and "stay there" encoded on the bits (LTLMoP's use_region_bit_encoding; with
+//      `use_region_bit_encoding: False` one proposition per piece, mutually exclusive), each region
 //      name the disjunction of its pieces (english/regions.hpp), topology between pieces, valid
 //      codes -> one Gr1Spec whose requirements point back at their sentences
 //      (origin = sentence index, where = file:line:column).
@@ -29,6 +30,8 @@ namespace mnemo::english {
 struct CompileOptions {
   std::optional<Grammar> grammar;  // overrides the file's parser: option
   bool stay_there = true;          // false: leave out the stays (to show the forgetting)
+  // Overrides the file's `use_region_bit_encoding:` (true: bits, false: one proposition per region).
+  std::optional<bool> region_bits;
 };
 
 struct CompiledRequirement {
@@ -61,6 +64,9 @@ struct CompiledTask {
   // decomposition.pieces is the map the controller runs on (simulation, execution model).
   decompose::Decomposition decomposition;
   std::vector<std::string> regions;     // the pieces' labels, in code order
+  // With `use_region_bit_encoding: False`, piece k's proposition (a spec variable) at k; empty when
+  // the pieces are encoded on the bits bit0 ... (ltlmop/region_encoding.hpp).
+  std::vector<std::string> region_props;
   std::vector<std::string> task_names;  // names of the task-level propositions (see CompiledRequirement)
   std::vector<CompiledSentence> sentences;
   std::vector<CompiledMemory> memories;

@@ -27,6 +27,18 @@ std::optional<bool> option_flag(const std::string& value) {
   return std::nullopt;
 }
 
+bool region_bit_encoding_option(const ltlmop::SpecFile& file) {
+  auto it = file.compile_options.find("use_region_bit_encoding");
+  if (it == file.compile_options.end()) return true;
+  return option_flag(it->second).value_or(true);
+}
+
+bool convexify_option(const ltlmop::SpecFile& file) {
+  auto it = file.compile_options.find("convexify");
+  if (it == file.compile_options.end()) return false;
+  return option_flag(it->second).value_or(false);
+}
+
 std::vector<Diagnostic> option_warnings(const ltlmop::SpecFile& file) {
   std::vector<Diagnostic> out;
   for (const auto& [key, value] : file.compile_options) {
@@ -53,10 +65,6 @@ std::vector<Diagnostic> option_warnings(const ltlmop::SpecFile& file) {
     if (key == "symbolic") {
       out.push_back(at_option(file, key, Severity::Note, "'symbolic: " + value + "' is accepted and not used",
                               {"choose a symbolic controller on the command line: 'mnemo synth --symbolic', 'simulate --symbolic'"}));
-    } else if (key == "use_region_bit_encoding" && !*flag) {
-      out.push_back(at_option(file, key, Severity::Warning,
-                              "'use_region_bit_encoding: False' is not implemented: the regions are encoded on bits",
-                              {"one proposition per region names the same positions as the bits: realizability is the same"}));
     } else if (key == "convexify" && *flag) {
       out.push_back(at_option(file, key, Severity::Warning, "'convexify: True' is not implemented: regions are not cut into convex pieces",
                               {"a motion planner that needs convex regions has to cut them itself"}));

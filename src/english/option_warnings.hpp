@@ -3,10 +3,8 @@
 //
 // LTLMoP's options (its project file's CompileOptions; specCompiler.py reads them):
 //   parser, decompose                      honoured (english/compile.hpp, english/regions.hpp);
-//   use_region_bit_encoding: True          honoured (the regions on bits, ltlmop/region_encoding.hpp);
-//   use_region_bit_encoding: False         a warning: one proposition per region is not built, the
-//                                          regions stay on bits (realizability is the same: the
-//                                          encodings are two names for the same positions);
+//   use_region_bit_encoding                honoured: True the regions on bits, False one proposition
+//                                          per region (ltlmop/region_encoding.hpp);
 //   convexify: True                        a warning: regions are not cut into convex pieces;
 //   fastslow: True                         a warning: LTLMoP's fast-slow semantics (Raman, Piterman and
 //                                          Kress-Gazit, "Provably correct continuous control for
@@ -38,5 +36,10 @@ std::vector<Diagnostic> option_warnings(const ltlmop::SpecFile& file);
 // A Boolean option's value as LTLMoP writes it (True/False, also true/false/1/0); nullopt for
 // anything else.
 std::optional<bool> option_flag(const std::string& value);
+
+// The file's `use_region_bit_encoding:` (LTLMoP's default True; a value that is no flag keeps it).
+bool region_bit_encoding_option(const ltlmop::SpecFile& file);
+// The file's `convexify:` (LTLMoP's default False).
+bool convexify_option(const ltlmop::SpecFile& file);
 
 }  // namespace mnemo::english

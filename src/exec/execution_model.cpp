@@ -21,10 +21,19 @@ ExecutionModel default_execution_model(const Controller& controller, const ltlmo
   for (std::size_t i = 0; i < controller.num_inputs && i < controller.variables.size(); ++i)
     model.sensors.push_back(controller.variables[i]);
   for (int b = 0; controller.column("bit" + std::to_string(b)); ++b) model.region_bits.push_back("bit" + std::to_string(b));
+  model.region_of_code = proposition_regions(map);
+  if (model.region_bits.empty() && model.region_of_code.size() > 1) {
+    std::vector<std::string> props;
+    for (int r : model.region_of_code) props.push_back(map.regions[static_cast<std::size_t>(r)].name);
+    bool all = std::all_of(props.begin(), props.end(), [&](const std::string& n) {
+      auto col = controller.column(n);
+      return col && *col >= static_cast<int>(controller.num_inputs);
+    });
+    if (all) model.region_props = std::move(props);
+  }
+  auto in = [](const std::vector<std::string>& v, const std::string& n) { return std::find(v.begin(), v.end(), n) != v.end(); };
   auto listed = [&](const std::string& name) {
-    return std::find(actions.begin(), actions.end(), name) != actions.end() ||
-           std::find(memory.begin(), memory.end(), name) != memory.end() ||
-           std::find(model.region_bits.begin(), model.region_bits.end(), name) != model.region_bits.end();
+    return in(actions, name) || in(memory, name) || in(model.region_bits, name) || in(model.region_props, name);
   };
   for (std::size_t i = controller.num_inputs; i < controller.variables.size(); ++i)
     if (!listed(controller.variables[i])) model.customs.push_back(controller.variables[i]);
@@ -62,6 +71,7 @@ ResolvedModel::ResolvedModel(const ExecutionModel& model, const std::vector<std:
       customs(columns_of(model.customs, columns, "custom proposition")),
       memory(columns_of(model.memory, columns, "memory proposition")),
       region_bits(columns_of(model.region_bits, columns, "region bit")),
+      region_props(columns_of(model.region_props, columns, "region proposition")),
       region_of_code(model.region_of_code), region_names(model.region_names) {
   for (const auto& [name, value] : model.initial_actions) {
     auto col = column_of(columns, name);
@@ -76,9 +86,21 @@ ResolvedModel::ResolvedModel(const ExecutionModel& model, const std::vector<std:
     if (s >= static_cast<int>(num_inputs))
       throw std::invalid_argument("the sensor '" + columns[static_cast<std::size_t>(s)] +
                                   "' is an output of the controller");
+  if (!region_props.empty() && region_props.size() != region_of_code.size())
+    throw std::invalid_argument("the model has " + std::to_string(region_props.size()) + " region propositions for " +
+                                std::to_string(region_of_code.size()) + " regions");
 }
 
 std::optional<std::vector<std::pair<int, bool>>> ResolvedModel::region_code(int wanted) const {
+  if (!region_props.empty()) {
+    for (std::size_t code = 0; code < region_of_code.size(); ++code) {
+      if (region_of_code[code] != wanted) continue;
+      std::vector<std::pair<int, bool>> values;
+      for (std::size_t k = 0; k < region_props.size(); ++k) values.emplace_back(region_props[k], k == code);
+      return values;
+    }
+    return std::nullopt;
+  }
   if (region_bits.empty()) {
     if (region(std::vector<bool>{}) != wanted) return std::nullopt;
     return std::vector<std::pair<int, bool>>{};
@@ -94,6 +116,15 @@ std::optional<std::vector<std::pair<int, bool>>> ResolvedModel::region_code(int 
 }
 
 int ResolvedModel::region(const std::vector<bool>& valuation) const {
+  if (!region_props.empty()) {
+    int found = -1;
+    for (std::size_t k = 0; k < region_props.size(); ++k) {
+      if (!valuation[static_cast<std::size_t>(region_props[k])]) continue;
+      if (found >= 0) return -1;  // two regions at once: no place
+      found = region_of_code[k];
+    }
+    return found;
+  }
   if (region_bits.empty()) return region_of_code.size() == 1 ? region_of_code[0] : -1;
   std::size_t code = 0;
   for (int bit : region_bits) code = code * 2 + (valuation[static_cast<std::size_t>(bit)] ? 1 : 0);

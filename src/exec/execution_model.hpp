@@ -4,7 +4,8 @@
 // sensors (read from the robot), actions (sent to the robot), customs and memory propositions
 // (internal), and which columns are the region bits and what region each code means (LTLMoP's
 // bit encoding, ltlmop/region_encoding.hpp: region i has code i on bit0.. with bit0 the most
-// significant). The compiler knows all of this; default_execution_model() guesses it from the
+// significant; without it, `use_region_bit_encoding: False`, region i is the i-th region
+// proposition, exactly one of them true). The compiler knows all of this; default_execution_model() guesses it from the
 // column names for controllers from elsewhere.
 #pragma once
 
@@ -24,6 +25,8 @@ struct ExecutionModel {
   std::vector<std::string> customs;      // internal outputs
   std::vector<std::string> memory;       // memory propositions (internal outputs, start false)
   std::vector<std::string> region_bits;  // bit0 first (the most significant)
+  // Without bits: code i's proposition at i (exactly one holds); empty when on bits.
+  std::vector<std::string> region_props;
   std::vector<int> region_of_code;       // code -> index into RegionMap::regions (-1: no region)
   // Values the start state must have (LTLMoP's initial actuator values); unlisted ones are free.
   std::map<std::string, bool> initial_actions;
@@ -35,7 +38,8 @@ struct ExecutionModel {
 std::vector<int> proposition_regions(const ltlmop::RegionMap& map);
 
 // A model read from column names: inputs are sensors, `bit0, bit1, ...` the region bits over the
-// map's proposition regions, `memory` and `actions` as given (names absent from the controller are
+// map's proposition regions (without bit0: outputs named as every proposition region are the
+// region propositions, as LTLMoP writes them without bits), `memory` and `actions` as given (names absent from the controller are
 // an error), every other output a custom. Throws std::invalid_argument naming a missing column.
 ExecutionModel default_execution_model(const Controller& controller, const ltlmop::RegionMap& map,
                                        const std::vector<std::string>& actions,
@@ -44,7 +48,7 @@ ExecutionModel default_execution_model(const Controller& controller, const ltlmo
 // The model resolved against one controller's columns (inputs first, then outputs), for fast
 // lookups each tick.
 struct ResolvedModel {
-  std::vector<int> sensors, actions, customs, memory, region_bits;  // column indices
+  std::vector<int> sensors, actions, customs, memory, region_bits, region_props;  // column indices
   std::vector<int> region_of_code;
   std::vector<std::pair<int, bool>> initial_actions;  // column, value
   std::vector<std::string> region_names;
@@ -53,10 +57,11 @@ struct ResolvedModel {
   ResolvedModel(const ExecutionModel& model, const std::vector<std::string>& columns, std::size_t num_inputs);
   ResolvedModel(const ExecutionModel& model, const Controller& controller)
       : ResolvedModel(model, controller.variables, controller.num_inputs) {}
-  // The RegionMap index a valuation's region bits encode, or -1 (no bits, or an unused code).
+  // The RegionMap index a valuation's region bits encode, or -1 (no bits, or an unused code; one
+  // proposition per region: unless exactly one holds).
   int region(const std::vector<bool>& valuation) const;
-  // The region bits' values (column, value) of a state in `region`; nullopt when no code stands for
-  // it. Empty when the model has no bits and its one region (or none) is `region`.
+  // The region bits' (or propositions') values (column, value) of a state in `region`; nullopt
+  // when no code stands for it. Empty when the model has no bits and its one region (or none) is `region`.
   std::optional<std::vector<std::pair<int, bool>>> region_code(int wanted) const;
   std::string region_name(int region) const;  // "#3" when the model has no names
 };

@@ -14,11 +14,13 @@ ExecutionModel propositions(const english::CompiledTask& task) {
   for (const auto& a : task.file.enabled_actions())
     if (task.spec.find(a)) m.actions.push_back(a);
   for (const auto& mem : task.memories) m.memory.push_back(mem.name);
-  for (int b = 0; task.spec.find("bit" + std::to_string(b)); ++b) m.region_bits.push_back("bit" + std::to_string(b));
+  m.region_props = task.region_props;
+  for (int b = 0; m.region_props.empty() && task.spec.find("bit" + std::to_string(b)); ++b)
+    m.region_bits.push_back("bit" + std::to_string(b));
   auto in = [](const std::vector<std::string>& v, const std::string& n) { return std::find(v.begin(), v.end(), n) != v.end(); };
   for (int o : task.spec.outputs()) {
     const auto& n = vars[static_cast<std::size_t>(o)].name;
-    if (!in(m.actions, n) && !in(m.memory, n) && !in(m.region_bits, n)) m.customs.push_back(n);
+    if (!in(m.actions, n) && !in(m.memory, n) && !in(m.region_bits, n) && !in(m.region_props, n)) m.customs.push_back(n);
   }
   return m;
 }

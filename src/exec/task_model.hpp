@@ -13,7 +13,8 @@
 namespace mnemo {
 
 // Sensors: the spec's inputs; actions: the enabled actions; memory: the task's memory
-// propositions; region bits: `bit0 ...` over task.regions (in code order) looked up in `map`; every
+// propositions; region bits: `bit0 ...` (or task.region_props, one per region) over task.regions
+// (in code order) looked up in `map`; every
 // other output a custom. Throws std::invalid_argument when a region of the task is not in the map.
 ExecutionModel task_execution_model(const english::CompiledTask& task, const ltlmop::RegionMap& map);
 

@@ -22,6 +22,10 @@ mnemo_test(test_english_option_warnings SOURCES test_option_warnings.cpp ${CMAKE
   DEPS mnemo_english mnemo_io CLI11::CLI11)
 # Issue #21: the mission patterns' meaning against an explicit lasso oracle (the catalogue's LTL).
 mnemo_test(test_english_mission_meaning SOURCES test_mission_meaning.cpp lasso_oracle.cpp mission_patterns.cpp DEPS mnemo_english)
+# use_region_bit_encoding: False, compiled, synthesized, decoded and simulated (runs the built mnemo).
+mnemo_test(test_english_region_coding SOURCES test_region_coding.cpp
+  DEPS mnemo_english mnemo_synth mnemo_analysis mnemo_exec_task nlohmann_json::nlohmann_json)
+add_dependencies(test_english_region_coding mnemo)
 # the mission patterns of Menghi et al. (issue 21): their formulas, and whole tasks on a map
 mnemo_test(test_english_mission_patterns SOURCES test_mission_patterns.cpp DEPS mnemo_english)
 mnemo_test(test_english_mission_tasks SOURCES test_mission_tasks.cpp DEPS mnemo_english mnemo_synth)

@@ -49,7 +49,6 @@ struct Expected {
 
 TEST(OptionWarnings, EachOptionIsWarnedAtItsLine) {
   const std::vector<Expected> cases = {
-      {"use_region_bit_encoding: False", Severity::Warning, "'use_region_bit_encoding: False' is not implemented", "realizability is the same"},
       {"convexify: True", Severity::Warning, "'convexify: True' is not implemented", "convex"},
       {"fastslow: True", Severity::Warning, "'fastslow: True' is not implemented", "Raman, Piterman and Kress-Gazit"},
       {"synthesizer: jtlv", Severity::Note, "'synthesizer: jtlv' is accepted and not used", "BuDDy"},
@@ -69,6 +68,14 @@ TEST(OptionWarnings, EachOptionIsWarnedAtItsLine) {
     EXPECT_NE(d.message.find(c.message), std::string::npos) << d.message;
     EXPECT_TRUE(testing::has_note(d, c.note)) << c.option << ": " << render(d);
   }
+}
+
+// Honoured both ways: no word about it (the encoding itself is tested in test_region_coding.cpp).
+TEST(OptionWarnings, RegionBitEncodingFalseIsHonouredInSilence) {
+  TaskDir dir;
+  CompiledTask t = compile_task(task_with(dir, {"use_region_bit_encoding: False"}));
+  EXPECT_TRUE(t.warnings.empty()) << render(t.warnings.at(0));
+  EXPECT_FALSE(t.region_props.empty());
 }
 
 TEST(OptionWarnings, WarningsComeInFileOrder) {

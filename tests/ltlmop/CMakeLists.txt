@@ -5,3 +5,4 @@ mnemo_test(test_ltlmop_region_encoding SOURCES test_region_encoding.cpp DEPS mne
 mnemo_test(test_ltlmop_jtlv SOURCES test_jtlv.cpp DEPS mnemo_ltlmop)
 mnemo_test(test_ltlmop_restaurant_map SOURCES test_restaurant_map.cpp DEPS mnemo_ltlmop)
 mnemo_test(test_ltlmop_fuzz SOURCES test_fuzz.cpp DEPS mnemo_ltlmop)
+mnemo_test(test_ltlmop_region_coding SOURCES test_region_coding.cpp DEPS mnemo_ltlmop)

@@ -9,7 +9,7 @@
 #include "io/symbolic_file.hpp"
 #include "io/text_file.hpp"
 #include "synth/symbolic_strategy.hpp"
-#include "synth/synthesis.hpp"
+#include "synth/run_synthesis.hpp"
 
 namespace mnemo::cli {
 
@@ -60,32 +60,16 @@ RunnableController read_controller(const std::string& path, const Gr1Spec* spec)
 }
 
 RunnableController runnable_controller(const Gr1Spec& spec, const RunnableOptions& options) {
-  SynthesisOptions synthesis;
-  synthesis.semantics = options.semantics;
-  synthesis.max_controller_size = options.max_controller_size;
-  synthesis.extract_controller = !options.symbolic;
-  synthesis.symbolic_controller = options.symbolic;
-  std::string note;
-  SynthesisResult result;
-  try {
-    result = synthesize(spec, synthesis);
-  } catch (const ControllerTooLarge& e) {
-    note = fmt::format("the explicit controller is over --max-controller-size ({}); running the symbolic controller",
-                       e.bound);
-    synthesis.extract_controller = false;
-    synthesis.symbolic_controller = true;
-    result = synthesize(spec, synthesis);
-  }
+  RunSynthesis run = synthesize_for_run(spec, options);
   RunnableController out;
-  if (!result.realizable) return out;
-  if (result.symbolic) {
-    out.strategy = std::make_unique<SymbolicStrategy>(*result.symbolic);
-  } else {
-    Controller& c = *result.controller;
-    c.num_inputs = spec.inputs().size();
-    out = explicit_controller(std::move(c));
-  }
-  out.note = note;
+  if (!run.result.realizable) return out;
+  if (run.result.symbolic)
+    out.strategy = std::make_unique<SymbolicStrategy>(*run.result.symbolic);
+  else
+    out = explicit_controller(std::move(*run.result.controller));
+  if (run.too_large)
+    out.note = fmt::format("the explicit controller is over --max-controller-size ({}); running the symbolic controller",
+                           options.max_controller_size);
   return out;
 }
 

@@ -14,6 +14,7 @@
 #include "automaton/controller.hpp"
 #include "automaton/strategy.hpp"
 #include "gr1/spec.hpp"
+#include "synth/run_synthesis.hpp"
 
 namespace mnemo::cli {
 
@@ -28,11 +29,7 @@ struct RunnableController {
 // naming it). Throws InputError for bad files.
 RunnableController read_controller(const std::string& path, const Gr1Spec* spec);
 
-struct RunnableOptions {
-  InitSemantics semantics = InitSemantics::Robotics;
-  bool symbolic = false;  // a symbolic controller even when the explicit one would fit
-  std::size_t max_controller_size = 100'000'000;
-};
+using RunnableOptions = RunSynthesisOptions;
 
 // A controller for `spec`; strategy is null when the specification is unrealizable. An explicit
 // controller over the size bound gives way to a symbolic one (the fixpoint solved again), and

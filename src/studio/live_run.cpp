@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "automaton/explicit_strategy.hpp"
+#include "studio/symbolic_child.hpp"
 #include "draw/map_svg.hpp"
 #include "draw/timeline_svg.hpp"
 #include "exec/run.hpp"
@@ -46,20 +47,14 @@ class PageSensors : public SensorHandler {
 };
 
 // The place to start in when neither the request nor the scenario names one: where the
-// controller's first initial state is (its region bits decode to a piece; the first place over it).
-std::optional<std::string> default_start(const RunPlan& plan, const std::vector<sim::Place>& places) {
-  const Controller& c = plan.controller;
-  if (c.states.empty()) return std::nullopt;
-  const ControllerState& s = c.states[static_cast<std::size_t>(c.initial.empty() ? 0 : c.initial.front())];
-  std::size_t code = 0;
-  for (int b = 0;; ++b) {
-    auto column = c.column("bit" + std::to_string(b));
-    if (!column) break;
-    code = code * 2 + (s.valuation[static_cast<std::size_t>(*column)] ? 1 : 0);
-  }
-  const decompose::Decomposition& d = plan.task.decomposition;
-  if (code >= d.piece_region.size()) return std::nullopt;
-  int region = d.piece_region[code];
+// controller's first initial state is (its region variables decode to a piece; the first place over it).
+std::optional<std::string> default_start(const RunPlan& plan, Strategy& strategy, const std::vector<sim::Place>& places) {
+  const std::optional<int> first = strategy.start({}, {});
+  if (!first) return std::nullopt;
+  // Decoded as the executor decodes it (bits, or one proposition per region).
+  const int region = ResolvedModel(task_execution_model(plan.task), strategy.variables(), strategy.num_inputs())
+                         .region(strategy.valuation(*first));
+  if (region < 0) return std::nullopt;
   for (const auto& p : places)
     if (!p.locative && p.contains(region)) return p.name;
   return std::nullopt;
@@ -95,7 +90,7 @@ struct LiveRun::World {
   sim::MapGeometry geometry;
   sim::Scenario setup;  // the scenario, or an empty one carrying the start
   Pose start;
-  ExplicitStrategy strategy;
+  std::unique_ptr<Strategy> strategy;
   std::optional<sim::SimulatedRobot> robot;
   sim::ManualSensors manual;
   std::optional<sim::ScenarioSensors> scenario_sensors;
@@ -114,7 +109,8 @@ struct LiveRun::World {
         model(task_execution_model(plan->task)),
         places(sim::places_of(plan->task.decomposition)),
         geometry(plan->task.decomposition.pieces),
-        strategy(plan->controller),
+        strategy(plan->symbolic ? std::unique_ptr<Strategy>(std::make_unique<SymbolicChild>(*plan->symbolic, options.controller_memory_bytes))
+                                : std::make_unique<ExplicitStrategy>(plan->controller.value())),
         manual(model.sensors),
         sensors(manual) {
     if (model.region_names.empty())
@@ -122,7 +118,7 @@ struct LiveRun::World {
     if (options.scenario) setup = *options.scenario;
     if (options.start_region) setup.start_region = options.start_region, setup.start_point.reset();
     if (options.start_point) setup.start_point = options.start_point, setup.start_region.reset();
-    if (!setup.start_region && !setup.start_point) setup.start_region = default_start(*plan, places);
+    if (!setup.start_region && !setup.start_point) setup.start_region = default_start(*plan, *strategy, places);
     for (const auto& [name, value] : setup.initial_actions) model.initial_actions[name] = value;
     start = sim::check_scenario(setup, model, geometry, places);
     robot.emplace(geometry, start, setup.speed.value_or(geometry.scale() / 30), 1.0 / kRate);
@@ -132,7 +128,7 @@ struct LiveRun::World {
       sensors.play(&*scenario_sensors);
       scenario_sensors->advance(0, robot->region());
     }
-    run.emplace(strategy, model, RobotHandlers{sensors, actuators, *robot, *robot}, &plan->task.spec);
+    run.emplace(*strategy, model, RobotHandlers{sensors, actuators, *robot, *robot}, &plan->task.spec);
     RunEvents events = run->start(setup.start_where, 0);
     recorder.on_start(*run, 0, events);
     recorder.result.places = places;
@@ -177,7 +173,8 @@ json LiveRun::describe() const {
   json memory = json::array();
   for (const auto& m : world_->plan->task.memories) memory.push_back(m.name);
   return {{"run", id_}, {"columns", world_->run->columns()}, {"sensors", world_->model.sensors},
-          {"actions", world_->model.actions}, {"memory", memory}};
+          {"actions", world_->model.actions}, {"memory", memory}, {"controller", world_->strategy->kind()},
+          {"note", world_->plan->note}};
 }
 
 std::string LiveRun::status_message() const {
@@ -296,7 +293,13 @@ void LiveRun::tick_batch(int ticks) {
       w.time = static_cast<double>(++w.ticks) / kRate;
       w.manual.advance(w.time);
       if (w.scenario_sensors) w.scenario_sensors->advance(w.time, w.robot->region());
-      RunStep step = w.run->tick(w.time);
+      RunStep step;
+      try {
+        step = w.run->tick(w.time);
+      } catch (const std::exception& e) {  // a symbolic controller's child that died or hung
+        ended = std::string("the controller failed: ") + e.what();
+        break;
+      }
       w.recorder.on_step(*w.run, step);
       add_events(w.pending_events, step.events);
       w.last = std::move(step);
@@ -304,7 +307,7 @@ void LiveRun::tick_batch(int ticks) {
     if (w.last) {
       json line = json::parse(sim::trace_line(w.last->row, w.run->columns(), w.plan->task.decomposition.pieces, w.places));
       line["type"] = "step";
-      line["goal"] = w.strategy.rank(w.last->row.state);
+      line["goal"] = w.strategy->rank(w.last->row.state);
       line["events"] = std::move(w.pending_events);
       w.pending_events = json::array();
       message = line.dump();

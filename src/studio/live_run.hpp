@@ -1,5 +1,5 @@
-// A live run for the studio's page: the one run loop (exec/run.hpp) over an explicit controller
-// (ExplicitStrategy), the simulated robot (sim/robot.hpp) and sensors played by the page
+// A live run for the studio's page: the one run loop (exec/run.hpp) over the task's controller,
+// explicit (ExplicitStrategy) or symbolic (studio/symbolic_child.hpp: in a child process), the simulated robot (sim/robot.hpp) and sensors played by the page
 // (sim/manual_sensors.hpp) or by a scenario file (sim/scenario.hpp), on a thread of its own.
 //
 // Pacing: every 50 ms of wall time the run advances `speed` ticks of 1/20 s (so x1 is real time
@@ -25,16 +25,20 @@
 #include <thread>
 
 #include "automaton/controller.hpp"
+#include "automaton/strategy.hpp"
+#include "automaton/symbolic_controller.hpp"
 #include "english/compile.hpp"
 #include "exec/handlers.hpp"
 #include "sim/scenario.hpp"
 
 namespace mnemo::studio {
 
-// A compiled task and its controller: what a run starts from.
+// A compiled task and its controller, explicit or symbolic (exactly one): what a run starts from.
 struct RunPlan {
   english::CompiledTask task;
-  Controller controller;
+  std::optional<Controller> controller;
+  std::optional<SymbolicController> symbolic;
+  std::string note;  // why the controller is symbolic when the request did not ask ("" otherwise)
 };
 // Compiles the task (with or without its stay-there conditions) and synthesizes it in a child
 // process; throws InputError or ApiError (unrealizable, failed).
@@ -47,6 +51,7 @@ struct LiveRunOptions {
   std::optional<sim::Scenario> scenario;  // its sensors, start and duration
   std::optional<std::string> start_region;
   std::optional<Pose> start_point;
+  std::size_t controller_memory_bytes = std::size_t{8} << 30;  // a symbolic controller's child
 };
 
 struct Download {
@@ -62,7 +67,7 @@ class LiveRun {
   LiveRun(const LiveRun&) = delete;
   LiveRun& operator=(const LiveRun&) = delete;
 
-  // {"run", "columns", "sensors", "actions", "memory"}
+  // {"run", "columns", "sensors", "actions", "memory", "controller" ("explicit" or "symbolic"), "note"}
   nlohmann::json describe() const;
   // `send` gets every message from now on (it must not block: the server queues it); a "status"
   // message and the latest "step" come at once.

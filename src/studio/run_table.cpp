@@ -14,17 +14,18 @@ using nlohmann::json;
 namespace {
 
 // Compiles and synthesizes in a child, waiting for it: a run needs its controller before it starts.
-std::shared_ptr<const RunPlan> make_plan(const TaskFolder& folder, TaskRequest request, const ChildLimits& limits) {
+std::shared_ptr<const RunPlan> make_plan(const TaskFolder& folder, TaskRequest request, const ChildLimits& limits, bool symbolic) {
   english::CompiledTask task = compile_request(folder, request);
-  ChildJob job(synthesis_work(task, true), limits);
+  ChildJob job(synthesis_work(task, true, symbolic), limits);
   job.wait(limits.seconds + 5);
   if (job.state() != ChildJob::State::Done) throw ApiError(500, "the synthesis failed: " + job.failure());
   SynthesisAnswer answer = read_synthesis_answer(job.answer());
   if (!answer.result.value("realizable", false))
     throw ApiError(400, "the task is unrealizable: " + answer.result.value("cause", std::string()) +
                             " (POST /api/synthesize explains it)");
-  if (!answer.controller) throw ApiError(500, "the synthesis gave no controller");
-  return std::make_shared<const RunPlan>(RunPlan{std::move(task), std::move(*answer.controller)});
+  if (!answer.controller && !answer.symbolic) throw ApiError(500, "the synthesis gave no controller");
+  return std::make_shared<const RunPlan>(
+      RunPlan{std::move(task), std::move(answer.controller), std::move(answer.symbolic), answer.result.value("note", std::string())});
 }
 
 LiveRunOptions run_options(const TaskFolder& folder, const json& body, bool stay_there) {
@@ -62,17 +63,23 @@ LiveRunOptions run_options(const TaskFolder& folder, const json& body, bool stay
 json RunTable::create(const json& body) {
   TaskRequest request = task_request(body);
   LiveRunOptions options = run_options(folder_, body, request.stay_there);
+  options.controller_memory_bytes = limits_.memory_bytes;
+  bool symbolic = false;  // as `mnemo simulate --symbolic`; without it, symbolic only when too large
+  if (auto it = body.find("symbolic"); it != body.end() && !it->is_null()) {
+    if (!it->is_boolean()) throw ApiError(400, "'symbolic' must be true or false");
+    symbolic = *it;
+  }
   {
     std::lock_guard lock(mutex_);
     if (runs_.size() >= kMaxRuns)
       throw ApiError(409, fmt::format("{} runs are open; DELETE /api/runs/ID one first", runs_.size()));
   }
-  PlanMaker maker = [&folder = folder_, request, limits = limits_](bool stay_there) {
+  PlanMaker maker = [&folder = folder_, request, limits = limits_, symbolic](bool stay_there) {
     TaskRequest again = request;
     again.stay_there = stay_there;
-    return make_plan(folder, again, limits);
+    return make_plan(folder, again, limits, symbolic);
   };
-  std::shared_ptr<const RunPlan> plan = make_plan(folder_, request, limits_);
+  std::shared_ptr<const RunPlan> plan = make_plan(folder_, request, limits_, symbolic);
   std::string id;
   {
     std::lock_guard lock(mutex_);

@@ -3,10 +3,12 @@
 #include <chrono>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "analysis/explain.hpp"
 #include "analysis/problem.hpp"
 #include "synth/result_codec.hpp"
-#include "synth/synthesis.hpp"
+#include "synth/run_synthesis.hpp"
 
 namespace mnemo::studio {
 
@@ -35,14 +37,19 @@ json explanation_fields(const analysis::Problem& problem, const analysis::Explan
 
 }  // namespace
 
-std::function<std::string()> synthesis_work(english::CompiledTask task, bool with_controller) {
-  return [task = std::move(task), with_controller]() -> std::string {
+std::function<std::string()> synthesis_work(english::CompiledTask task, bool with_controller, bool symbolic,
+                                            std::size_t max_controller) {
+  return [task = std::move(task), with_controller, symbolic, max_controller]() -> std::string {
     auto begin = std::chrono::steady_clock::now();
-    SynthesisResult r = synthesize(task.spec, {InitSemantics::Robotics, true});
+    RunSynthesis run = synthesize_for_run(task.spec, {InitSemantics::Robotics, symbolic, max_controller});
+    SynthesisResult& r = run.result;
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     json result = {{"realizable", r.realizable}, {"seconds", seconds}, {"states", 0}, {"transitions", 0},
                    {"cause", ""}, {"cause_id", "none"}, {"core", json::array()}, {"play", json::array()},
-                   {"diagnostics", json::array()}};
+                   {"diagnostics", json::array()}, {"controller", r.symbolic ? "symbolic" : "explicit"}, {"note", ""}};
+    if (run.too_large)
+      result["note"] = fmt::format("the explicit controller is over {} states and transitions: the run uses the symbolic controller",
+                                   max_controller);
     if (r.realizable && r.controller) {
       result["states"] = r.controller->states.size();
       result["transitions"] = transitions_of(*r.controller);
@@ -58,6 +65,7 @@ std::function<std::string()> synthesis_work(english::CompiledTask task, bool wit
       SynthesisResult controller_only;
       controller_only.realizable = true;
       controller_only.controller = std::move(r.controller);
+      controller_only.symbolic = std::move(r.symbolic);
       out += encode_result(controller_only);
     }
     return out;
@@ -72,7 +80,11 @@ SynthesisAnswer read_synthesis_answer(const std::string& bytes) {
   SynthesisAnswer answer;
   answer.result = json::parse(bytes.substr(newline + 1, length));
   std::string_view rest = std::string_view(bytes).substr(newline + 1 + length);
-  if (!rest.empty()) answer.controller = std::move(decode_result(rest).controller);
+  if (!rest.empty()) {
+    SynthesisResult r = decode_result(rest);
+    answer.controller = std::move(r.controller);
+    answer.symbolic = std::move(r.symbolic);
+  }
   return answer;
 }
 

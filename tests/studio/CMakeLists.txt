@@ -7,6 +7,7 @@ mnemo_test(test_studio_jobs SOURCES test_studio_jobs.cpp DEPS ${studio_test_deps
 mnemo_test(test_studio_live SOURCES test_studio_live.cpp DEPS ${studio_test_deps})
 mnemo_test(test_studio_cli SOURCES test_studio_cli.cpp DEPS ${studio_test_deps})
 mnemo_test(test_manual_sensors SOURCES test_manual_sensors.cpp DEPS mnemo_sim)
+mnemo_test(test_symbolic_child SOURCES test_symbolic_child.cpp DEPS mnemo_studio)
 # They compare with, or run, the built command.
 add_dependencies(test_studio_compile mnemo)
 add_dependencies(test_studio_jobs mnemo)

@@ -1,9 +1,12 @@
 // Synthesis in child processes: realizable and unrealizable answers (the core as `mnemo explain`
-// gives it), cancelling, the deadline, and the server answering while a synthesis runs.
+// gives it), cancelling, the deadline, the server answering while a synthesis runs, and the
+// symbolic controller a run gets when the explicit one is over the bound.
 #include <fmt/format.h>
 #include <signal.h>
 
+#include "english/compile.hpp"
 #include "studio/child_job.hpp"
+#include "studio/synthesis_job.hpp"
 #include "studio_client.hpp"
 
 namespace mnemo::testing {
@@ -113,6 +116,22 @@ TEST(ChildJob, CancelKillsTheChild) {
   job.cancel();
   ASSERT_TRUE(job.wait(30));
   EXPECT_EQ(job.state(), studio::ChildJob::State::Cancelled);
+}
+
+// Over the bound, the child answers with the symbolic controller and says why; under it, the
+// explicit one. Both decide the task the same.
+TEST(SynthesisWork, OverTheBoundTheControllerIsSymbolic) {
+  english::CompiledTask task = english::compile_task(std::string(MNEMO_SOURCE_DIR) + "/examples/restaurant/restaurant.spec");
+  studio::SynthesisAnswer small = studio::read_synthesis_answer(studio::synthesis_work(task, true, false, 100)());
+  EXPECT_TRUE(small.result["realizable"]);
+  EXPECT_EQ(small.result["controller"], "symbolic");
+  EXPECT_NE(small.result["note"].get<std::string>().find("over 100 states and transitions"), std::string::npos);
+  EXPECT_TRUE(small.symbolic && !small.controller);
+  studio::SynthesisAnswer usual = studio::read_synthesis_answer(studio::synthesis_work(task, true)());
+  EXPECT_EQ(usual.result["controller"], "explicit");
+  EXPECT_EQ(usual.result["note"], "");
+  EXPECT_TRUE(usual.controller && !usual.symbolic);
+  EXPECT_GT(usual.result["states"].get<int>(), 100);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // A live run over the WebSocket: the page's order pulse sets the memory proposition and the robot
-// reaches the kitchen; pause, single step, speed, bad messages, downloads, restart, deletion.
+// reaches the kitchen; pause, single step, speed, bad messages, downloads, restart, deletion; the
+// symbolic controller (in its own process) runs the same run as the explicit one.
 #include "studio_client.hpp"
 
 namespace mnemo::testing {
@@ -118,6 +119,50 @@ TEST_F(Live, AScenarioPlaysTheSensorsAndBadRunsAreRefused) {
   Reply unrealizable = call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", text}});
   EXPECT_EQ(unrealizable.status, 400);
   EXPECT_NE(unrealizable.j()["error"]["message"].get<std::string>().find("unrealizable"), std::string::npos);
+}
+
+// The same scenario under the explicit controller and under the symbolic one (asked for, as a task
+// too large for an explicit controller gets it): the two runs are the same, tick for tick, since a
+// symbolic controller's moves are canonical (automaton/strategy.hpp). Only the state numbers differ.
+TEST_F(Live, TheSymbolicControllerRunsTheSameRunAsTheExplicitOne) {
+  auto start = [&](bool symbolic) {
+    Reply r = call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"speed", 50},
+                                            {"scenario", "restaurant/story.json"}, {"symbolic", symbolic}});
+    EXPECT_EQ(r.status, 200) << r.body;
+    return r.j();
+  };
+  json explicit_run = start(false), symbolic_run = start(true);
+  ASSERT_TRUE(explicit_run.contains("run") && symbolic_run.contains("run"));
+  EXPECT_EQ(explicit_run["controller"], "explicit");
+  EXPECT_EQ(symbolic_run["controller"], "symbolic");
+  EXPECT_EQ(explicit_run["columns"], symbolic_run["columns"]);
+  std::vector<std::string> traces;
+  for (const json& run : {explicit_run, symbolic_run}) {
+    LiveClient live(port(), run["run"]);
+    // 40 s of the story: the truck, its memory and the customer come in it.
+    auto later = live.read_until([](const json& m) { return m["type"] == "step" && m["t"].get<double>() > 40; }, 60);
+    ASSERT_TRUE(later) << "the run did not get to 40 s";
+    live.send({{"type", "pause"}});
+    ASSERT_TRUE(live.read_until([](const json& m) { return m["type"] == "status" && m["paused"] == true; }, 10));
+    Reply trace = call("GET", "/api/runs/" + run["run"].get<std::string>() + "/trace.jsonl");
+    ASSERT_EQ(trace.status, 200);
+    traces.push_back(trace.body);
+  }
+  auto rows = [](const std::string& text) {
+    std::vector<json> out;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+      json row = json::parse(line);
+      row.erase("state");
+      row.erase("chosen");  // a state number too
+      out.push_back(row);
+    }
+    return out;
+  };
+  std::vector<json> a = rows(traces[0]), b = rows(traces[1]);
+  ASSERT_GT(std::min(a.size(), b.size()), 800u);  // 40 s at 20 ticks a second
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) ASSERT_EQ(a[k], b[k]) << "tick " << k;
+  EXPECT_EQ(call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"symbolic", 1}}).status, 400);
 }
 
 }  // namespace

@@ -85,7 +85,9 @@ export class LiveRun {
     ws.onclose = () => { if (this.ws === ws) { this.ws = null; this.setRunning(false); } };
     ws.onopen = () => this.setRunning(true);
     $('run-state').textContent = 'running';
-    this.status(`run ${this.id} started`);
+    // A large task runs on the symbolic controller: say so, with the server's reason.
+    this.status(res.controller === 'symbolic' ? `run ${this.id} started on the symbolic controller${res.note ? ` (${res.note})` : ''}`
+                                              : `run ${this.id} started`);
     this.frame();
   }
 

@@ -199,7 +199,8 @@ class Pattern {
   // Sequenced patrolling G F(A1 & F(A2 & ... F An)): q_i remembers that A1..Ai were visited in
   // order in this round; a round ends where An is reached with q_{n-1} (the goal, GF of it), and
   // the q's start again in the next step. Ordered patrolling adds, for i < n, that A_{i+1} is not
-  // entered before A_i was visited since the last entry into A_{i+1} (first entry included);
+  // visited before A_i at first (states, as the ordered visit), and not entered again before A_i
+  // was visited since the last entry into A_{i+1};
   // strict ordered patrolling adds, cyclically, that A_i is not entered again before A_{i+1}.
   void patrol_in_order() {
     read_places(2, "a patrol needs two places or more");
@@ -223,6 +224,10 @@ class Pattern {
       int w = memory("m_" + word_[i] + "_since_" + word_[i + 1], X(at_[i]), entry(at_[i + 1]),
                      "that the robot has visited " + text_[i] + " since it last entered " + text_[i + 1]);
       push(Part::SysTrans, f_implies(entry(at_[i + 1]), f_or(f_atom(w), X(at_[i]))));
+      // the first visit is a state, as in the ordered visit: a robot put in A_{i+1} leaves it
+      // before A_i (Table I's type 2 memory of A_i, shared with "visit A_i")
+      int v = memory("m_" + word_[i], X(at_[i]), f_false(), "that the robot has visited " + text_[i] + " at least once");
+      push(Part::SysTrans, f_implies(f_not(f_atom(v, true)), f_not(X(at_[i + 1]))));
     }
     if (s_.form != Form::StrictOrderedPatrolling) return;
     for (std::size_t i = 0; i < n; ++i) {

@@ -101,28 +101,30 @@ TEST(MissionPatterns, SequencedPatrolling) {
   expect_pattern("Patrol r, q and w in sequence.", {round_memories(), {f_and(w, m(1))}, 2});
 }
 
-// Ordered patrolling: per i < n, "A_i visited since the last entry into A_{i+1}"; entering
-// A_{i+1} needs it.
-Formula since_memories(int first) {
-  return f_and({update(m(first), X(r), enters(q)), f_implies(enters(q), f_or(m(first), X(r))),
-                update(m(first + 1), X(q), enters(w)), f_implies(enters(w), f_or(m(first + 1), X(q)))});
+// Patrols of r and q: the round (m0), then for ordered "r visited since the last entry into q"
+// (m1) with "r visited at least once" (m2, the first visit read on states); for strict also "r
+// entered, q not reached since" (m3) and "q entered, r not reached since" (m4). Two places, to keep
+// the assignments few.
+const Formula round_ends = f_and(q, m(0));
+Formula rounds() { return update(m(0), X(r), f_and(round_ends, f_not(X(r)))); }
+Formula ordered() {
+  return f_and({update(m(1), X(r), enters(q)), f_implies(enters(q), f_or(m(1), X(r))), update(m(2), X(r)),
+                f_implies(f_not(m(2, true)), f_not(X(q)))});
 }
 
 TEST(MissionPatterns, OrderedPatrolling) {
-  expect_pattern("Patrol r, q and w in this order.", {f_and(round_memories(), since_memories(2)), {f_and(w, m(1))}, 4});
+  expect_pattern("Patrol r and q in this order.", {f_and(rounds(), ordered()), {round_ends}, 3});
+  // three places: two round memories, two "since", two "at least once"
+  EXPECT_EQ(translate("Patrol r, q and w in this order.").memories.size(), 6u);
 }
 
 TEST(MissionPatterns, StrictOrderedPatrolling) {
   // and, cyclically, A_i not entered again before A_{i+1}: z_i set on entering A_i, reset on
-  // reaching A_{i+1}. Two places, to keep the assignments few (2^12).
-  Formula ends = f_and(q, m(0));
-  Formula rounds = update(m(0), X(r), f_and(ends, f_not(X(r))));
-  Formula since = f_and(update(m(1), X(r), enters(q)), f_implies(enters(q), f_or(m(1), X(r))));
-  Formula strict = f_and({update(m(2), enters(r), f_and(X(q), f_not(enters(r)))), f_implies(f_and(m(2), enters(r)), X(q)),
-                          update(m(3), enters(q), f_and(X(r), f_not(enters(q)))), f_implies(f_and(m(3), enters(q)), X(r))});
-  expect_pattern("Patrol r and q in strict order.", {f_and({rounds, since, strict}), {ends}, 4});
-  // three places: one more round memory, one more "since" and one more "awaits" (2 + 2 + 3)
-  EXPECT_EQ(translate("Patrol r, q and w in strict order.").memories.size(), 7u);
+  // reaching A_{i+1}
+  Formula strict = f_and({update(m(3), enters(r), f_and(X(q), f_not(enters(r)))), f_implies(f_and(m(3), enters(r)), X(q)),
+                          update(m(4), enters(q), f_and(X(r), f_not(enters(q)))), f_implies(f_and(m(4), enters(q)), X(r))});
+  expect_pattern("Patrol r and q in strict order.", {f_and({rounds(), ordered(), strict}), {round_ends}, 5});
+  EXPECT_EQ(translate("Patrol r, q and w in strict order.").memories.size(), 9u);
 }
 
 TEST(MissionPatterns, FairPatrolling) {

@@ -29,3 +29,6 @@ add_dependencies(test_english_region_coding mnemo)
 # the mission patterns of Menghi et al. (issue 21): their formulas, and whole tasks on a map
 mnemo_test(test_english_mission_patterns SOURCES test_mission_patterns.cpp DEPS mnemo_english)
 mnemo_test(test_english_mission_tasks SOURCES test_mission_tasks.cpp DEPS mnemo_english mnemo_synth)
+# Issue #21: mission-pattern tasks simulated on examples/missions/wards.regions (order, counts, wait, stays).
+mnemo_test(test_english_mission_behaviour SOURCES test_mission_behaviour.cpp
+  DEPS mnemo_english mnemo_exec_task mnemo_ltlmop mnemo_sim mnemo_synth)

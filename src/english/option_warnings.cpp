@@ -65,9 +65,6 @@ std::vector<Diagnostic> option_warnings(const ltlmop::SpecFile& file) {
     if (key == "symbolic") {
       out.push_back(at_option(file, key, Severity::Note, "'symbolic: " + value + "' is accepted and not used",
                               {"choose a symbolic controller on the command line: 'mnemo synth --symbolic', 'simulate --symbolic'"}));
-    } else if (key == "convexify" && *flag) {
-      out.push_back(at_option(file, key, Severity::Warning, "'convexify: True' is not implemented: regions are not cut into convex pieces",
-                              {"a motion planner that needs convex regions has to cut them itself"}));
     } else if (key == "fastslow" && *flag) {
       out.push_back(at_option(file, key, Severity::Warning,
                               "'fastslow: True' is not implemented: the task is synthesized with instantaneous actions",

@@ -5,7 +5,8 @@
 //   parser, decompose                      honoured (english/compile.hpp, english/regions.hpp);
 //   use_region_bit_encoding                honoured: True the regions on bits, False one proposition
 //                                          per region (ltlmop/region_encoding.hpp);
-//   convexify: True                        a warning: regions are not cut into convex pieces;
+//   convexify                              honoured: True cuts every non-convex piece into convex ones
+//                                          (decompose/convex_pieces.hpp);
 //   fastslow: True                         a warning: LTLMoP's fast-slow semantics (Raman, Piterman and
 //                                          Kress-Gazit, "Provably correct continuous control for
 //                                          high-level robot behaviors with actions of arbitrary

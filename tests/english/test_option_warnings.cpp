@@ -49,7 +49,6 @@ struct Expected {
 
 TEST(OptionWarnings, EachOptionIsWarnedAtItsLine) {
   const std::vector<Expected> cases = {
-      {"convexify: True", Severity::Warning, "'convexify: True' is not implemented", "convex"},
       {"fastslow: True", Severity::Warning, "'fastslow: True' is not implemented", "Raman, Piterman and Kress-Gazit"},
       {"synthesizer: jtlv", Severity::Note, "'synthesizer: jtlv' is accepted and not used", "BuDDy"},
       {"symbolic: True", Severity::Note, "'symbolic: True' is accepted and not used", "--symbolic"},
@@ -70,17 +69,18 @@ TEST(OptionWarnings, EachOptionIsWarnedAtItsLine) {
   }
 }
 
-// Honoured both ways: no word about it (the encoding itself is tested in test_region_coding.cpp).
-TEST(OptionWarnings, RegionBitEncodingFalseIsHonouredInSilence) {
+// Honoured both: no word about them (the encoding is tested in test_region_coding.cpp, the convex
+// pieces in tests/decompose/test_convex.cpp).
+TEST(OptionWarnings, RegionBitEncodingFalseAndConvexifyTrueAreHonouredInSilence) {
   TaskDir dir;
-  CompiledTask t = compile_task(task_with(dir, {"use_region_bit_encoding: False"}));
+  CompiledTask t = compile_task(task_with(dir, {"use_region_bit_encoding: False", "convexify: True"}));
   EXPECT_TRUE(t.warnings.empty()) << render(t.warnings.at(0));
   EXPECT_FALSE(t.region_props.empty());
 }
 
 TEST(OptionWarnings, WarningsComeInFileOrder) {
   TaskDir dir;
-  CompiledTask t = compile_task(task_with(dir, {"symbolic: True", "convexify: True", "fastslow: True"}));
+  CompiledTask t = compile_task(task_with(dir, {"symbolic: True", "fastslow: True", "synthesizer: jtlv"}));
   ASSERT_EQ(t.warnings.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(t.warnings[i].where.line, kParserLine + 1 + static_cast<int>(i));
 }

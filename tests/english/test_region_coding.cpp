@@ -125,8 +125,9 @@ TEST(RegionCoding, ControllerStatesDecodeToOnePlace) {
   }
 }
 
-// The restaurant's .spec with `use_region_bit_encoding:` set to `value`, beside a copy of its map.
-std::string restaurant_copy(const fs::path& dir, const std::string& value) {
+// The restaurant's .spec with `use_region_bit_encoding:` set to `value` (and `convexify: True` when
+// asked), beside a copy of its map.
+std::string restaurant_copy(const fs::path& dir, const std::string& value, bool convex = false) {
   fs::create_directories(dir);
   for (const char* f : {"restaurant.regions", "story.json"})
     fs::copy_file(testing::restaurant_dir() + "/" + f, dir / f, fs::copy_options::overwrite_existing);
@@ -138,12 +139,14 @@ std::string restaurant_copy(const fs::path& dir, const std::string& value) {
   auto at = spec.find(option);
   if (at == std::string::npos) throw std::runtime_error("restaurant.spec no longer says " + option);
   spec.replace(at, option.size(), "use_region_bit_encoding: " + value);
+  // The restaurant's rooms are convex; its free space (`others`, once decomposed) is not.
+  if (convex) spec.replace(spec.find("decompose: False"), 16, "decompose: True\nconvexify: True");
   std::ofstream(dir / "restaurant.spec") << spec;
   return (dir / "restaurant.spec").string();
 }
 
-nlohmann::json simulate_summary(const fs::path& dir, const std::string& value) {
-  const std::string spec = restaurant_copy(dir, value);
+nlohmann::json simulate_summary(const fs::path& dir, const std::string& value, bool convex = false) {
+  const std::string spec = restaurant_copy(dir, value, convex);
   const std::string command = std::string("'") + MNEMO_BINARY + "' simulate '" + spec + "' --scenario '" +
                               (dir / "story.json").string() + "' --out '" + (dir / "out").string() + "' --seed 1 > '" +
                               (dir / "log").string() + "' 2>&1";
@@ -179,6 +182,60 @@ TEST(RegionCoding, TheRestaurantSimulatesAlikeWithoutBits) {
     for (const auto& t : g.at("reached")) after_start = after_start || t.get<double>() > 0;
     EXPECT_TRUE(after_start) << g.at("text");
   }
+}
+
+// The locatives example (examples/locatives) with `convexify: True` and the bit coding `value`,
+// copied into dir.
+std::string convex_locatives(const fs::path& dir, const std::string& value) {
+  const fs::path from = fs::path(MNEMO_SOURCE_DIR) / "examples" / "locatives";
+  fs::create_directories(dir);
+  for (const char* f : {"locatives.regions", "scenario.json"}) fs::copy_file(from / f, dir / f, fs::copy_options::overwrite_existing);
+  std::ifstream in(from / "locatives.spec");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string spec = text.str();
+  const std::string option = "use_region_bit_encoding: True";
+  auto at = spec.find(option);
+  if (at == std::string::npos) throw std::runtime_error("locatives.spec no longer says " + option);
+  spec.replace(at, option.size(), "use_region_bit_encoding: " + value + "\nconvexify: True");
+  std::ofstream(dir / "locatives.spec") << spec;
+  return (dir / "locatives.spec").string();
+}
+
+// convexify: True end to end: the restaurant's rooms are convex already (nothing changes); the
+// locatives example's pieces are cut into convex ones, each labelled by its piece (a name means all
+// its parts), the task stays realizable and `mnemo simulate` moves the robot through the convex
+// pieces to every goal of its scenario, on bits and without.
+TEST(RegionCoding, ConvexifiedTasksRunToTheirGoals) {
+  const fs::path dir = fs::temp_directory_path() / ("mnemo_convex_" + std::to_string(::getpid()));
+  CompiledTask restaurant = compile_task(restaurant_copy(dir / "restaurant", "True", true));
+  EXPECT_EQ(restaurant.regions, compile_task(testing::restaurant_dir() + "/restaurant.spec").regions);
+  CompiledTask plain = compile_task(MNEMO_SOURCE_DIR "/examples/locatives/locatives.spec");
+  CompiledTask convex = compile_task(convex_locatives(dir / "compile", "True"));
+  EXPECT_TRUE(convex.warnings.empty());
+  EXPECT_GT(convex.regions.size(), plain.regions.size()) << "the locatives' pieces are not all convex";
+  ASSERT_EQ(convex.decomposition.names.size(), plain.decomposition.names.size());
+  for (const auto& piece : convex.decomposition.pieces.regions) EXPECT_TRUE(piece.holes.empty()) << piece.name;
+  EXPECT_EQ(realizable(convex), realizable(plain));
+  for (const char* value : {"True", "False"}) {
+    SCOPED_TRACE(value);
+    const fs::path run = dir / value;
+    const std::string spec = convex_locatives(run, value);
+    const std::string command = std::string("'") + MNEMO_BINARY + "' simulate '" + spec + "' --scenario '" +
+                                (run / "scenario.json").string() + "' --out '" + (run / "out").string() +
+                                "' --seed 1 > '" + (run / "log").string() + "' 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    std::ifstream in(run / "out" / "summary.json");
+    const nlohmann::json s = nlohmann::json::parse(in);
+    EXPECT_TRUE(s.at("violations").empty());
+    ASSERT_FALSE(s.at("goals").empty());
+    for (const auto& g : s.at("goals")) {
+      bool after_start = false;
+      for (const auto& t : g.at("reached")) after_start = after_start || t.get<double>() > 0;
+      EXPECT_TRUE(after_start) << g.at("text");
+    }
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ const std::string kExamples = std::string(MNEMO_SOURCE_DIR) + "/examples/";
 // hall), its Spec: starting at line kSpecLine + 1.
 constexpr int kSpecLine = 30;
 std::string wing_task(const std::string& spec, const std::string& sensors = "", const std::string& actions = "",
-                      const std::string& parser = "structured") {
+                      const std::string& parser = "structured", const std::string& options = "") {
   std::string t = "# a test task\n"                          // 1
                   "======== SETTINGS ========\n"             // 2
                   "\n"                                       // 3
@@ -34,7 +34,8 @@ std::string wing_task(const std::string& spec, const std::string& sensors = "", 
                   "\n"
                   "CompileOptions:\n"
                   "parser: " + parser + "\n"
-                  "decompose: False\n"
+                  "decompose: False\n" +
+                  options +
                   "\n"
                   "RegionFile:\n"
                   "wing.regions\n"
@@ -115,6 +116,16 @@ TEST_F(ModelChecks, UnreachableRegionCutOffBySentences) {
   }
   EXPECT_NE(found[0].diagnostic.message.find("region 'lab' can never be reached [unreachable-region]"), std::string::npos);
   EXPECT_NE(found[1].diagnostic.message.find("'pharmacy'"), std::string::npos);
+}
+
+TEST_F(ModelChecks, UnreachableRegionWithOnePropositionPerRegion) {
+  Problem p = load("cut.spec", wing_task("Robot starts in lobby.\nVisit lobby.\nAlways not hall.\n", "", "", "structured",
+                                         "use_region_bit_encoding: False\n"));
+  ASSERT_TRUE(p.one_per_region);
+  EXPECT_EQ(unreachable_regions(p), (std::vector<std::string>{"hall", "lab", "pharmacy"}));
+  const std::vector<Finding> found = check_unreachable_region(p);
+  ASSERT_EQ(found.size(), 2u) << describe(found);
+  EXPECT_EQ(found[0].diagnostic.where.line, kSpecLine + 3);
 }
 
 TEST_F(ModelChecks, UnreachableRegionNotForAConnectedMapOrAForbiddenRegion) {

@@ -14,6 +14,12 @@ bdd holds(int var) { return bdd_ithvar(BddManager::unprimed(var)); }
 bdd region_states(const Problem& problem, std::size_t code) {
   if (problem.region_bits.empty()) return bddfalse;
   bdd states = bddtrue;
+  if (problem.one_per_region) {  // use_region_bit_encoding: False: region k's own proposition
+    if (code >= problem.region_bits.size()) return bddfalse;
+    for (std::size_t k = 0; k < problem.region_bits.size(); ++k)
+      states &= k == code ? holds(problem.region_bits[k]) : !holds(problem.region_bits[k]);
+    return states;
+  }
   const std::size_t n = problem.region_bits.size();
   for (std::size_t i = 0; i < n; ++i) {  // bit0 is the most significant
     const bool set = ((code >> (n - 1 - i)) & 1) != 0;

@@ -17,7 +17,8 @@
 
 namespace mnemo::analysis {
 
-// The states whose region bits encode `code` (Problem::regions[code]); bddfalse without bits.
+// The states in region `code` (Problem::regions[code]): its bits, or its one proposition true and the
+// others false; bddfalse for a task without regions.
 bdd region_states(const Problem& problem, std::size_t code);
 // Variable `var` true in the current state.
 bdd holds(int var);

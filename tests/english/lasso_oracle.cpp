@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <initializer_list>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -207,7 +208,7 @@ bool extendable(const Translation& translation, const Lasso& lasso) {
     if (vocabulary[v].kind == PropKind::Memory) memories.push_back(v);
     if (vocabulary[v].kind == PropKind::Region) regions.push_back(v);
   }
-  if (memories.size() > 16) throw std::invalid_argument("too many memory propositions for the explicit product");
+  if (memories.size() > 60) throw std::invalid_argument("too many memory propositions for the explicit product");
   std::vector<Formula> init, trans, liveness;
   for (const auto& s : translation.sentences)
     for (const auto& r : s.requirements) {
@@ -215,47 +216,92 @@ bool extendable(const Translation& translation, const Lasso& lasso) {
       if (r.part == Part::EnvTrans || r.part == Part::SysTrans) trans.push_back(r.formula);
       if (r.part == Part::EnvLiveness || r.part == Part::SysLiveness) liveness.push_back(r.formula);
     }
-  CompiledFormula initial(f_and(init)), transition(f_and(trans));
+  // The transition's conjuncts by the last memory whose next value they read (0: none), so that the
+  // next memory values are chosen one at a time and a choice is given up as soon as a conjunct
+  // over the memories chosen so far fails: memories defined from the ones before them (Table I's
+  // updates) leave one choice at each step instead of 2^k.
+  std::vector<int> position(static_cast<std::size_t>(n), -1);
+  for (std::size_t k = 0; k < memories.size(); ++k) position[static_cast<std::size_t>(memories[k])] = static_cast<int>(k);
+  auto by_depth = [&](const std::vector<Formula>& formulas, bool primed_memories) {
+    std::vector<std::vector<CompiledFormula>> checks(memories.size() + 1);
+    for (const auto& f : formulas)
+      for (const auto& c : top_level_conjuncts(f)) {
+        int depth = 0;
+        for_each_atom(c, [&](int var, bool primed) {
+          if (primed == primed_memories && position[static_cast<std::size_t>(var)] >= 0)
+            depth = std::max(depth, position[static_cast<std::size_t>(var)] + 1);
+        });
+        checks[static_cast<std::size_t>(depth)].emplace_back(c);
+      }
+    return checks;
+  };
+  // Initial formulas read memories now, transitions next (and now, all known).
+  const auto initial_checks = by_depth(init, false), checks = by_depth(trans, true);
   std::vector<CompiledFormula> goals;
   for (const auto& g : liveness) goals.emplace_back(g);
 
   Word w = word_of(lasso, false);
-  const std::size_t positions = w.steps.size();
-  const std::size_t valuations = std::size_t{1} << memories.size();
   auto state = [&](std::size_t pos, std::size_t mem) {
     std::vector<bool> s(static_cast<std::size_t>(n), false);
     const Step& step = w.steps[pos];
-    for (std::size_t v = 0; v < step.props.size() && v < s.size(); ++v)
-      if (vocabulary[static_cast<int>(v)].kind == PropKind::Sensor || vocabulary[static_cast<int>(v)].kind == PropKind::Action ||
-          vocabulary[static_cast<int>(v)].kind == PropKind::Custom)
-        s[v] = step.props[v];
+    for (std::size_t v = 0; v < step.props.size() && v < s.size(); ++v) {
+      PropKind kind = vocabulary[static_cast<int>(v)].kind;
+      if (kind == PropKind::Sensor || kind == PropKind::Action || kind == PropKind::Custom) s[v] = step.props[v];
+    }
     for (int r : regions) s[static_cast<std::size_t>(r)] = step.place == r;
     if (vocabulary.stay() >= 0) s[static_cast<std::size_t>(vocabulary.stay())] = step.place == w.steps[w.succ(pos)].place;
     for (std::size_t k = 0; k < memories.size(); ++k) s[static_cast<std::size_t>(memories[k])] = (mem >> k) & 1;
     return s;
   };
+  // Every memory valuation `mem` of `target` (a state of its position) allowed by `checks`, chosen
+  // one memory at a time: a choice is given up as soon as a conjunct over the memories chosen so
+  // far fails, so memories defined from the ones before them (Table I's updates) leave one choice
+  // at each step instead of 2^k.
+  auto valuations_of = [&](const std::vector<std::vector<CompiledFormula>>& by, const std::vector<bool>& now,
+                           std::vector<bool>& target, bool target_is_now, const std::function<void(std::size_t)>& found) {
+    std::function<void(std::size_t, std::size_t)> choose = [&](std::size_t depth, std::size_t mem) {
+      for (const auto& c : by[depth])
+        if (!(target_is_now ? c(target, target) : c(now, target))) return;
+      if (depth == memories.size()) return found(mem);
+      const auto var = static_cast<std::size_t>(memories[depth]);
+      for (std::size_t bit = 0; bit < 2; ++bit) {
+        target[var] = bit != 0;
+        choose(depth + 1, mem | (bit << depth));
+      }
+      target[var] = false;
+    };
+    choose(0, 0);
+  };
 
-  // Forward search from the initial nodes; node = pos * valuations + mem.
-  const std::size_t nodes = positions * valuations;
-  std::vector<std::vector<std::size_t>> edges(nodes);
-  std::vector<char> reached(nodes, 0);
+  // Forward search from the initial nodes; nodes (position, memories) numbered as found.
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> number;
+  std::vector<std::pair<std::size_t, std::size_t>> node_of;
+  std::vector<std::vector<std::size_t>> edges;
   std::vector<std::size_t> work;
-  for (std::size_t m = 0; m < valuations; ++m) {
-    auto s = state(0, m);
-    if (initial(s, s)) reached[m] = 1, work.push_back(m);
+  auto reach = [&](std::size_t pos, std::size_t mem) {
+    auto [it, fresh] = number.emplace(std::make_pair(pos, mem), node_of.size());
+    if (fresh) node_of.emplace_back(pos, mem), edges.emplace_back(), work.push_back(it->second);
+    return it->second;
+  };
+  {
+    auto first = state(0, 0);
+    valuations_of(initial_checks, first, first, true, [&](std::size_t mem) { reach(0, mem); });
   }
   while (!work.empty()) {
     std::size_t id = work.back();
     work.pop_back();
-    std::size_t pos = id / valuations, next = w.succ(pos);
-    auto now = state(pos, id % valuations);
-    for (std::size_t m = 0; m < valuations; ++m) {
-      if (!transition(now, state(next, m))) continue;
-      std::size_t to = next * valuations + m;
+    auto [pos, mem] = node_of[id];
+    std::size_t next = w.succ(pos);
+    auto now = state(pos, mem);
+    auto target = state(next, 0);
+    std::vector<std::size_t> found;
+    valuations_of(checks, now, target, false, [&](std::size_t m) { found.push_back(m); });
+    for (std::size_t m : found) {
+      std::size_t to = reach(next, m);
       edges[id].push_back(to);
-      if (!reached[to]) reached[to] = 1, work.push_back(to);
     }
   }
+  const std::size_t nodes = node_of.size();
 
   // Strongly connected parts of the reached graph (Tarjan, iteratively).
   std::vector<int> index(nodes, -1), low(nodes, 0), part(nodes, -1);
@@ -263,7 +309,7 @@ bool extendable(const Translation& translation, const Lasso& lasso) {
   std::vector<std::size_t> stack;
   int counter = 0, parts = 0;
   for (std::size_t root = 0; root < nodes; ++root) {
-    if (!reached[root] || index[root] >= 0) continue;
+    if (index[root] >= 0) continue;
     std::vector<std::pair<std::size_t, std::size_t>> calls{{root, 0}};
     index[root] = low[root] = counter++;
     stack.push_back(root), on_stack[root] = 1;
@@ -298,14 +344,13 @@ bool extendable(const Translation& translation, const Lasso& lasso) {
   std::vector<std::vector<char>> met(static_cast<std::size_t>(parts), std::vector<char>(goals.size(), 0));
   std::vector<char> cyclic(static_cast<std::size_t>(parts), 0);
   for (std::size_t id = 0; id < nodes; ++id) {
-    if (!reached[id]) continue;
     std::vector<bool> now;
     for (std::size_t to : edges[id]) {
       if (part[to] != part[id]) continue;
       auto p = static_cast<std::size_t>(part[id]);
       cyclic[p] = 1;
-      if (now.empty()) now = state(id / valuations, id % valuations);
-      auto next = state(to / valuations, to % valuations);
+      if (now.empty()) now = state(node_of[id].first, node_of[id].second);
+      auto next = state(node_of[to].first, node_of[to].second);
       for (std::size_t g = 0; g < goals.size(); ++g)
         if (!met[p][g] && goals[g](now, next)) met[p][g] = 1;
     }

@@ -10,7 +10,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cctype>
 
 #include <map>
@@ -103,24 +102,6 @@ PatternInstance random_instance(std::mt19937& rng, const MissionPattern& p, cons
   return inst;
 }
 
-// The one divergence the comparison found (reported on issue #21): the compiler's ordered and
-// strict ordered patrols read the first visit of A_{i+1} on entries ("first entry included"), so
-// a robot that starts in A_{i+1} and stays there at its first move has not visited it yet; its
-// ordered visit, and the catalogue's (!l_{i+1}) U l_i, read states and forbid that move. Until it
-// is settled such lassos are left out of those two patterns' comparison, and counted.
-bool starts_and_stays_in_a_later_place(const Lasso& l, const PatternInstance& inst) {
-  const Step& first = l.prefix.empty() ? l.loop[0] : l.prefix[0];
-  const Step& second = l.prefix.size() > 1 ? l.prefix[1] : l.prefix.size() == 1 ? l.loop[0] : l.loop[1 % l.loop.size()];
-  if (first.place != second.place) return false;
-  for (std::size_t i = 1; i < inst.places.size(); ++i)
-    if (first.place == inst.places[i]) return true;
-  return false;
-}
-
-bool excused(const MissionPattern& p, const Lasso& l, const PatternInstance& inst) {
-  return (p.name == "ordered patrolling" || p.name == "strict ordered patrolling") && starts_and_stays_in_a_later_place(l, inst);
-}
-
 // Both directions on `lassos` random lassos over random instances; fails with the first few
 // counterexamples, and when either verdict is too rare for the comparison to mean anything.
 void differential(const MissionPattern& pattern, int lassos, unsigned seed) {
@@ -128,7 +109,7 @@ void differential(const MissionPattern& pattern, int lassos, unsigned seed) {
   std::mt19937 rng(seed);
   const Vocabulary vocabulary = mission_vocabulary();
   std::map<std::string, Translation> compiled;
-  int satisfied = 0, violated = 0, failures = 0, left_out = 0;
+  int satisfied = 0, violated = 0, failures = 0;
   for (int i = 0; i < lassos && failures < 3; ++i) {
     PatternInstance inst = random_instance(rng, pattern, vocabulary);
     std::string sentence = pattern.sentence(inst);
@@ -137,10 +118,6 @@ void differential(const MissionPattern& pattern, int lassos, unsigned seed) {
       it = compiled.emplace(sentence, testing::translate_text(sentence, Grammar::Memory, false, vocabulary)).first;
     const Translation& tr = it->second;
     Lasso lasso = random_lasso(rng, vocabulary, inst);
-    if (excused(pattern, lasso, inst)) {
-      ++left_out;
-      continue;
-    }
     Ltl ltl = pattern.ltl(inst);
     bool by_template = holds(ltl, lasso) && (!pattern.also || pattern.also(lasso, inst));
     bool by_compiler = extendable(tr, lasso);
@@ -157,7 +134,6 @@ void differential(const MissionPattern& pattern, int lassos, unsigned seed) {
   EXPECT_GE(violated, lassos / 50) << "too few lassos violate the template";
   ::testing::Test::RecordProperty("satisfied", satisfied);
   ::testing::Test::RecordProperty("violated", violated);
-  if (left_out > 0) std::printf("%s: %d lassos left out (see starts_and_stays_in_a_later_place)\n", pattern.name.c_str(), left_out);
 }
 
 // ---- the oracle itself, on lassos whose answers are known ----

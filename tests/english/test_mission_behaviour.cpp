@@ -216,12 +216,17 @@ TEST(MissionBehaviour, ADelayedReactionKeepsEveryPulseWithTheStaysAndLosesSomeWi
                                          "If you were in office then do not call."};
   Mission kept(task, true), forgetful(task, false);
   Pulses with{}, without{};
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+#ifdef __SANITIZE_ADDRESS__
+  const std::uint64_t seeds = 1;  // ASan+UBSan: some 30 times slower
+#else
+  const std::uint64_t seeds = 3;
+#endif
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
     Pulses a = remembered_calls(kept, seed), b = remembered_calls(forgetful, seed);
     with.pulses += a.pulses, with.remembered += a.remembered;
     without.pulses += b.pulses, without.remembered += b.remembered;
   }
-  ASSERT_GT(with.pulses, 20);
+  ASSERT_GT(with.pulses, 15 * static_cast<int>(seeds));
   EXPECT_EQ(with.remembered, with.pulses) << "with the stays every call is remembered";
   EXPECT_LT(without.remembered, without.pulses) << "without them a call during a motion is lost";
   std::printf("calls remembered: %d of %d with the stays, %d of %d without\n", with.remembered, with.pulses,

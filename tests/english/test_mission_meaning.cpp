@@ -27,6 +27,14 @@ using namespace oracle;
 using testing::MissionPattern;
 using testing::PatternInstance;
 
+// Lassos a pattern: a few thousand in Release (about a second a pattern on the loaded machine);
+// under ASan+UBSan, some 30 times slower, a tenth of them keeps the test in seconds.
+#ifdef __SANITIZE_ADDRESS__
+constexpr int kLassos = 300;
+#else
+constexpr int kLassos = 3000;
+#endif
+
 const std::vector<std::string> kPlaces = {"kitchen", "lab", "ward", "office", "hall"};
 
 Vocabulary mission_vocabulary() {
@@ -202,7 +210,7 @@ TEST_F(Oracle, ProductSearchFindsMemoriesAndRejectsRunsWithoutThem) {
 
 TEST(MeaningTableI, TemplatesAgreeWithTheCompiledFormulas) {
   unsigned seed = 21;
-  for (const MissionPattern& p : testing::table1_patterns()) differential(p, 3000, seed++);
+  for (const MissionPattern& p : testing::table1_patterns()) differential(p, kLassos, seed++);
 }
 
 // A control run: a template that is NOT the sentence's meaning must be caught.
@@ -225,7 +233,7 @@ class MeaningPatterns : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(MeaningPatterns, TemplateHoldsExactlyWhenTheCompiledFormulasHaveARun) {
   for (const MissionPattern& p : testing::mission_patterns())
-    if (p.name == GetParam()) return differential(p, 3000, 2100);
+    if (p.name == GetParam()) return differential(p, kLassos, 2100);
   FAIL() << "no pattern " << GetParam();
 }
 

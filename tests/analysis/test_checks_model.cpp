@@ -203,7 +203,7 @@ TEST_F(ModelChecks, TrivialWhenTheRobotNeverHasToMove) {
   const Triviality t = triviality(p);
   EXPECT_TRUE(t.realizable);
   EXPECT_TRUE(t.never_moves);
-  EXPECT_TRUE(t.goals_hold_at_start);
+  EXPECT_FALSE(t.goals_always_hold);  // the robot may go to the hall, away from its goal
   const std::vector<Finding> found = check_trivial_controller(p);
   ASSERT_EQ(found.size(), 1u) << describe(found);
   EXPECT_EQ(found[0].diagnostic.where.line, kSpecLine + 2);
@@ -211,10 +211,30 @@ TEST_F(ModelChecks, TrivialWhenTheRobotNeverHasToMove) {
 
   Problem moves = load("moves.spec", wing_task("Robot starts in lobby.\nVisit lab.\n"));
   EXPECT_FALSE(triviality(moves).never_moves);
-  EXPECT_FALSE(triviality(moves).goals_hold_at_start);
+  EXPECT_FALSE(triviality(moves).goals_always_hold);
   EXPECT_TRUE(check_trivial_controller(moves).empty());
   // Unrealizable: nothing to call trivial.
   EXPECT_TRUE(check_trivial_controller(load_problem(kData + "no_pharmacy.spec")).empty());
+}
+
+TEST_F(ModelChecks, TrivialWhenEveryGoalAlwaysHolds) {
+  // c must flip at every step (line 10), so outputs cannot stay constant; b is never true (lines 7
+  // and 9), so the goal !b (line 12) holds from the start on.
+  const std::string path = (dir_ / "g.slugsin").string();
+  std::ofstream(path) << "[INPUT]\na\n[OUTPUT]\nb\nc\n[SYS_INIT]\n! b\n[SYS_TRANS]\n! b'\n^ c c'\n[SYS_LIVENESS]\n! b\n";
+  Problem p = load_problem(path);
+  const Triviality t = triviality(p);
+  EXPECT_TRUE(t.realizable);
+  EXPECT_FALSE(t.never_moves);
+  EXPECT_TRUE(t.goals_always_hold);
+  const std::vector<Finding> found = check_trivial_controller(p);
+  ASSERT_EQ(found.size(), 1u) << describe(found);
+  EXPECT_EQ(found[0].diagnostic.where.line, 12);
+  EXPECT_EQ(found[0].diagnostic.message,
+            "every goal holds from the start on: no goal asks anything of the robot [trivial-controller]");
+  // A goal that holds at the start only is work later: b may turn true.
+  std::ofstream(path) << "[INPUT]\na\n[OUTPUT]\nb\nc\n[SYS_INIT]\n! b\n[SYS_TRANS]\n^ c c'\n[SYS_LIVENESS]\n! b\n";
+  EXPECT_FALSE(triviality(load_problem(path)).goals_always_hold);
 }
 
 // Line 6: b starts false; line 8: b whenever a, so a start with a loses and one without wins.

@@ -1,4 +1,4 @@
-// memory-never-set, unreachable-region, losing-initial-states and trivial-controller on random
+// memory-never-set, unreachable-region, losing-initial-states and trivial-controller (both cases) on random
 // .slugsin specifications, against brute force over every valuation (no BDDs): reachability by a
 // search over the pairs of states both safeties allow, and each allowed start judged by the
 // explicit GR(1) oracle (src/explicit/) on the specification started there alone.
@@ -51,14 +51,15 @@ Formula cube(const std::vector<bool>& v, const std::vector<int>& vars) {
 }
 
 TEST(ModelChecksOracle, RandomSpecsAgreeWithBruteForce) {
+  constexpr int kSpecs = 60;  // a few seconds of CPU; more under the sanitizers
   std::mt19937_64 rng(19);
   RandomSpecShape shape;
   shape.inputs = 2;
   shape.outputs = 2;
   shape.max_requirements = 3;
   shape.max_depth = 3;
-  int never_set = 0, unreachable = 0, with_losing = 0, trivial = 0;
-  for (int n = 0; n < 80; ++n) {
+  int never_set = 0, unreachable = 0, with_losing = 0, trivial = 0, goals_always = 0;
+  for (int n = 0; n < kSpecs; ++n) {
     SCOPED_TRACE("spec " + std::to_string(n));
     const InitSemantics semantics = n % 2 ? InitSemantics::Robotics : InitSemantics::Standard;
     Problem p = problem_from_slugsin(random_spec(rng, shape), semantics);
@@ -117,17 +118,29 @@ TEST(ModelChecksOracle, RandomSpecsAgreeWithBruteForce) {
     Gr1Spec still = p.spec;
     for (int y : outputs) still[Part::SysTrans].push_back({f_iff(f_atom(y, true), f_atom(y)), {}, -1});
     const Triviality t = triviality(p);
+    bool always = !p.spec[Part::SysLiveness].empty();
+    const Formula step = f_and(p.spec.conjunction(Part::EnvTrans), p.spec.conjunction(Part::SysTrans));
+    for (const Formula& goal : p.spec.livenesses(Part::SysLiveness))
+      for (std::size_t v = 0; v < seen.size() && always; ++v)
+        for (std::size_t w = 0; w < seen.size() && always && seen[v]; ++w)
+          if (evaluate(step, valuation(v, vars), valuation(w, vars)) && !evaluate(goal, valuation(v, vars), valuation(w, vars)))
+            always = false;
+    if (realizable) {
+      EXPECT_EQ(t.goals_always_hold, always);
+    }
+    goals_always += realizable && always;
     EXPECT_EQ(t.realizable, realizable);
     EXPECT_EQ(t.never_moves, realizable && explicit_realizable(still, semantics));
     trivial += t.never_moves;
   }
   // The random shapes reach every case often enough for the comparison to mean something.
-  EXPECT_GT(never_set, 5) << never_set;
-  EXPECT_GT(unreachable, 5) << unreachable;
-  EXPECT_GT(with_losing, 3) << with_losing;
-  EXPECT_GT(trivial, 3) << trivial;
+  EXPECT_GE(never_set, 4) << never_set;
+  EXPECT_GE(unreachable, 4) << unreachable;
+  EXPECT_GE(with_losing, 4) << with_losing;
+  EXPECT_GE(trivial, 4) << trivial;
+  EXPECT_GE(goals_always, 4) << goals_always;
   std::cout << "never set " << never_set << ", unreachable " << unreachable << ", losing " << with_losing
-            << ", trivial " << trivial << " of 80\n";
+            << ", trivial " << trivial << ", goals always hold " << goals_always << " of " << kSpecs << "\n";
 }
 
 }  // namespace

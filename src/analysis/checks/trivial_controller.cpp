@@ -20,11 +20,11 @@ Triviality triviality(const Problem& problem) {
   t.realizable = realizable(game, problem.semantics);
   if (!t.realizable) return t;
 
-  const bdd start = game.env_init & game.sys_init;
   if (has_user_goal(problem)) {
-    t.goals_hold_at_start = true;
+    const bdd steps = reachable_states(game) & game.env_trans & game.sys_trans;
+    t.goals_always_hold = true;
     for (const bdd& goal : game.sys_liveness)
-      if ((start & !bdd_forall(goal, game.next_inputs & game.next_outputs)) != bddfalse) t.goals_hold_at_start = false;
+      if ((steps & !goal) != bddfalse) t.goals_always_hold = false;
   }
 
   // Standing still: the region bits (the robot's place) keep their values; without a map, every output.
@@ -39,7 +39,7 @@ Triviality triviality(const Problem& problem) {
 
 std::vector<Finding> check_trivial_controller(const Problem& problem) {
   const Triviality t = triviality(problem);
-  if (!t.never_moves && !t.goals_hold_at_start) return {};
+  if (!t.never_moves && !t.goals_always_hold) return {};
   const std::vector<int> goals = sentences_in(problem, Part::SysLiveness);
   const SourceLocation at = goals.empty() ? whole_file(problem) : sentence_where(problem, goals.front());
   const bool map = !problem.region_bits.empty();
@@ -52,9 +52,9 @@ std::vector<Finding> check_trivial_controller(const Problem& problem) {
                                   : "a controller that " + std::string(map ? "never leaves its start region" : "never changes an output") +
                                         " keeps every safety and meets every goal, whatever the environment does");
   } else {
-    message = "every goal already holds where the robot starts";
+    message = "every goal holds from the start on: no goal asks anything of the robot";
   }
-  if (t.goals_hold_at_start) notes.push_back("every goal holds in every initial state the task allows");
+  if (t.goals_always_hold) notes.push_back("every goal holds at every step of every run that keeps the robot's and the environment's safety");
   notes.push_back(goals.empty() ? "add the goals the robot should achieve (visit ..., go to ...)"
                                 : "check that the goals name where the robot must go, and that the start and the "
                                   "assumptions do not make them hold already");

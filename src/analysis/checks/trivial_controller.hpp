@@ -5,8 +5,10 @@
 //   - the robot never has to move: the game with the system's moves restricted to standing still
 //     (rho_s & /\ b' <-> b over the region bits; over every output for a task without regions) is
 //     still realizable under the task's semantics, so a controller that never changes place wins;
-//   - every goal holds from the start: each system liveness holds in every state of
-//     theta_e & theta_s (a transition goal: on every first step).
+//   - every goal holds from the start on: each system liveness holds on every transition both
+//     safeties allow from every reachable state (game_support.hpp), so no goal asks anything of
+//     the robot. (Holding in the initial states alone is no news: a goal such as "infinitely often
+//     not cam_needs_food" holds at the start of a good task and is work later.)
 // The finding is at the first goal sentence, or the whole file when there is none.
 #pragma once
 
@@ -22,7 +24,7 @@ inline constexpr const char* kTrivialController = "trivial-controller";
 struct Triviality {
   bool realizable = false;
   bool never_moves = false;        // a standing-still controller wins
-  bool goals_hold_at_start = false;  // there are goals and all hold in every initial state
+  bool goals_always_hold = false;  // there are goals, and all hold in every run the safety allows
 };
 
 Triviality triviality(const Problem& problem);

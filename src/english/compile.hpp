@@ -28,6 +28,8 @@
 namespace mnemo::english {
 
 struct CompileOptions {
+  // Not an aggregate: callers write {grammar, stay_there}, and the later members keep their defaults.
+  CompileOptions(std::optional<Grammar> g = std::nullopt, bool stay = true) : grammar(g), stay_there(stay) {}
   std::optional<Grammar> grammar;  // overrides the file's parser: option
   bool stay_there = true;          // false: leave out the stays (to show the forgetting)
   // Overrides the file's `use_region_bit_encoding:` (true: bits, false: one proposition per region).

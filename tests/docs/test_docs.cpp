@@ -101,7 +101,7 @@ TEST(Docs, EveryCommandOfTheGrammarPrintsWhatItShows) { EXPECT_GE(check_document
 // The grammar reference is tested against the parser's own table of forms (kForms, whose hints the
 // parser prints after a syntax error): each hint is in grammar.md, word for word.
 TEST(Docs, TheGrammarListsEveryFormOfTheParser) {
-  std::string parser = slurp(fs::path(MNEMO_SOURCE_DIR) / "src" / "english" / "parser.cpp");
+  std::string parser = slurp(fs::path(MNEMO_SOURCE_DIR) / "src" / "english" / "sentence_forms.cpp");
   std::string grammar = slurp(fs::path(MNEMO_SOURCE_DIR) / "docs" / "grammar.md");
   for (std::size_t at; (at = grammar.find("\\|")) != std::string::npos;) grammar.replace(at, 2, "|");
   const std::size_t from = parser.find("kForms[] = {");

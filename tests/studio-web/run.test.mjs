@@ -66,7 +66,12 @@ test('with stay-there, an order clicked while the robot is between regions takes
   await s.screenshot(page, 'panel-run', 'simulate');
   // The whole studio, with the cursor on the sentence the click is about (for the README).
   const text = fs.readFileSync(path.join(folder, 'restaurant/restaurant.spec'), 'utf8');
-  await s.select(page, s.lineOf(text, 'After each time you have sensed order'), 1);
+  const line = s.lineOf(text, 'After each time you have sensed order');
+  // The compiled view shows the page's last compile: wait for one that has the sentence's memory
+  // (a lint compile may still be on its way on a loaded machine), then put the cursor there.
+  await page.waitForFunction((l) => (window.__mnemo.task.lastCompile?.sentences ?? []).some((x) => x.line === l && (x.memory ?? []).length > 0),
+    line, { timeout: 60000 });
+  await s.select(page, line, 1);
   await page.getByTestId('compiled-view').getByTestId('memory').first().waitFor();
   await s.screenshot(page, null, 'studio-live');
 

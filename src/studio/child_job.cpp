@@ -4,7 +4,6 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,15 +12,11 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "studio/child_memory.hpp"
+
 namespace mnemo::studio {
 
 namespace {
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
 
 void write_fully(int fd, const std::string& data) {
   std::size_t done = 0;
@@ -40,10 +35,7 @@ void write_fully(int fd, const std::string& data) {
   // connections open after the server closed them.
   if (fd > 3) close_range(3, static_cast<unsigned>(fd) - 1, 0);
   close_range(static_cast<unsigned>(fd) + 1, ~0U, 0);
-  if (!kAddressSanitizer) {
-    rlimit memory{limits.memory_bytes, limits.memory_bytes};
-    setrlimit(RLIMIT_AS, &memory);
-  }
+  limit_child_memory(limits.memory_bytes);
   std::string answer;
   try {
     answer = "R" + work();

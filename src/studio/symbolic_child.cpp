@@ -3,7 +3,6 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
-#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,6 +12,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "studio/child_memory.hpp"
 #include "synth/symbolic_strategy.hpp"
 
 namespace mnemo::studio {
@@ -20,12 +20,6 @@ namespace mnemo::studio {
 using nlohmann::json;
 
 namespace {
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
 
 std::string bits(const std::vector<bool>& v) {
   std::string s;
@@ -145,10 +139,7 @@ SymbolicChild::SymbolicChild(const SymbolicController& controller, std::size_t m
     const int fd = ends[1];
     if (fd > 3) ::close_range(3, static_cast<unsigned>(fd) - 1, 0);
     ::close_range(static_cast<unsigned>(fd) + 1, ~0U, 0);
-    if (!kAddressSanitizer) {
-      rlimit memory{memory_bytes, memory_bytes};
-      ::setrlimit(RLIMIT_AS, &memory);
-    }
+    limit_child_memory(memory_bytes);
     serve(controller, fd);
   }
   ::close(ends[1]);

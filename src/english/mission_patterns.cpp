@@ -358,8 +358,9 @@ class Pattern {
     for (int b : bits) any.push_back(f_atom(b));
     Formula waiting = f_or(any);
     const bool sensed = reads(c, t_.v_, PropKind::Sensor) && !reads(c, t_.v_, PropKind::Region);
+    // The stay is on C' whatever R': an answer chosen with a move would be applied on arrival only,
+    // after a short pulse, and the executor's new choice without C would forget the call.
     Formula starts = f_and(f_not(waiting), c_next);
-    if (!reads(req.formula, t_.v_, PropKind::Region)) starts = f_and(starts, f_not(r_next));
     for (std::size_t i = 0; i < bits.size(); ++i) {
       std::vector<Formula> lower;
       for (std::size_t l = 0; l < i; ++l) lower.push_back(f_atom(bits[l]));

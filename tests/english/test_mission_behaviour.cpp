@@ -182,55 +182,93 @@ TEST(MissionBehaviour, AWaitStaysUntilTheSensorsPulseThenThePatrolStarts) {
   EXPECT_GE(std::count(rooms.begin(), rooms.end(), "ward"), 2);
 }
 
-// Short pulses of call while the robot patrols kitchen and ward: how many are remembered (the
-// reaction's memory true within 0.3 s of the pulse's rise, or the robot already in the office).
-// With the stays a pulse is remembered in a motionless step at once; without them the executor
-// chooses again during the motion, and a pulse that ends before the robot arrives is lost.
+// Short pulses of call (0.1 s, some 9 s apart) while the robot patrols: a pulse is kept when,
+// within 0.3 s of its rise, a column named by one of `kept_by` (the reaction's memories, the
+// reaction itself) holds, or the robot is in `room`. With the stays a pulse is remembered in a
+// motionless step at once; without them the executor chooses again during the motion, and a pulse
+// that ends before the robot arrives is lost.
 struct Pulses {
-  int pulses = 0, remembered = 0;
+  int pulses = 0, kept = 0;
+  int answered = 0;  // kept, and `answer` holds at the rise or after it, or the run ends with it kept
 };
-Pulses remembered_calls(const Mission& m, std::uint64_t seed) {
+Pulses kept_calls(const Mission& m, std::uint64_t seed, const std::vector<std::string>& kept_by, const std::string& room,
+                  const std::string& answer = "") {
   sim::SimulationResult r =
       m.run(scenario(200, "hall", R"({"sensor": "call", "random": {"mean_gap": 9, "length": 0.1}})"), seed);
   EXPECT_TRUE(r.violations.empty());
   const auto call = static_cast<std::size_t>(column(r, "call"));
-  std::size_t memory = r.columns.size();
+  std::vector<std::size_t> by;
   for (std::size_t c = 0; c < r.columns.size(); ++c)
-    if (r.columns[c].rfind("m_call", 0) == 0) memory = c;
-  if (memory == r.columns.size()) throw std::runtime_error("no memory of call");
+    for (const auto& prefix : kept_by)
+      if (r.columns[c].rfind(prefix, 0) == 0) by.push_back(c);
+  if (by.empty()) throw std::runtime_error("no column keeps a call");
+  auto holds = [&](std::size_t j) {
+    return std::any_of(by.begin(), by.end(), [&](std::size_t c) { return r.trace[j].values[c]; });
+  };
   Pulses p;
   for (std::size_t k = 1; k < r.trace.size(); ++k) {
     if (!r.trace[k].values[call] || r.trace[k - 1].values[call]) continue;
     ++p.pulses;
-    bool kept = r.trace[k].region >= 0 && m.map.regions[static_cast<std::size_t>(r.trace[k].region)].name == "office";
-    for (std::size_t j = k; j < r.trace.size() && r.trace[j].time <= r.trace[k].time + 0.3 && !kept; ++j)
-      kept = r.trace[j].values[memory];
-    p.remembered += kept ? 1 : 0;
+    bool kept = !room.empty() && r.trace[k].region >= 0 &&
+                m.map.regions[static_cast<std::size_t>(r.trace[k].region)].name == room;
+    for (std::size_t j = k; j < r.trace.size() && r.trace[j].time <= r.trace[k].time + 0.3 && !kept; ++j) kept = holds(j);
+    p.kept += kept ? 1 : 0;
+    if (kept && !answer.empty()) {
+      const auto a = static_cast<std::size_t>(column(r, answer));
+      bool answered = false;
+      for (std::size_t j = k; j < r.trace.size() && !answered; ++j) answered = r.trace[j].values[a];
+      // a call in the run's last steps may still be waiting when it ends
+      p.answered += answered || holds(r.trace.size() - 1) ? 1 : 0;
+    }
   }
   return p;
+}
+
+#ifdef __SANITIZE_ADDRESS__
+constexpr std::uint64_t kPulseSeeds = 1;  // ASan+UBSan: some 30 times slower
+#else
+constexpr std::uint64_t kPulseSeeds = 3;
+#endif
+
+// The same task with and without the stays, over kPulseSeeds runs of random pulses.
+std::pair<Pulses, Pulses> ablation(const std::vector<std::string>& task, const std::vector<std::string>& kept_by,
+                                   const std::string& room, const std::string& answer = "") {
+  Mission kept(task, true), forgetful(task, false);
+  Pulses with{}, without{};
+  for (std::uint64_t seed = 1; seed <= kPulseSeeds; ++seed) {
+    Pulses a = kept_calls(kept, seed, kept_by, room, answer), b = kept_calls(forgetful, seed, kept_by, room, answer);
+    with.pulses += a.pulses, with.kept += a.kept, with.answered += a.answered;
+    without.pulses += b.pulses, without.kept += b.kept, without.answered += b.answered;
+  }
+  return {with, without};
 }
 
 TEST(MissionBehaviour, ADelayedReactionKeepsEveryPulseWithTheStaysAndLosesSomeWithout) {
   const std::vector<std::string> task = {"Robot starts in hall.", "Patrol kitchen and ward.",
                                          "After each time you have sensed call, go to office eventually.",
                                          "If you were in office then do not call."};
-  Mission kept(task, true), forgetful(task, false);
-  Pulses with{}, without{};
-#ifdef __SANITIZE_ADDRESS__
-  const std::uint64_t seeds = 1;  // ASan+UBSan: some 30 times slower
-#else
-  const std::uint64_t seeds = 3;
-#endif
-  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
-    Pulses a = remembered_calls(kept, seed), b = remembered_calls(forgetful, seed);
-    with.pulses += a.pulses, with.remembered += a.remembered;
-    without.pulses += b.pulses, without.remembered += b.remembered;
-  }
-  ASSERT_GT(with.pulses, 15 * static_cast<int>(seeds));
-  EXPECT_EQ(with.remembered, with.pulses) << "with the stays every call is remembered";
-  EXPECT_LT(without.remembered, without.pulses) << "without them a call during a motion is lost";
-  std::printf("calls remembered: %d of %d with the stays, %d of %d without\n", with.remembered, with.pulses,
-              without.remembered, without.pulses);
+  auto [with, without] = ablation(task, {"m_call"}, "office");
+  ASSERT_GT(with.pulses, 15 * static_cast<int>(kPulseSeeds));
+  EXPECT_EQ(with.kept, with.pulses) << "with the stays every call is remembered";
+  EXPECT_LT(without.kept, without.pulses) << "without them a call during a motion is lost";
+  std::printf("delayed reaction, calls remembered: %d of %d with the stays, %d of %d without\n", with.kept, with.pulses,
+              without.kept, without.pulses);
+}
+
+// The bound reaction's counter starts in a motionless step whenever a call finds none waiting, also
+// when the controller answers at once: a beep chosen with a move would only sound on arrival, after
+// the pulse, and the executor's new choice without the call forgets it. Every kept call is answered
+// (the monitor checks the bound on the committed steps; here: a beep comes).
+TEST(MissionBehaviour, ABoundReactionAnswersEveryPulseWithTheStaysAndLosesSomeWithout) {
+  const std::vector<std::string> task = {"Robot starts in hall.", "Patrol kitchen and ward.",
+                                         "After each time you have sensed call, do beep within 2 steps."};
+  auto [with, without] = ablation(task, {"m_call_beep_wait", "beep"}, "", "beep");
+  std::printf("bound reaction, calls answered: %d of %d with the stays, %d of %d without\n", with.kept, with.pulses,
+              without.kept, without.pulses);
+  ASSERT_GT(with.pulses, 15 * static_cast<int>(kPulseSeeds));
+  EXPECT_EQ(with.kept, with.pulses) << "with the stays every call is answered or waits for its answer";
+  EXPECT_EQ(with.answered, with.kept) << "a call waiting for its answer gets it (or waits still where the run ends)";
+  EXPECT_LT(without.kept, without.pulses) << "without them a call during a motion is lost";
 }
 
 }  // namespace

@@ -232,7 +232,8 @@ TEST(MissionMemories, SensorSetMemoriesStayThere) {
                          f_and({update(m(0), X(s)), f_implies(f_and(f_not(m(0)), X(s)), stay),
                                 f_implies(f_not(m(0, true)), X(r))}),
                          n));
-  // bound reaction: only the start of a wait is a sensor's step, on the lowest bit
+  // bound reaction: only the start of a wait is a sensor's step, on the lowest bit; motionless also
+  // when the answer comes at once (an action chosen with a move is applied on arrival only)
   tr = translate("After each time you have sensed s, do a within 2 steps.", true);
   ASSERT_EQ(tr.memories.size(), 2u);
   EXPECT_TRUE(tr.memories[0].stay);
@@ -240,7 +241,7 @@ TEST(MissionMemories, SensorSetMemoriesStayThere) {
   Formula stays = f_true();
   for (const auto& f : list_of(tr, Part::SysTrans))
     if (testing::reads_var(f, 7)) stays = f_and(stays, f);
-  EXPECT_TRUE(equivalent(stays, f_implies(f_and({f_not(m(0)), f_not(m(1)), X(s), f_not(X(a))}), stay), n));
+  EXPECT_TRUE(equivalent(stays, f_implies(f_and({f_not(m(0)), f_not(m(1)), X(s)}), stay), n));
   // memories the robot's own moves set get none
   for (const char* text : {"Visit r, q and w in strict order.", "Patrol r and q in strict order.", "Patrol r and q fairly.",
                            "Visit r at least 3 times.", "Never go to q before you have visited r."}) {

@@ -1,5 +1,6 @@
-// Shared by the english tests: a small task vocabulary, translation of English text, and
-// equivalence of formulas on MEANING (every assignment of the current and next state).
+// Shared by the english tests: a small task vocabulary, translation of English text, equivalence
+// of formulas on MEANING (every assignment of the current and next state), and a sentence's
+// translation compared part by part with the formulas it should give.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -97,6 +98,33 @@ inline bool same_livenesses(const std::vector<Formula>& got, const std::vector<F
     if (!found) return false;
   }
   return true;
+}
+
+// What a sentence's translation must be, part by part: a row of Table I or a mission pattern.
+struct ExpectedParts {
+  Formula sys_trans = f_true();
+  std::vector<Formula> sys_liveness;
+  int memories = 0;
+};
+
+// The sentence, translated over `v` in the memory grammar, makes `e.memories` memory propositions
+// (the variables after v's, in creation order), each false initially, the system safety and
+// livenesses of `e` on meaning, and no environment part.
+inline void expect_row(const std::string& sentence, const ExpectedParts& e, bool stay_there = false,
+                       Vocabulary v = small_vocabulary()) {
+  SCOPED_TRACE(sentence);
+  const int first_memory = static_cast<int>(v.propositions().size());
+  Translation tr = translate_text(sentence, Grammar::Memory, stay_there, std::move(v));
+  int n = static_cast<int>(tr.vocabulary.propositions().size());
+  ASSERT_EQ(static_cast<int>(tr.memories.size()), e.memories);
+  std::vector<Formula> init;
+  for (int k = 0; k < e.memories; ++k) init.push_back(f_not(f_atom(first_memory + k)));
+  EXPECT_TRUE(equivalent(part_of(tr, Part::SysInit), f_and(init), n)) << "every memory starts false";
+  EXPECT_TRUE(equivalent(part_of(tr, Part::SysTrans), e.sys_trans, n))
+      << to_infix(part_of(tr, Part::SysTrans), tr.vocabulary.names());
+  EXPECT_TRUE(same_livenesses(list_of(tr, Part::SysLiveness), e.sys_liveness, n));
+  EXPECT_TRUE(list_of(tr, Part::EnvTrans).empty());
+  EXPECT_TRUE(list_of(tr, Part::EnvLiveness).empty());
 }
 
 }  // namespace mnemo::english::testing

@@ -1,6 +1,6 @@
 // Each mission pattern (Menghi et al., TSE 2019; docs/grammar.md "Mission patterns") compiles to the
 // formulas the grammar reference documents: compared on meaning over all assignments, part by part,
-// as test_table1.cpp does for Table I. The patterns' memories get their documented names, what they
+// as test_table1.cpp does for Table I (helpers.hpp's expect_row). The patterns' memories get their documented names, what they
 // remember, and a stay-there exactly when a sensor sets them.
 #include <cctype>
 
@@ -34,25 +34,10 @@ Translation translate(const std::string& text, bool stay_there = false) {
   return testing::translate_text(text, Grammar::Memory, stay_there, vocabulary());
 }
 
-struct Expected {
-  Formula sys_trans = f_true();
-  std::vector<Formula> sys_liveness;
-  int memories = 0;
-};
+using Expected = testing::ExpectedParts;
 
 void expect_pattern(const std::string& sentence, const Expected& e, bool stay_there = false) {
-  SCOPED_TRACE(sentence);
-  Translation tr = translate(sentence, stay_there);
-  int n = static_cast<int>(tr.vocabulary.propositions().size());
-  ASSERT_EQ(static_cast<int>(tr.memories.size()), e.memories);
-  std::vector<Formula> init;
-  for (int k = 0; k < e.memories; ++k) init.push_back(f_not(m(k)));
-  EXPECT_TRUE(equivalent(part_of(tr, Part::SysInit), f_and(init), n)) << "every memory starts false";
-  EXPECT_TRUE(equivalent(part_of(tr, Part::SysTrans), e.sys_trans, n))
-      << to_infix(part_of(tr, Part::SysTrans), tr.vocabulary.names());
-  EXPECT_TRUE(same_livenesses(list_of(tr, Part::SysLiveness), e.sys_liveness, n));
-  EXPECT_TRUE(list_of(tr, Part::EnvTrans).empty());
-  EXPECT_TRUE(list_of(tr, Part::EnvLiveness).empty());
+  testing::expect_row(sentence, e, stay_there, vocabulary());
 }
 
 // p_1 = visited r, p_2 = r then q, p_3 = r then q then w.

@@ -16,26 +16,7 @@ const Formula s = f_atom(0), t = f_atom(1), a = f_atom(2), r = f_atom(5), stay =
 Formula X(const Formula& f) { return f_next(f); }
 Formula m(int k) { return f_atom(8 + k); }
 
-struct Expected {
-  Formula sys_trans = f_true();
-  std::vector<Formula> sys_liveness;
-  int memories = 0;
-};
-
-void expect_row(const std::string& sentence, const Expected& e, bool stay_there = false) {
-  SCOPED_TRACE(sentence);
-  Translation tr = translate_text(sentence, Grammar::Memory, stay_there);
-  int n = static_cast<int>(tr.vocabulary.propositions().size());
-  ASSERT_EQ(static_cast<int>(tr.memories.size()), e.memories);
-  std::vector<Formula> init;
-  for (int k = 0; k < e.memories; ++k) init.push_back(f_not(m(k)));
-  EXPECT_TRUE(equivalent(part_of(tr, Part::SysInit), f_and(init), n)) << "every memory starts false";
-  EXPECT_TRUE(equivalent(part_of(tr, Part::SysTrans), e.sys_trans, n))
-      << to_infix(part_of(tr, Part::SysTrans), tr.vocabulary.names());
-  EXPECT_TRUE(same_livenesses(list_of(tr, Part::SysLiveness), e.sys_liveness, n));
-  EXPECT_TRUE(list_of(tr, Part::EnvTrans).empty());
-  EXPECT_TRUE(list_of(tr, Part::EnvLiveness).empty());
-}
+using testing::expect_row;
 
 // G(X m <-> (X phi | m)): the basic memory (Definition 1).
 Formula remember(const Formula& mem, const Formula& set) { return f_iff(X(mem), f_or(set, mem)); }

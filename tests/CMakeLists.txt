@@ -7,7 +7,8 @@ function(mnemo_test name)
   cmake_parse_arguments(ARG "SLOW" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  # tests/ for the helpers every folder shares ("support/cli_command.hpp", "support/shell.hpp")
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     MNEMO_SHARED_DIR="${MNEMO_SHARED_DIR}"
     MNEMO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

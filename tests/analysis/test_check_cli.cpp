@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "support/cli_command.hpp"
 
 namespace mnemo::cli {
 Command add_check_command(CLI::App& parent);
@@ -40,24 +41,11 @@ class CheckCommand : public ::testing::Test {
     std::ofstream(p) << text;
     return p;
   }
+  // Runs `check ARGS`, returning the exit code; standard output in out.
   int run(std::vector<std::string> args, std::string& out) {
-    CLI::App app{"mnemo"};
-    cli::Command c = cli::add_check_command(app);
-    args.insert(args.begin(), "check");
-    std::reverse(args.begin(), args.end());
-    app.parse(args);
-    std::ostringstream captured;
-    std::streambuf* old = std::cout.rdbuf(captured.rdbuf());
-    int code = -1;
-    try {
-      code = c.run();
-    } catch (...) {
-      std::cout.rdbuf(old);
-      throw;
-    }
-    std::cout.rdbuf(old);
-    out = captured.str();
-    return code;
+    test_support::CommandRun r = test_support::run_cli_command(cli::add_check_command, "check", std::move(args));
+    out = r.out;
+    return r.code;
   }
   std::filesystem::path dir_;
 };

@@ -18,6 +18,7 @@
 #include "diag/diagnostic.hpp"
 #include "io/aut.hpp"
 #include "io/slugsin.hpp"
+#include "support/cli_command.hpp"
 
 namespace mnemo::cli {
 Command add_explain_command(CLI::App& parent);
@@ -45,25 +46,12 @@ class ExplainCommand : public ::testing::Test {
   }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
-  // Runs `explain ARGS`, returning the exit code; standard output in out.
-  int run(std::vector<std::string> args, std::string& out) {
-    CLI::App app{"mnemo"};
-    cli::Command c = cli::add_explain_command(app);
-    args.insert(args.begin(), "explain");
-    std::reverse(args.begin(), args.end());
-    app.parse(args);
-    std::ostringstream captured;
-    std::streambuf* old = std::cout.rdbuf(captured.rdbuf());
-    int code = -1;
-    try {
-      code = c.run();
-    } catch (...) {
-      std::cout.rdbuf(old);
-      throw;
-    }
-    std::cout.rdbuf(old);
-    out = captured.str();
-    return code;
+  // Runs `explain ARGS`, returning the exit code; standard output in out, standard error in *err.
+  int run(std::vector<std::string> args, std::string& out, std::string* err = nullptr) {
+    test_support::CommandRun r = test_support::run_cli_command(cli::add_explain_command, "explain", std::move(args));
+    out = r.out;
+    if (err) *err = r.err;
+    return r.code;
   }
   std::filesystem::path dir_;
 };
@@ -146,21 +134,11 @@ TEST_F(ExplainCommand, ACompileOptionNotImplementedIsAWarningAtItsLine) {
   const std::string options = "CompileOptions:\n";
   spec_text.insert(spec_text.find(options) + options.size(), "fastslow: True\n");
   std::string spec = write("t.spec", spec_text);
-  std::ostringstream err;
-  std::streambuf* old = std::cerr.rdbuf(err.rdbuf());
-  std::string out;
-  int code = -1;
-  try {
-    code = run({spec, "--no-core"}, out);
-  } catch (...) {
-    std::cerr.rdbuf(old);
-    throw;
-  }
-  std::cerr.rdbuf(old);
-  EXPECT_EQ(code, 1);
+  std::string out, err;
+  EXPECT_EQ(run({spec, "--no-core"}, out, &err), 1);
   EXPECT_NE(out.find("RESULT: unrealizable"), std::string::npos) << out;
-  EXPECT_NE(err.str().find(spec + ":8:1: warning:"), std::string::npos) << err.str();
-  EXPECT_NE(err.str().find("fastslow"), std::string::npos) << err.str();
+  EXPECT_NE(err.find(spec + ":8:1: warning:"), std::string::npos) << err;
+  EXPECT_NE(err.find("fastslow"), std::string::npos) << err;
 }
 
 TEST(UnrealizabilityReport, ForSynth) {

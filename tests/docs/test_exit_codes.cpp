@@ -3,12 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
+
+#include "support/shell.hpp"
 
 namespace mnemo::docs {
 namespace {
@@ -20,16 +21,7 @@ std::string slurp(const std::string& p) {
   return ss.str();
 }
 
-std::string help_text() {
-  std::string out;
-  FILE* pipe = ::popen((std::string("'") + MNEMO_BINARY + "' --help 2>&1").c_str(), "r");
-  if (!pipe) return out;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
-  ::pclose(pipe);
-  return out;
-}
+std::string help_text() { return test_support::shell(std::string("'") + MNEMO_BINARY + "' --help"); }
 
 // code -> meaning, from the rows `| N | meaning |` after the README's "### Exit codes".
 std::map<int, std::string> readme_table() {

@@ -2,26 +2,19 @@
 // that link that one file of the command line.
 #pragma once
 
-#include <algorithm>
 #include <string>
 #include <vector>
 
-#include "cli/commands.hpp"
-
-namespace mnemo::cli {
-Command add_compile_command(CLI::App& parent);
-}
+#include "support/cli_command.hpp"
 
 namespace mnemo::english::testing {
 
-// Runs `compile ARGS`: the exit code; an InputError propagates as main() would catch it.
-inline int run_compile(std::vector<std::string> args) {
-  CLI::App app{"mnemo"};
-  cli::Command c = cli::add_compile_command(app);
-  args.insert(args.begin(), "compile");
-  std::reverse(args.begin(), args.end());  // CLI11 takes a vector in reverse order
-  app.parse(args);
-  return c.run();
+// Runs `compile ARGS`: the exit code, and what it wrote on standard error in *err when asked; an
+// InputError propagates as main() would catch it.
+inline int run_compile(std::vector<std::string> args, std::string* err = nullptr) {
+  test_support::CommandRun run = test_support::run_cli_command(cli::add_compile_command, "compile", std::move(args));
+  if (err) *err = run.err;
+  return run.code;
 }
 
 }  // namespace mnemo::english::testing

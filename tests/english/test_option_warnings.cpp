@@ -96,10 +96,8 @@ TEST(OptionWarnings, AnUnknownParserIsAnErrorAtItsLine) {
 TEST(OptionWarnings, CompilePrintsThemAndStillSucceeds) {
   TaskDir dir;
   std::string spec = task_with(dir, {"fastslow: True"});
-  ::testing::internal::CaptureStderr();
-  int code = run_compile({spec, "--slugsin", dir.path("out.slugsin")});
-  std::string err = ::testing::internal::GetCapturedStderr();
-  EXPECT_EQ(code, 0);
+  std::string err;
+  EXPECT_EQ(run_compile({spec, "--slugsin", dir.path("out.slugsin")}, &err), 0);
   EXPECT_TRUE(std::filesystem::exists(dir.path("out.slugsin")));
   EXPECT_NE(err.find(spec + ":" + std::to_string(kParserLine + 1) + ":1: warning: 'fastslow: True' is not implemented"),
             std::string::npos)

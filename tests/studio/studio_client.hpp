@@ -26,6 +26,7 @@
 
 #include "studio/server.hpp"
 #include "studio/studio.hpp"
+#include "support/shell.hpp"
 
 namespace mnemo::testing {
 
@@ -187,16 +188,6 @@ class LiveClient {
   beast::websocket::stream<tcp::socket> ws_;
 };
 
-// Runs a shell command, returning its standard output and error together.
-inline std::string shell(const std::string& command, int* status = nullptr) {
-  std::string out;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return out;
-  char chunk[4096];
-  while (std::size_t n = std::fread(chunk, 1, sizeof chunk, pipe)) out.append(chunk, n);
-  int s = ::pclose(pipe);
-  if (status) *status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  return out;
-}
+using test_support::shell;  // a shell command's output and error together
 
 }  // namespace mnemo::testing

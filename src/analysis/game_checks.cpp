@@ -21,8 +21,8 @@ bdd joint_step(const SymbolicGame& game, const bdd& target) {
 
 namespace {
 
-template <class Step>
-bdd greatest_run(const SymbolicGame& game, Step step) {
+template <class Pre>
+bdd greatest_run(const SymbolicGame& game, Pre step) {
   bdd x = bddtrue;
   for (;;) {
     bdd next = step(game.prime(x));
@@ -31,9 +31,9 @@ bdd greatest_run(const SymbolicGame& game, Step step) {
   }
 }
 
-// nu Z. /\_j mu Y. step(J_j & Z' | Y'): the generalized Büchi condition of the goals under `step`.
-template <class Step>
-bdd generalized_buchi(const SymbolicGame& game, const std::vector<bdd>& goals, Step step) {
+}  // namespace
+
+bdd generalized_buchi(const SymbolicGame& game, const std::vector<bdd>& goals, const Step& step) {
   bdd z = bddtrue;
   for (;;) {
     bdd next_z = z;
@@ -51,8 +51,6 @@ bdd generalized_buchi(const SymbolicGame& game, const std::vector<bdd>& goals, S
     z = next_z;
   }
 }
-
-}  // namespace
 
 bdd sys_can_run(const SymbolicGame& game) {
   return greatest_run(game, [&](const bdd& t) { return joint_step(game, t); });

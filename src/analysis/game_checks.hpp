@@ -15,8 +15,14 @@
 //   epre(Q)            = exists x'. rho_e & forall y'. rho_s -> Q      (the environment forces Q)
 //   env_can_step, env_can_run, env_can_visit: as above with env_step
 //   env_safety_winning = nu X. epre(X');  env_winning = nu Z. /\_i mu Y. epre(J^e_i & Z' | Y')
+// All the visiting ones are one fixpoint, Emerson and Lei's generalized Büchi condition under a
+// one-step operator (checks/game_support's fair_states too):
+//   generalized_buchi(J, step) = nu Z. /\_j mu Y. step(J_j & Z' | Y')
+// the states from which `step` can be applied for ever meeting every J_j infinitely often; step is
+// monotone, from a set over current and next variables to one over the current ones.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include <bdd.h>
@@ -32,6 +38,9 @@ bool system_initially_wins(const SymbolicGame& game, const bdd& winning, InitSem
 // Whether the environment keeps its side from every initial state (env_init & sys_init): the
 // system chooses where to start among them, so one losing initial state is enough to lose.
 bool environment_initially_wins(const SymbolicGame& game, const bdd& winning);
+
+using Step = std::function<bdd(const bdd& target)>;
+bdd generalized_buchi(const SymbolicGame& game, const std::vector<bdd>& goals, const Step& step);
 
 bdd joint_step(const SymbolicGame& game, const bdd& target);
 bdd sys_can_run(const SymbolicGame& game);

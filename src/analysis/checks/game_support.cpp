@@ -1,5 +1,6 @@
 #include "analysis/checks/game_support.hpp"
 
+#include "analysis/game_checks.hpp"
 #include "formula/formula.hpp"
 
 namespace mnemo::analysis {
@@ -37,22 +38,7 @@ bdd live_states(const SymbolicGame& game) {
 
 bdd fair_states(const SymbolicGame& game, const bdd& edges, const std::vector<bdd>& fairness) {
   const bdd next = game.next_inputs & game.next_outputs;
-  bdd z = bddtrue;
-  for (;;) {
-    bdd next_z = z;
-    for (const bdd& f : fairness) {
-      const bdd meet = f & game.prime(next_z);
-      bdd y = bddfalse;
-      for (;;) {
-        bdd next_y = bdd_appex(edges, meet | game.prime(y), bddop_and, next);
-        if (next_y == y) break;
-        y = next_y;
-      }
-      next_z &= y;
-    }
-    if (next_z == z) return z;
-    z = next_z;
-  }
+  return generalized_buchi(game, fairness, [&](const bdd& t) { return bdd_appex(edges, t, bddop_and, next); });
 }
 
 std::vector<bool> sentences_of(const Problem& problem, Side side) {

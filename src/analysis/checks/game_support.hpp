@@ -8,7 +8,8 @@
 //       the states from which both safeties can be kept together for ever (runs, not dead ends)
 //   fair_states(E, F)   = nu Z. /\_k mu Y. exists v'. E & (F_k & Z' | Y')
 //       the states from which a path along the transitions E meets every F_k infinitely often
-//       (Emerson and Lei's generalized Büchi nonemptiness, transition-based as slugs' livenesses)
+//       (Emerson and Lei's generalized Büchi nonemptiness, transition-based as slugs' livenesses:
+//       game_checks.hpp's generalized_buchi with the step exists v'. E & Q)
 // All read the game's current selection (SentenceGame::select), with rho_e and rho_s monolithic.
 #pragma once
 

@@ -35,6 +35,13 @@ bool is_realizable(const analysis::Problem& problem) {
   return analysis::realizable(game.game(), problem.semantics);
 }
 
+// The finding as the user reads it: the check's id after the message, to look the check up by.
+Diagnostic with_id(const analysis::Finding& f) {
+  Diagnostic shown = f.diagnostic;
+  shown.message += " [" + f.check + "]";
+  return shown;
+}
+
 std::string count_line(std::size_t n) {
   if (n == 0) return "no warnings";
   return std::to_string(n) + (n == 1 ? " warning" : " warnings");
@@ -64,7 +71,7 @@ int run_check(const CheckArgs& args) {
     std::cout << j.dump(1) << "\n";
   } else {
     if (why) std::cout << analysis::explanation_text(problem, *why);
-    for (const analysis::Finding& f : findings) std::cout << render(f.diagnostic);
+    for (const analysis::Finding& f : findings) std::cout << render(with_id(f));
     std::cout << count_line(findings.size()) << "\n";
   }
   if (!realizable) return static_cast<int>(ExitCode::Unrealizable);

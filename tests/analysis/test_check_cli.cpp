@@ -87,6 +87,8 @@ TEST_F(CheckCommand, JsonForm) {
   for (const auto& f : j["findings"]) {
     for (const char* key : {"check", "file", "line", "column", "message", "notes", "sentences"})
       EXPECT_TRUE(f.contains(key)) << key << " in " << f.dump();
+    // The id is a field of its own; the text form alone prints it after the message.
+    EXPECT_EQ(f["message"].get<std::string>().find("[" + f["check"].get<std::string>() + "]"), std::string::npos) << f.dump();
     if (f["check"] == "unused-proposition") {
       unused = true;
       EXPECT_EQ(f["line"], 3);  // c, declared and never read

@@ -68,8 +68,7 @@ TEST(NotWellSeparated, FromAReachableStateNamesTheAssumptions) {
   EXPECT_EQ(f.diagnostic.severity, Severity::Warning);
   EXPECT_EQ(f.diagnostic.where.file, file);
   EXPECT_EQ(f.diagnostic.where.line, line_of(file, "| ! y ! x'"));
-  EXPECT_EQ(f.diagnostic.message, "the robot can force the environment to break its liveness assumptions from a state it can reach "
-            "[not-well-separated]");
+  EXPECT_EQ(f.diagnostic.message, "the robot can force the environment to break its liveness assumptions from a state it can reach");
   // The core: both assumptions (without either the environment keeps its side), not the robot's.
   ASSERT_EQ(f.sentences.size(), 2u);
   EXPECT_EQ(p.sentences[static_cast<std::size_t>(f.sentences[0])].where.line, line_of(file, "| ! y ! x'"));
@@ -84,7 +83,8 @@ TEST(NotWellSeparated, FromTheStartWhenTheEnvironmentIsLeftNoMove) {
   auto found = check_well_separation(p);
   ASSERT_EQ(found.size(), 1u) << describe(found);
   EXPECT_EQ(found[0].diagnostic.where.line, line_of(file, "! y"));
-  EXPECT_EQ(found[0].diagnostic.message, "the robot can force the environment to break its safety assumptions from the start [not-well-separated]");
+  EXPECT_EQ(found[0].diagnostic.message, "the robot can force the environment to break its safety assumptions from the start");
+  EXPECT_EQ(found[0].check, "not-well-separated");
   EXPECT_EQ(found[0].sentences.size(), 1u);
 }
 

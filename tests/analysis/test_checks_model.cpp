@@ -114,7 +114,7 @@ TEST_F(ModelChecks, UnreachableRegionCutOffBySentences) {
     EXPECT_EQ(f.diagnostic.where.line, kSpecLine + 3) << describe(found);
     EXPECT_EQ(f.sentences, (std::vector<int>{0, 2})) << describe(found);
   }
-  EXPECT_NE(found[0].diagnostic.message.find("region 'lab' can never be reached [unreachable-region]"), std::string::npos);
+  EXPECT_NE(found[0].diagnostic.message.find("region 'lab' can never be reached"), std::string::npos);
   EXPECT_NE(found[1].diagnostic.message.find("'pharmacy'"), std::string::npos);
 }
 
@@ -154,11 +154,11 @@ TEST_F(ModelChecks, UnusedPropositionsAtTheirDeclaration) {
   const std::vector<Finding> found = check_unused_proposition(p);
   ASSERT_EQ(found.size(), 2u) << describe(found);
   // In declaration order: the sensors, then the actions; each at its name.
-  EXPECT_EQ(found[0].diagnostic.message, "sensor 'fire' is never read by any sentence [unused-proposition]");
+  EXPECT_EQ(found[0].diagnostic.message, "sensor 'fire' is never read by any sentence");
   EXPECT_EQ(found[0].diagnostic.where.text, "fire, 1");
   EXPECT_EQ(found[0].diagnostic.where.column, 1);
   EXPECT_EQ(found[0].diagnostic.where.length, 4);
-  EXPECT_EQ(found[1].diagnostic.message, "action 'camera' is never required or forbidden by any sentence [unused-proposition]");
+  EXPECT_EQ(found[1].diagnostic.message, "action 'camera' is never required or forbidden by any sentence");
   EXPECT_EQ(found[1].diagnostic.where.line, 6);
   EXPECT_EQ(found[1].diagnostic.where.text, "camera, 1");
   EXPECT_TRUE(check_unused_proposition(load_problem(kExamples + "restaurant/restaurant.spec")).empty());
@@ -189,7 +189,8 @@ TEST_F(ModelChecks, MemoryNeverSetWhenItsSensorIsAssumedOff) {
     EXPECT_EQ(f.diagnostic.where.line, kSpecLine + 4);
     EXPECT_EQ(f.sentences, std::vector<int>{3});
   }
-  EXPECT_EQ(found[0].diagnostic.message, "memory proposition 'm_alarm' is never set [memory-never-set]");
+  EXPECT_EQ(found[0].diagnostic.message, "memory proposition 'm_alarm' is never set");
+  EXPECT_EQ(found[0].check, "memory-never-set");
   EXPECT_NE(found[0].diagnostic.notes[0].find("remember that you have sensed alarm"), std::string::npos);
   // The same without the assumption: the alarm may come, and the memory is set.
   Problem set = load("set.spec", wing_task("Robot starts in lobby.\nEnv starts with false.\n"
@@ -231,7 +232,8 @@ TEST_F(ModelChecks, TrivialWhenEveryGoalAlwaysHolds) {
   ASSERT_EQ(found.size(), 1u) << describe(found);
   EXPECT_EQ(found[0].diagnostic.where.line, 12);
   EXPECT_EQ(found[0].diagnostic.message,
-            "every goal holds from the start on: no goal asks anything of the robot [trivial-controller]");
+            "every goal holds from the start on: no goal asks anything of the robot");
+  EXPECT_EQ(found[0].check, "trivial-controller");
   // A goal that holds at the start only is work later: b may turn true.
   std::ofstream(path) << "[INPUT]\na\n[OUTPUT]\nb\nc\n[SYS_INIT]\n! b\n[SYS_TRANS]\n^ c c'\n[SYS_LIVENESS]\n! b\n";
   EXPECT_FALSE(triviality(load_problem(path)).goals_always_hold);
@@ -250,7 +252,8 @@ TEST_F(ModelChecks, LosingInitialStatesWithAnExample) {
   const std::vector<Finding> found = check_losing_initial_states(p);
   ASSERT_EQ(found.size(), 1u) << describe(found);
   EXPECT_EQ(found[0].diagnostic.where.line, 6);
-  EXPECT_EQ(found[0].diagnostic.message, "the robot loses from 1 of the 2 initial states the task allows [losing-initial-states]");
+  EXPECT_EQ(found[0].diagnostic.message, "the robot loses from 1 of the 2 initial states the task allows");
+  EXPECT_EQ(found[0].check, "losing-initial-states");
   ASSERT_FALSE(found[0].diagnostic.notes.empty());
   EXPECT_NE(found[0].diagnostic.notes[0].find("for example a = 1, b = 0"), std::string::npos) << found[0].diagnostic.notes[0];
 }

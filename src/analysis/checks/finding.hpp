@@ -2,10 +2,11 @@
 //
 // Each check (one file in this folder, as Spot keeps one algorithm a header) looks at a Problem
 // and returns findings. A finding is a warning at the user's sentence it is about, with the check's
-// id ("not-well-separated", "vacuous-requirement", ...) and notes saying why and what to do; the
-// command line renders it through the one diagnostics path as
+// id ("not-well-separated", "vacuous-requirement", ...) and notes saying why and what to do. The id
+// lives in Finding::check alone: the command line adds it when it renders the finding through the
+// one diagnostics path as
 //   file:line:col: warning: <what> [<check-id>]
-// and `--json` writes the same fields.
+// and `--json` writes it as a field of its own beside the message.
 #pragma once
 
 #include <string>
@@ -17,7 +18,7 @@
 namespace mnemo::analysis {
 
 struct Finding {
-  std::string check;      // the check's id, as printed in brackets
+  std::string check;      // the check's id, printed in brackets after the message by the face
   Diagnostic diagnostic;  // severity Warning (or Note); where = the sentence; notes = why, what to do
   std::vector<int> sentences;  // the Problem's sentences involved (a core, the vacuous one, ...)
 };

@@ -5,10 +5,6 @@ namespace mnemo::analysis {
 nlohmann::json finding_json(const Problem& problem, const Finding& finding) {
   using nlohmann::json;
   const Diagnostic& d = finding.diagnostic;
-  std::string message = d.message;
-  const std::string suffix = " [" + finding.check + "]";
-  if (message.size() >= suffix.size() && message.compare(message.size() - suffix.size(), suffix.size(), suffix) == 0)
-    message.resize(message.size() - suffix.size());
   json sentences = json::array();
   for (int s : finding.sentences) {
     if (s < 0 || s >= problem.num_sentences()) continue;
@@ -21,7 +17,7 @@ nlohmann::json finding_json(const Problem& problem, const Finding& finding) {
           {"file", d.where.file},
           {"line", d.where.line},
           {"column", d.where.column},
-          {"message", message},
+          {"message", d.message},
           {"notes", d.notes},
           {"sentences", sentences}};
 }

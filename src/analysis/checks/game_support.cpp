@@ -96,12 +96,7 @@ Finding warning_at(const char* check, const Problem& problem, int at, std::strin
   f.check = check;
   f.diagnostic.severity = Severity::Warning;
   if (at >= 0 && at < problem.num_sentences()) f.diagnostic.where = problem.sentences[static_cast<std::size_t>(at)].where;
-  // As the model checks' findings (support.cpp) and as finding_json strips it again: the face prints
-  // the diagnostic as it is, so the id ends the message.
   f.diagnostic.message = std::move(message);
-  f.diagnostic.message += " [";
-  f.diagnostic.message += check;
-  f.diagnostic.message += ']';
   f.diagnostic.notes = std::move(notes);
   f.sentences = std::move(sentences);
   return f;

@@ -47,7 +47,7 @@ std::vector<StayRequirement> stay_requirements(const Problem& problem);
 // "file:line: text" of sentence s, as explain cites sentences.
 std::string cite(const Problem& problem, int s);
 
-// A warning at sentence `at` (its location), about `sentences`; the message ends in " [check]".
+// A warning at sentence `at` (its location), about `sentences`.
 Finding warning_at(const char* check, const Problem& problem, int at, std::string message,
                    std::vector<std::string> notes, std::vector<int> sentences);
 

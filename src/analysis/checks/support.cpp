@@ -74,7 +74,7 @@ Finding warning(const char* check, SourceLocation where, std::string message, st
                 std::vector<int> sentences) {
   Finding f;
   f.check = check;
-  f.diagnostic = Diagnostic{Severity::Warning, std::move(where), std::move(message) + " [" + check + "]", std::move(notes)};
+  f.diagnostic = Diagnostic{Severity::Warning, std::move(where), std::move(message), std::move(notes)};
   f.sentences = std::move(sentences);
   return f;
 }

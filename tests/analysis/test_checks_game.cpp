@@ -127,13 +127,32 @@ TEST(VacuousRequirement, AConditionTheAssumptionsRuleOut) {
   EXPECT_TRUE(check_vacuity(without).empty()) << describe(check_vacuity(without));
 }
 
-TEST(VacuousRequirement, AMemoryTheAssumptionsNeverSet) {
+TEST(VacuousRequirement, AMemoryTheAssumptionsNeverSetIsToldOnceByMemoryNeverSet) {
   const std::string file = kData + "vacuous_memory.spec";
   Problem p = load_problem(file);
-  auto found = check_vacuity(p);
-  ASSERT_EQ(found.size(), 1u) << describe(found);
-  EXPECT_EQ(found[0].diagnostic.where.line, line_of(file, "After each time you have sensed alarm, go to lab."));
-  EXPECT_NE(found[0].diagnostic.message.find("can never hold"), std::string::npos);
+  const int line = line_of(file, "After each time you have sensed alarm, go to lab.");
+  {
+    SentenceGame sg(p);
+    const Vacuity v = vacuity(sg);  // the sentence is never triggered (kind b), and it alone ...
+    for (std::size_t s = 0; s < p.sentences.size(); ++s)
+      EXPECT_EQ(v.never_triggered[s], p.sentences[s].where.line == line) << p.sentences[s].text;
+  }
+  // ... for the one cause memory-never-set tells, naming the memory: one finding for the sentence.
+  EXPECT_TRUE(check_vacuity(p).empty()) << describe(check_vacuity(p));
+  const std::vector<Finding> all = run_checks(p);
+  ASSERT_EQ(all.size(), 1u) << describe(all);
+  EXPECT_EQ(all[0].check, "memory-never-set");
+  EXPECT_EQ(all[0].diagnostic.where.line, line);
+  EXPECT_EQ(all[0].diagnostic.message, "memory proposition 'm_alarm_lab' is never set");
+}
+
+TEST(VacuousRequirement, AGuardThatNeverHoldsIsStillToldByIt) {
+  // No memory involved: memory-never-set has nothing to say, so the whole of mnemo check tells it.
+  const std::string file = kData + "vacuous_guard.spec";
+  const std::vector<Finding> all = run_checks(load_problem(file));
+  ASSERT_EQ(all.size(), 1u) << describe(all);
+  EXPECT_EQ(all[0].check, "vacuous-requirement");
+  EXPECT_EQ(all[0].diagnostic.where.line, line_of(file, "If you are sensing alarm then do light."));
 }
 
 TEST(VacuousRequirement, SilentOnTasksWhoseSentencesAllMatter) {

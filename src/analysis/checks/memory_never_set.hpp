@@ -4,7 +4,7 @@
 //
 // The memory's variable is false in every state reachable from theta_e & theta_s under
 // rho_e & rho_s (support.hpp: the environment and the robot both keeping their safety). The finding
-// is at the sentence that made the memory.
+// is at the sentence that made the memory, which vacuous-requirement then leaves to this check.
 #pragma once
 
 #include <vector>

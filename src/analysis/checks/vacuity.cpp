@@ -1,6 +1,7 @@
 #include "analysis/checks/vacuity.hpp"
 
 #include "analysis/checks/game_support.hpp"
+#include "analysis/checks/memory_never_set.hpp"
 #include "analysis/game_checks.hpp"
 #include "synth/gr1_fixpoint.hpp"
 
@@ -130,9 +131,15 @@ std::vector<Finding> check_vacuity(const Problem& p) {
     SentenceGame sg(p);
     v = vacuity(sg);
   }
+  // One cause, one finding: memory-never-set tells it for the sentences whose memory is never set.
+  std::vector<bool> told(p.sentences.size(), false);
+  for (int var : memories_never_set(p))
+    for (const auto& m : p.memories)
+      if (m.var == var && m.sentence >= 0 && m.sentence < p.num_sentences()) told[static_cast<std::size_t>(m.sentence)] = true;
   std::vector<Finding> out;
   for (int s = 0; s < p.num_sentences(); ++s) {
     const auto k = static_cast<std::size_t>(s);
+    if (told[k]) continue;
     if (v.never_triggered[k])
       out.push_back(warning_at(kVacuousRequirement, p, s,
                                "the condition of this sentence can never hold in a run the assumptions and the "

@@ -20,7 +20,10 @@
 //      doing so for ever (game_support.hpp's live_states): livenesses are left out, so the check
 //      only warns when not even such a run meets the condition (initial conditions: no initial
 //      state does).
-// A sentence found by (b) is not reported again by (a).
+// A sentence found by (b) is not reported again by (a). A sentence that made a memory
+// memory-never-set reports (memory_never_set.hpp) gets no finding here: its memory's setting never
+// holding is one cause, and the more specific check names the memory and what it remembers; the
+// Vacuity figures still say what holds, for the oracle.
 #pragma once
 
 #include <vector>

@@ -1,5 +1,6 @@
 # A task for mnemo check's vacuous-requirement (issue 19): the alarm is assumed never to sound, so
 # the memory the third sentence makes is never set, and the sentence never asks the robot anything.
+# One cause, one finding: memory-never-set tells it, and vacuous-requirement stays silent.
 
 ======== SETTINGS ========
 

@@ -26,6 +26,8 @@ const std::vector<PatternTask> kTasks = {
     {"sequenced_visit", {"Visit office, then lab, then ward."}},
     {"ordered_visit", {"Visit office, lab and ward in this order."}},
     {"strict_ordered_visit", {"Visit office, lab and ward in strict order."}},
+    {"fair_visit", {"Visit office, lab and ward fairly."}},
+    {"fair_visit_4", {"Visit office, lab, ward and kitchen fairly."}},
     {"patrolling", {"Patrol office, lab and ward."}},
     {"sequenced_patrolling", {"Patrol office, lab and ward in sequence."}},
     {"ordered_patrolling", {"Patrol office, lab and ward in this order."}},
@@ -43,6 +45,8 @@ const std::vector<PatternTask> kTasks = {
     {"delayed_reaction", {"Patrol lab and ward.", "After each time you have sensed call, do beep eventually."}},
     {"prompt_reaction", {"Patrol lab and ward.", "After each time you have sensed call, do beep next."}},
     {"bound_reaction", {"Patrol lab and ward.", "After each time you have sensed call, do beep within 3 steps."}},
+    {"bound_delay", {"Patrol lab and ward.", "After each time you have sensed call, do beep next, and only then."}},
+    {"bound_delay_place", {"After each time you have sensed call, go to office next, and only then."}},
 };
 
 mnemo::english::CompiledTask compile(const PatternTask& t) {

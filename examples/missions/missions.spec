@@ -33,4 +33,6 @@ Patrol hall and ward in strict order.
 Visit lab at most 2 times.
 Never go to pharmacy before you have sensed call.
 After each time you have sensed alarm, do beep within 2 steps.
+Visit hall and pharmacy fairly.
+After each time you have sensed call, do light next, and only then.
 Infinitely often call

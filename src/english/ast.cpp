@@ -16,7 +16,7 @@ const char* memory_type(Form f) {
   }
 }
 
-bool is_mission(Form f) { return f >= Form::SequencedVisit && f <= Form::BoundReaction; }
+bool is_mission(Form f) { return f >= Form::SequencedVisit && f <= Form::BoundDelay; }
 
 const char* form_name(Form f) {
   switch (f) {
@@ -40,6 +40,7 @@ const char* form_name(Form f) {
     case Form::SequencedVisit: return "mission pattern: sequenced visit";
     case Form::OrderedVisit: return "mission pattern: ordered visit";
     case Form::StrictOrderedVisit: return "mission pattern: strict ordered visit";
+    case Form::FairVisit: return "mission pattern: fair visit";
     case Form::Patrolling: return "mission pattern: patrolling";
     case Form::SequencedPatrolling: return "mission pattern: sequenced patrolling";
     case Form::OrderedPatrolling: return "mission pattern: ordered patrolling";
@@ -53,6 +54,7 @@ const char* form_name(Form f) {
     case Form::DelayedReaction: return "mission pattern: delayed reaction";
     case Form::PromptReaction: return "mission pattern: prompt reaction";
     case Form::BoundReaction: return "mission pattern: bound reaction";
+    case Form::BoundDelay: return "mission pattern: bound delay";
   }
   return "";
 }

@@ -80,6 +80,7 @@ enum class Form {
   SequencedVisit,          // visit A, then B, then C
   OrderedVisit,            // visit A, B and C in this order
   StrictOrderedVisit,      // visit A, B and C in strict order
+  FairVisit,               // visit A, B and C fairly
   Patrolling,              // patrol A, B and C
   SequencedPatrolling,     // patrol A, B and C in sequence
   OrderedPatrolling,       // patrol A, B and C in this order
@@ -93,6 +94,7 @@ enum class Form {
   DelayedReaction,         // after each time C, R eventually
   PromptReaction,          // after each time C, R next
   BoundReaction,           // after each time C, R within N steps
+  BoundDelay,              // after each time C, R next, and only then
 };
 
 struct NameRef {
@@ -115,7 +117,7 @@ struct Sentence {
   int count = 0;                // AtMost/AtLeast/ExactlyVisits: N; BoundReaction: the steps
 };
 
-// A mission pattern's form (SequencedVisit ... BoundReaction): compiled by mission_patterns.cpp.
+// A mission pattern's form (SequencedVisit ... BoundDelay): compiled by mission_patterns.cpp.
 bool is_mission(Form f);
 
 // The Table I type of a form, as the paper writes it ("1", "*4"), or "" for the base grammar.

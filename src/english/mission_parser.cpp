@@ -1,7 +1,7 @@
 // The sentences of the mission patterns (Menghi et al., "Specification Patterns for Robotic
 // Missions", TSE 2019) in the memory grammar: their syntax only; mission_patterns.cpp gives their
 // meaning. The patterns are told apart from the older forms by their words ahead (`, then`,
-// `in this order`, `at most 3 times`, ...), so that `visit r` and `visit a and b` keep their
+// `in this order`, `at most 3 times`, a last `fairly`, ...), so that `visit r` and `visit a and b` keep their
 // meaning; a sentence without those words is left to parser.cpp.
 #include "english/parse_cursor.hpp"
 
@@ -32,6 +32,7 @@ bool places_pattern_ahead(const ParseCursor& c) {
     if (word_at(c, i, "at") && (word_at(c, i + 1, "most") || word_at(c, i + 1, "least")) && number_at(c, i + 2))
       return true;
     if (word_at(c, i, "exactly") && number_at(c, i + 1)) return true;
+    if (word_at(c, i, "fairly") && i + 1 == c.size()) return true;
   }
   return false;
 }
@@ -100,9 +101,13 @@ void places_pattern(ParseCursor& c, Sentence& out) {
     out.form = Form::StrictOrderedVisit;
     return;
   }
-  const std::vector<std::string> hints = {"visit <a>, <b> and <c> in this order|in strict order",
+  if (c.accept("fairly")) {
+    out.form = Form::FairVisit;
+    return;
+  }
+  const std::vector<std::string> hints = {"visit <a>, <b> and <c> in this order|in strict order|fairly",
                                           "visit <region> at most|at least|exactly <N> times"};
-  if (out.places.size() > 1) c.fail("expected 'in this order' or 'in strict order' after the places", hints);
+  if (out.places.size() > 1) c.fail("expected 'in this order', 'in strict order' or 'fairly' after the places", hints);
   if (c.accept_seq({"at", "most"})) out.form = Form::AtMostVisits;
   else if (c.accept_seq({"at", "least"})) out.form = Form::AtLeastVisits;
   else if (c.accept("exactly")) out.form = Form::ExactlyVisits;
@@ -160,7 +165,14 @@ bool parse_mission(ParseCursor& c, Sentence& out) {
 
 void parse_reaction_suffix(ParseCursor& c, Sentence& out) {
   if (c.accept("eventually")) out.form = Form::DelayedReaction;
-  else if (c.accept("next")) out.form = Form::PromptReaction;
+  else if (c.accept("next")) {
+    out.form = Form::PromptReaction;
+    // `next, and only then`: the bound delay, R next exactly when C
+    const bool comma = c.accept_comma();
+    if (c.accept_seq({"and", "only", "then"})) out.form = Form::BoundDelay;
+    else if (comma)
+      c.fail("expected 'and only then' after 'next,'", {"after each time <condition>, <requirement> next, and only then"});
+  }
   else if (c.accept("within") || c.accept("in")) {
     out.form = Form::BoundReaction;
     out.count = small_count(c, "steps", "step", "for a reaction in the same step write 'whenever <condition>, <requirement>'");

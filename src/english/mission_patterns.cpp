@@ -91,11 +91,12 @@ class Pattern {
       case Form::SequencedVisit:
       case Form::OrderedVisit:
       case Form::StrictOrderedVisit: return visit_in_order();
+      case Form::FairVisit:
+      case Form::FairPatrolling: return visit_fairly();
       case Form::Patrolling: return patrol();
       case Form::SequencedPatrolling:
       case Form::OrderedPatrolling:
       case Form::StrictOrderedPatrolling: return patrol_in_order();
-      case Form::FairPatrolling: return patrol_fairly();
       case Form::AtMostVisits:
       case Form::AtLeastVisits:
       case Form::ExactlyVisits: return count_visits();
@@ -103,7 +104,8 @@ class Pattern {
       case Form::Wait: return wait();
       case Form::DelayedReaction:
       case Form::PromptReaction:
-      case Form::BoundReaction: return react();
+      case Form::BoundReaction:
+      case Form::BoundDelay: return react();
       default: return;
     }
   }
@@ -239,15 +241,31 @@ class Pattern {
   }
 
   // Fair patrolling: G F Ai for each place, and the numbers of entries into the places never
-  // differ by more than one. r_i remembers that A_i was entered in this round (its count is the
-  // highest); the round ends when every place has been; entering A_i again in a round is allowed
-  // only in the step that ends it.
-  void patrol_fairly() {
-    read_places(2, "a patrol needs two places or more");
+  // differ by more than one (fair_rounds). Fair visit: the same fairness, each place visited at
+  // least once (F Ai: Table I's type 2 memory m_<Ai>, shared with "visit Ai").
+  void visit_fairly() {
+    read_places(2, s_.form == Form::FairVisit ? "a fair visit needs two places or more" : "a patrol needs two places or more");
+    fair_rounds();
+    for (std::size_t i = 0; i < at_.size(); ++i) {
+      if (s_.form == Form::FairPatrolling) {
+        push(t_.liveness_part(at_[i]), at_[i]);
+        continue;
+      }
+      int v = memory("m_" + word_[i], X(at_[i]), f_false(), "that the robot has visited " + text_[i] + " at least once");
+      push(Part::SysLiveness, f_atom(v));
+    }
+  }
+
+  // The numbers of entries into the places never differ by more than one: r_i remembers that A_i
+  // was entered in this round (its count is the highest); the round ends when every place has
+  // been; entering A_i again in a round is allowed only in the step that ends it.
+  void fair_rounds() {
     std::vector<int> r;
     for (std::size_t i = 0; i < at_.size(); ++i)
       r.push_back(reserve("m_fair_" + word_[i], "that the robot has entered " + text_[i] +
-                                                    " in this round of the fair patrol (a round ends when every place has been entered)"));
+                                                    " in this round of the fair " +
+                                                    (s_.form == Form::FairVisit ? "visit" : "patrol") +
+                                                    " (a round ends when every place has been entered)"));
     std::vector<Formula> each;
     for (std::size_t j = 0; j < at_.size(); ++j) each.push_back(f_or(f_atom(r[j]), entry(at_[j])));
     Formula round_ends = f_and(each);
@@ -256,7 +274,6 @@ class Pattern {
       define(r[i], f_and(entry(at_[i]), f_not(round_ends)), f_and(round_ends, f_not(entry(at_[i]))));
       push(Part::SysTrans, f_implies(f_and(f_atom(r[i]), entry(at_[i])), round_ends));
     }
-    for (const auto& a : at_) push(t_.liveness_part(a), a);
   }
 
   // Restricted avoidance (at most N entries) and its duals: a binary counter of entries into A.
@@ -318,7 +335,7 @@ class Pattern {
   }
 
   // Triggers after "after each time C, R": delayed G(C -> F R), prompt G(C -> X R), bound
-  // G(C -> R | X R | ... | X^N R).
+  // G(C -> R | X R | ... | X^N R), bound delay G(C <-> X R).
   void react() {
     const Requirement& q = s_.req;
     if (q.kind == Requirement::Stay || q.kind == Requirement::VisitAndStay)
@@ -334,10 +351,12 @@ class Pattern {
         int m = t_.memory(s_, {c, req.formula}, c_next, r_next,
                           "that " + c_text + " (forgotten once '" + req.text + "' holds)");
         push(Part::SysLiveness, f_not(f_atom(m)));
-      } else if (s_.form == Form::PromptReaction) {
-        // The run is read from its first move: C in the initial state asks for nothing.
+      } else if (s_.form == Form::PromptReaction || s_.form == Form::BoundDelay) {
+        // The run is read from its first move: C in the initial state asks for nothing (and, for
+        // the bound delay, forbids nothing).
         int started = memory("m_started", f_true(), f_false(), "that the robot has made its first move");
-        push(Part::SysTrans, f_implies(f_and(f_atom(started), c), r_next));
+        if (s_.form == Form::PromptReaction) push(Part::SysTrans, f_implies(f_and(f_atom(started), c), r_next));
+        else push(Part::SysTrans, f_implies(f_atom(started), f_iff(c, r_next)));
       } else {
         bound(c, c_next, req, r_next);
       }

@@ -37,12 +37,13 @@ const FormHint kForms[] = {
     {"eventually", "eventually <requirement> only once", true},
     {"whenever", "whenever <condition>, <requirement>", false},
     {"visit", "visit <a>, then <b>, then <c>", true},
-    {"visit", "visit <a>, <b> and <c> in this order|in strict order", true},
+    {"visit", "visit <a>, <b> and <c> in this order|in strict order|fairly", true},
     {"visit", "visit <region> at most|at least|exactly <N> times", true},
     {"patrol", "patrol <a>, <b> and <c> [in sequence|in this order|in strict order|fairly]", true},
     {"never", "never <formula> before <condition>", true},
     {"stay", "stay in <region> until <condition>", true},
     {"each", "after each time <condition>, <requirement> eventually|next|within <N> steps", true},
+    {"each", "after each time <condition>, <requirement> next, and only then", true},
 };
 
 }  // namespace

@@ -4,6 +4,7 @@
 // syntax). A control run shows that a wrong output in a document is caught.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -112,6 +113,26 @@ TEST(Docs, TheGrammarListsEveryFormOfTheParser) {
   for (std::sregex_iterator it(table.begin(), table.end(), hint), end; it != end; ++it, ++forms)
     EXPECT_NE(grammar.find("`" + (*it)[1].str() + "`"), std::string::npos) << (*it)[1] << " is not in docs/grammar.md";
   EXPECT_GE(forms, 20);
+}
+
+// Issue #21: every one of the 22 patterns of Menghi et al.'s catalogue is named (in bold, as each
+// section introduces it) in grammar.md's "Mission patterns".
+TEST(Docs, TheGrammarNamesEveryPatternOfTheCatalogue) {
+  std::string grammar = slurp(fs::path(MNEMO_SOURCE_DIR) / "docs" / "grammar.md");
+  const std::size_t from = grammar.find("\n## Mission patterns");
+  ASSERT_NE(from, std::string::npos);
+  std::string section = grammar.substr(from, grammar.find("\n## ", from + 1) - from);
+  for (char& c : section) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::vector<std::string> catalogue = {
+      "visit", "sequenced visit", "ordered visit", "strict ordered visit", "fair visit", "patrolling",
+      "sequenced patrolling", "ordered patrolling", "strict ordered patrolling", "fair patrolling",
+      "past avoidance", "global avoidance", "future avoidance", "upper restricted avoidance",
+      "lower restricted avoidance", "exact restricted avoidance", "instantaneous reaction", "delayed reaction",
+      "prompt reaction", "bound reaction", "bound delay", "wait"};
+  ASSERT_EQ(catalogue.size(), 22u);
+  for (const auto& name : catalogue)
+    EXPECT_NE(section.find("**" + name + "**"), std::string::npos) << name << " is not named in the Mission patterns";
+  EXPECT_EQ(section.find("not a sentence of mnemo"), std::string::npos);
 }
 
 TEST(DocBlocks, CommandsOutputsAndExitCodesAreReadFromConsoleBlocks) {

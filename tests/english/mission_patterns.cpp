@@ -90,6 +90,18 @@ std::vector<MissionPattern> mission_patterns() {
                    }
                    return first_move(l_and(parts));
                  }});
+  // Fair visit: the catalogue's AND_i F l_i & AND_i G(l_i -> X(!l_i W l_{(i+1)%n})) approximates,
+  // as for fair patrolling, "visit all the locations in a fair way", whose example counts visits
+  // (l1 three times against l2 once is unfair): each place at least once, and the numbers of entries
+  // (from the first move) never differing by more than one, checked explicitly beside it.
+  out.push_back({"fair visit", 2, 4, false,
+                 [](const PatternInstance& p) { return "Visit " + listed(p.names, " and ") + " fairly."; },
+                 [](const PatternInstance& p) {
+                   std::vector<Ltl> parts;
+                   for (int v : p.places) parts.push_back(F(in(v)));
+                   return first_move(l_and(parts));
+                 },
+                 [](const Lasso& l, const PatternInstance& p) { return entry_counts_within_one(l, p.places, 1); }});
   out.push_back({"patrolling", 2, 4, false,
                  [](const PatternInstance& p) { return "Patrol " + listed(p.names, " and ") + "."; },
                  [](const PatternInstance& p) {
@@ -181,6 +193,16 @@ std::vector<MissionPattern> mission_patterns() {
   out.push_back({"prompt reaction", 0, 0, false,
                  [](const PatternInstance&) { return std::string("After each time you have sensed s, do a next."); },
                  [](const PatternInstance& p) { return first_move(G(l_implies(prop(p.sensor), X(prop(p.action))))); }});
+  // Bound delay: the catalogue's G(p1 <-> X p2), the reaction an action or a place.
+  auto iff = [](Ltl a, Ltl b) { return l_and(l_implies(a, b), l_implies(b, a)); };
+  out.push_back({"bound delay", 0, 0, false,
+                 [](const PatternInstance&) { return std::string("After each time you have sensed s, do a next, and only then."); },
+                 [iff](const PatternInstance& p) { return first_move(G(iff(prop(p.sensor), X(prop(p.action))))); }});
+  out.push_back({"bound delay (a place)", 1, 1, false,
+                 [](const PatternInstance& p) {
+                   return "After each time you are sensing s, go to " + p.names[0] + " next and only then.";
+                 },
+                 [iff](const PatternInstance& p) { return first_move(G(iff(prop(p.sensor), X(in(p.places[0]))))); }});
   return out;
 }
 

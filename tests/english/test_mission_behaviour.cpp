@@ -116,7 +116,9 @@ TEST(MissionBehaviour, EveryPatternIsRealizableOnTheWardsMap) {
       {"Patrol lab and ward.", "Whenever you are sensing call, do beep."},
       {"Patrol lab and ward.", "After each time you have sensed call, do beep eventually."},
       {"Patrol lab and ward.", "After each time you have sensed call, do beep next."},
-      {"Patrol lab and ward.", "After each time you have sensed call, do beep within 3 steps."}};
+      {"Patrol lab and ward.", "After each time you have sensed call, do beep within 3 steps."},
+      {"Visit office, lab, ward and kitchen fairly."},
+      {"Patrol lab and ward.", "After each time you have sensed call, do beep next, and only then."}};
   for (auto task : tasks) {
     SCOPED_TRACE(task.back());
     task.insert(task.begin(), "Robot starts in hall.");
@@ -131,6 +133,40 @@ TEST(MissionBehaviour, EveryPatternIsRealizableOnTheWardsMap) {
                               .spec,
                           {InitSemantics::Robotics, false})
                    .realizable);
+}
+
+// The bound delay with a place for reaction: the robot is in the office in the step after each
+// call and only then, so it must keep beside the office (in the hall, the rooms' one neighbour) to
+// answer a call it cannot foresee: realizable alone, not beside a patrol of two other rooms.
+TEST(MissionBehaviour, ABoundDelayToAPlaceKeepsTheRobotBesideIt) {
+  const std::string delay = "After each time you have sensed call, go to office next, and only then.";
+  for (bool stay_there : {true, false}) {
+    EXPECT_TRUE(synthesize(compile_mission({"Robot starts in lab.", delay}, stay_there).spec, {InitSemantics::Robotics, false})
+                    .realizable);
+    EXPECT_FALSE(synthesize(compile_mission({"Robot starts in hall.", "Patrol lab and ward.", delay}, stay_there).spec,
+                            {InitSemantics::Robotics, false})
+                     .realizable);
+  }
+}
+
+// A fair visit enters each room, and at no moment has it entered one room twice more than another:
+// three entries into the office asked beside it bring the lab and the ward twice at least.
+TEST(MissionBehaviour, AFairVisitEntersEveryRoomAndNoneTwiceMoreThanAnother) {
+  const std::vector<std::string> rooms = {"office", "lab", "ward"};
+  Mission m({"Robot starts in hall.", "Visit office, lab and ward fairly.", "Visit office at least 3 times.",
+             "Patrol kitchen and hall."});
+  sim::SimulationResult r = m.run(scenario(90, "hall"));
+  EXPECT_TRUE(r.violations.empty());
+  std::map<std::string, int> count;
+  auto seen = m.rooms_entered(r, rooms);
+  for (const auto& room : seen) {
+    ++count[room];
+    auto [lo, hi] = std::minmax({count["office"], count["lab"], count["ward"]});
+    EXPECT_LE(hi - lo, 1) << "entries: " << joined(seen);
+  }
+  EXPECT_GE(count["office"], 3) << joined(seen);
+  for (const auto& room : rooms) EXPECT_GE(count[room], 2) << room << ": " << joined(seen);
+  std::printf("fair visit, entries: %s\n", joined(seen).c_str());
 }
 
 TEST(MissionBehaviour, ASequencedVisitEntersTheRoomsInItsOrder) {

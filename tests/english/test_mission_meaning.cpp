@@ -237,12 +237,14 @@ TEST_P(MeaningPatterns, TemplateHoldsExactlyWhenTheCompiledFormulasHaveARun) {
   FAIL() << "no pattern " << GetParam();
 }
 
-// The patterns whose sentences part 1 of issue #21 has landed (the rest are left out until then).
+// The patterns of issue #21 (every one of the catalogue's but visit, which is Table I's type 2 above,
+// and global avoidance, which is a plain safety), with the bound delay also for a place.
 const std::vector<std::string> kLanded = {
     "sequenced visit", "ordered visit", "strict ordered visit", "patrolling", "sequenced patrolling",
     "ordered patrolling", "strict ordered patrolling", "fair patrolling", "upper restricted avoidance",
     "lower restricted avoidance", "exact restricted avoidance", "future avoidance", "past avoidance", "wait",
-    "instantaneous reaction", "bounded reaction", "delayed reaction", "prompt reaction"};
+    "instantaneous reaction", "bounded reaction", "delayed reaction", "prompt reaction", "fair visit", "bound delay",
+    "bound delay (a place)"};
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(MeaningPatterns);
 INSTANTIATE_TEST_SUITE_P(Landed, MeaningPatterns, ::testing::ValuesIn(kLanded),
                          [](const auto& param_info) {

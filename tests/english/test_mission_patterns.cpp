@@ -124,6 +124,37 @@ TEST(MissionPatterns, FairPatrolling) {
                   2});
 }
 
+TEST(MissionPatterns, FairVisit) {
+  // fair patrolling's rounds (m0, m1), and each place visited at least once: Table I's type 2
+  // memories m_r (m2), m_q (m3), whose goals replace the patrol's GF r, GF q
+  Formula ends = f_and(f_or(m(0), enters(r)), f_or(m(1), enters(q)));
+  Formula next0 = f_or(f_and(ends, f_and(m(0), enters(r))), f_and(f_not(ends), f_or(m(0), enters(r))));
+  Formula next1 = f_or(f_and(ends, f_and(m(1), enters(q))), f_and(f_not(ends), f_or(m(1), enters(q))));
+  Formula rounds = f_and({f_iff(X(m(0)), next0), f_iff(X(m(1)), next1), f_implies(f_and(m(0), enters(r)), ends),
+                          f_implies(f_and(m(1), enters(q)), ends)});
+  for (const char* text : {"Visit r and q fairly.", "Go to r and q fairly."})
+    expect_pattern(text, {f_and({rounds, update(m(2), X(r)), update(m(3), X(q))}), {m(2), m(3)}, 4});
+  // the visited memory is the one "visit r" makes, shared
+  Translation tr = translate("Visit r.\nVisit r, q and w fairly.");
+  ASSERT_EQ(tr.memories.size(), 6u);
+  EXPECT_EQ(tr.memories[0].name, "m_r");
+  EXPECT_EQ(tr.memories[4].name, "m_q");
+  EXPECT_EQ(tr.memories[5].name, "m_w");
+}
+
+TEST(MissionPatterns, BoundDelay) {
+  // G(s <-> X a) from the first move: G(m_started -> (s <-> X a)), the prompt reaction's m_started
+  for (const char* text : {"After each time you have sensed s, do a next, and only then.",
+                           "After each time you are sensing s, do a next and only then."})
+    expect_pattern(text, {f_and(update(m(0), f_true()), f_implies(m(0), f_iff(s, X(a)))), {}, 1});
+  expect_pattern("After each time you have sensed s, go to r next, and only then.",
+                 {f_and(update(m(0), f_true()), f_implies(m(0), f_iff(s, X(r)))), {}, 1});
+  Translation tr = translate("After each time you have sensed s, do a next.\n"
+                             "After each time you have sensed t, do b next, and only then.");
+  ASSERT_EQ(tr.memories.size(), 1u);
+  EXPECT_EQ(tr.memories[0].name, "m_started");
+}
+
 // A two-bit counter of entries into r (bit 0 = m(0)), counting while `counting`.
 Formula counter(const Formula& counting) {
   Formula c0 = f_and(enters(r), counting), c1 = f_and({enters(r), m(0), counting});
@@ -229,6 +260,7 @@ TEST(MissionMemories, SensorSetMemoriesStayThere) {
   EXPECT_TRUE(equivalent(stays, f_implies(f_and({f_not(m(0)), f_not(m(1)), X(s)}), stay), n));
   // memories the robot's own moves set get none
   for (const char* text : {"Visit r, q and w in strict order.", "Patrol r and q in strict order.", "Patrol r and q fairly.",
+                           "Visit r and q fairly.", "After each time you have sensed s, do a next, and only then.",
                            "Visit r at least 3 times.", "Never go to q before you have visited r."}) {
     tr = translate(text, true);
     for (const auto& mem : tr.memories) EXPECT_FALSE(mem.stay) << text << ": " << mem.name;

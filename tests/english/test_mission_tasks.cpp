@@ -48,7 +48,9 @@ TEST(MissionTasks, EveryPatternIsRealizableOnAConnectedMap) {
                                "After each time you have sensed order, do wear_tux eventually.",
                                "After each time you have sensed order, go to lab eventually.",
                                "After each time you have sensed order, do wear_tux next.",
-                               "After each time you have sensed order, do wear_tux within 3 steps."}) {
+                               "After each time you have sensed order, do wear_tux within 3 steps.",
+                               "Visit lab, hall and ward fairly.",
+                               "After each time you have sensed order, do wear_tux next, and only then."}) {
     SCOPED_TRACE(sentence);
     CompiledTask t = compile_task(write(d, "one.spec", {sentence}));
     EXPECT_TRUE(realizable(t));
@@ -73,13 +75,23 @@ TEST(MissionTasks, PatternsMixAndConflictsAreFound) {
 
 TEST(MissionTasks, ExplainListsTheMemoriesWithWhatTheyRemember) {
   TaskDir d;
-  std::string text = explain(compile_task(write(d, "x.spec", {"Visit lab, then pharmacy.", "Visit ward at most 2 times."})));
+  std::string text = explain(compile_task(write(
+      d, "x.spec",
+      {"Visit lab, then pharmacy.", "Visit ward at most 2 times.", "Visit hall and lab fairly.",
+       "After each time you have sensed truck, do wear_tux next, and only then."})));
   EXPECT_NE(text.find("form: mission pattern: sequenced visit"), std::string::npos) << text;
   EXPECT_NE(text.find("m_seq_lab_pharmacy_2: remembers that the robot has visited lab, then pharmacy"), std::string::npos)
       << text;
   EXPECT_NE(text.find("m_ward_visits_2: remembers bit 1 (worth 2) of the number of times the robot has entered ward"),
             std::string::npos)
       << text;
+  EXPECT_NE(text.find("form: mission pattern: fair visit"), std::string::npos) << text;
+  EXPECT_NE(text.find("m_fair_hall: remembers that the robot has entered hall in this round of the fair visit"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("m_hall: remembers that the robot has visited hall at least once"), std::string::npos) << text;
+  EXPECT_NE(text.find("form: mission pattern: bound delay"), std::string::npos) << text;
+  EXPECT_NE(text.find("m_started: remembers that the robot has made its first move"), std::string::npos) << text;
 }
 
 TEST(MissionTasks, BadFormsAreLocatedErrorsSayingWhatWasExpected) {
@@ -117,6 +129,24 @@ TEST(MissionTasks, BadFormsAreLocatedErrorsSayingWhatWasExpected) {
   e = error_of(write(d, "e.spec", {"After each time you have sensed truck, do wear_tux within 0 steps."}));
   EXPECT_EQ(e.where.column, 59);
   EXPECT_TRUE(has_note(e, "whenever <condition>, <requirement>"));
+
+  e = error_of(write(d, "e.spec", {"Visit lab fairly."}));
+  EXPECT_EQ(e.where.line, line);
+  EXPECT_EQ(e.where.column, 7);
+  EXPECT_EQ(e.where.length, 3);
+  EXPECT_NE(e.message.find("a fair visit needs two places or more"), std::string::npos) << e.message;
+  EXPECT_TRUE(has_note(e, "visit <region>"));
+
+  e = error_of(write(d, "e.spec", {"Visit lab and ward fairy."}));
+  EXPECT_EQ(e.where.column, 20);
+  EXPECT_NE(e.message.find("'fairy'"), std::string::npos) << e.message;
+  EXPECT_TRUE(has_note(e, "in this order|in strict order|fairly"));
+
+  e = error_of(write(d, "e.spec", {"After each time you have sensed truck, do wear_tux next, only then."}));
+  EXPECT_EQ(e.where.line, line);
+  EXPECT_EQ(e.where.column, 58);
+  EXPECT_NE(e.message.find("expected 'and only then'"), std::string::npos) << e.message;
+  EXPECT_TRUE(has_note(e, "next, and only then"));
 
   e = error_of(write(d, "e.spec", {"Stay in corridor while you have sensed truck."}));
   EXPECT_NE(e.message.find("expected 'until"), std::string::npos) << e.message;

@@ -1,6 +1,7 @@
 #include "sim/simulate.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "automaton/explicit_strategy.hpp"
 #include "exec/run.hpp"
@@ -32,6 +33,8 @@ void RunRecorder::on_start(const Run& run, double, const RunEvents& events) {
   result.columns = run.columns();
   result.model = run.model();
   result.num_goals = run.num_goals();
+  result.distance = 0;
+  last_pose_ = run.pose();
   keep(events);
 }
 
@@ -40,6 +43,8 @@ void RunRecorder::on_step(const Run&, const RunStep& step) {
   if (step.tick.rechose) ++result.rechoices_during_motion;
   if (step.tick.committed) result.commits.push_back({step.row.time, step.tick.from, step.tick.to, step.goal_only});
   result.trace.push_back(step.row);
+  result.distance += std::hypot(step.row.pose.x - last_pose_.x, step.row.pose.y - last_pose_.y);
+  last_pose_ = step.row.pose;
 }
 
 void RunRecorder::on_hold(const Run&, double time, const std::string& reason) {
@@ -81,7 +86,6 @@ SimulationResult simulate(Strategy& strategy, const ExecutionModel& model_in, co
   result.places = std::move(places);
   result.seed = seed;
   result.duration = duration;
-  result.distance = robot.distance();
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

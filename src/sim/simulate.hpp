@@ -60,12 +60,16 @@ struct SimulationResult {
   int rechoices_during_motion = 0;  // choices replaced before their motion arrived
   std::uint64_t seed = 0;
   double duration = 0;              // simulated seconds
-  double distance = 0;              // travelled, map units
+  // Travelled, map units: the length of the path through the poses the run loop saw (at the start,
+  // then each tick's row), so that every robot has it and `simulate` and `run` agree. The simulated
+  // robot's own odometer is a little longer: it counts the corners turned within a tick (0.19% on
+  // the restaurant's story), which no sampled pose of a real robot shows either.
+  double distance = 0;
   double wall_seconds = 0;
 };
 
-// Keeps what a run did, step by step, as a SimulationResult. The caller fills in what the run
-// loop does not know: places, seed, duration, distance, wall time.
+// Keeps what a run did, step by step, as a SimulationResult, the distance travelled included. The
+// caller fills in what the run loop does not know: places, seed, duration, wall time.
 class RunRecorder : public RunSink {
  public:
   void on_start(const Run& run, double time, const RunEvents& events) override;
@@ -75,6 +79,7 @@ class RunRecorder : public RunSink {
 
  private:
   void keep(const RunEvents& events);
+  Pose last_pose_;  // where the distance's next segment starts
 };
 
 // Throws InputError for a scenario that does not fit the controller or the map (unknown names, no

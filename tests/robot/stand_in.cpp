@@ -162,6 +162,7 @@ struct StandInRobot::Impl {
       std::lock_guard lock(mutex);
       const double dt = dt_wall * options.time_scale;
       world.time += dt;
+      const double x0 = world.x, y0 = world.y;
       if (goal) {
         const double dx = goal->first - world.x, dy = goal->second - world.y, d = std::hypot(dx, dy);
         const double step_len = std::min(d, options.speed * dt);
@@ -175,6 +176,7 @@ struct StandInRobot::Impl {
         world.x += v * std::cos(world.yaw) * dt;
         world.y += v * std::sin(world.yaw) * dt;
       }
+      world.travelled += std::hypot(world.x - x0, world.y - y0);
       if (script) {
         world.set = [this](const std::string& topic, json msg) { topics[topic] = std::move(msg); };
         script(world);

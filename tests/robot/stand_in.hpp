@@ -32,6 +32,7 @@ struct StandInOptions {
 struct StandInWorld {
   double time = 0;  // robot time since the server started
   double x = 0, y = 0, yaw = 0;
+  double travelled = 0;  // the odometer: metres moved, step by step of the physics
   std::function<void(const std::string& topic, nlohmann::json msg)> set;  // the message sent on `topic` from now on
 };
 

@@ -50,6 +50,14 @@ struct Story {
 
 struct Trace {
   std::vector<json> rows;
+  // The length of the path through the rows' poses (map units).
+  double path() const {
+    double d = 0;
+    for (std::size_t k = 1; k < rows.size(); ++k)
+      d += std::hypot(rows[k]["x"].get<double>() - rows[k - 1]["x"].get<double>(),
+                      rows[k]["y"].get<double>() - rows[k - 1]["y"].get<double>());
+    return d;
+  }
   double first(const std::string& prop, double from = 0) const {
     for (const auto& r : rows)
       if (r["t"].get<double>() >= from && r["props"][prop].get<bool>()) return r["t"];
@@ -104,6 +112,11 @@ class RunOverRosbridge : public ::testing::Test {
     return Child::start(args, dir.string());
   }
 
+  json summary() const {
+    std::ifstream in(dir / "out" / "summary.json");
+    return json::parse(in);
+  }
+
   Trace trace() const {
     Trace t;
     std::ifstream in(dir / "out" / "trace.jsonl");
@@ -139,6 +152,18 @@ TEST_F(RunOverRosbridge, GoalMotionKeepsTheOrderWithTheStays) {
   EXPECT_EQ(server->published("/wear_tux").back().message, (json{{"data", false}})) << "the safe value at the end";
   EXPECT_TRUE(fs::exists(dir / "out" / "summary.json"));
   EXPECT_TRUE(fs::exists(dir / "out" / "map.svg"));
+  // The distance travelled is the path through the poses the run saw (it was 0 off the simulator),
+  // and it is what the robot's own odometer says, in map units (1 m = 100), give or take the
+  // corners between two poses and what the robot moved after the run's last tick.
+  const double distance = summary()["distance"].get<double>();
+  const double path = trace().path();
+  EXPECT_GE(distance, path - 1e-6);
+  EXPECT_LE(distance, path + 1.0);
+  const double odometer = server->world().travelled / 0.01;
+  EXPECT_GT(odometer, 300) << "the robot went from the entrance to the desk, room2 and the kitchen";
+  EXPECT_NEAR(distance, odometer, 0.05 * odometer) << "odometer " << odometer;
+  RecordProperty("distance", std::to_string(distance));
+  RecordProperty("odometer", std::to_string(odometer));
 }
 
 TEST_F(RunOverRosbridge, CmdVelMotionKeepsTheOrderWithTheStays) {
@@ -290,6 +315,14 @@ TEST(RunOverSim, TheSameRunAsSimulate) {
   const std::string b = Child::slurp((dir / "run" / "trace.jsonl").string());
   EXPECT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == b) << "the traces differ";
+  // And so are the distances travelled, read off the same poses (the sim robot's odometer once
+  // gave simulate's, and run had none).
+  auto distance = [&](const char* out) {
+    std::ifstream in(dir / out / "summary.json");
+    return json::parse(in)["distance"].get<double>();
+  };
+  EXPECT_GT(distance("simulate"), 1000);
+  EXPECT_DOUBLE_EQ(distance("simulate"), distance("run"));
   fs::remove_all(dir);
 }
 

@@ -3,6 +3,8 @@
 // start state, and the monitor on a controller that breaks its specification.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "automaton/explicit_strategy.hpp"
 #include "exec/monitor.hpp"
 #include "fixtures.hpp"
@@ -61,6 +63,24 @@ TEST(Executor, PrefersARealTransitionToTheSelfLoop) {
   ASSERT_EQ(r.commits.size(), 1u);
   EXPECT_EQ(r.commits[0].to, 1);
   EXPECT_EQ(r.trace.back().region, 1);
+}
+
+// The summary's distance is the path through the poses the run loop saw: the start, then every
+// tick's row (what a real robot's run has too); from (60, 50) into r2 is at least the 40 to the face.
+TEST(Executor, TheDistanceIsThePathThroughThePosesTheRunSaw) {
+  auto c = test::order_controller({{false, false, false, {1}}, {false, false, true, {1}}});
+  auto r = simulate(c, test::order_model(), test::two_rooms(),
+                    parse_scenario(R"({"duration": 6, "speed": 20, "start": {"x": 60, "y": 50}})", "s.json"));
+  ASSERT_EQ(r.trace.back().region, 1);
+  double path = 0;
+  Pose at{60, 50};
+  for (const TraceRow& row : r.trace) {
+    path += std::hypot(row.pose.x - at.x, row.pose.y - at.y);
+    at = row.pose;
+  }
+  EXPECT_NEAR(r.distance, path, 1e-9);
+  EXPECT_GE(r.distance, 40);
+  EXPECT_LE(r.distance, 60);
 }
 
 TEST(Executor, StaysOnTheSelfLoopWhenItIsTheOnlyCandidate) {

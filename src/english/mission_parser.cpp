@@ -1,8 +1,8 @@
 // The sentences of the mission patterns (Menghi et al., "Specification Patterns for Robotic
 // Missions", TSE 2019) in the memory grammar: their syntax only; mission_patterns.cpp gives their
 // meaning. The patterns are told apart from the older forms by their words ahead (`, then`,
-// `in this order`, `at most 3 times`, a last `fairly`, ...), so that `visit r` and `visit a and b` keep their
-// meaning; a sentence without those words is left to parser.cpp.
+// `in this order`, `at most 3 times`, a last `fairly`, ...), so that `visit r` and `visit a and b`
+// keep their meaning; a sentence without those words is left to parser.cpp.
 #include "english/parse_cursor.hpp"
 
 namespace mnemo::english {

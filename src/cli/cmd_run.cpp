@@ -22,7 +22,7 @@
 #include "exec/run.hpp"
 #include "exec/task_model.hpp"
 #include "robot/make_robot.hpp"
-#include "robot/sim_robot.hpp"
+#include "robot/robot_run.hpp"
 #include "sim/geometry.hpp"
 #include "sim/places.hpp"
 #include "sim/report.hpp"
@@ -45,15 +45,12 @@ struct RunArgs {
 // Says on standard error what the robot and the run go through, as it happens.
 class Narrator : public RunSink {
  public:
-  Narrator(robot::Robot& robot, bool stop_on_violation) : robot_(robot), stop_(stop_on_violation) {}
-  void on_start(const Run&, double, const RunEvents&) override { flush_log(); }
+  explicit Narrator(bool stop_on_violation) : stop_(stop_on_violation) {}
   void on_hold(const Run&, double time, const std::string& reason) override {
-    flush_log();
     std::cerr << fmt::format("mnemo: t={:.2f}: holding: {}; the robot is stopped\n", time, reason);
     held_ = true;
   }
   void on_step(const Run&, const RunStep& step) override {
-    flush_log();
     if (held_) std::cerr << fmt::format("mnemo: t={:.2f}: resumed\n", step.row.time);
     held_ = false;
     if (!step.events.broken.empty() || (step.tick.stuck && !stuck_)) {
@@ -73,13 +70,9 @@ class Narrator : public RunSink {
     stuck_ = step.tick.stuck;
     if (step.events.violation) violated = true;
   }
-  void flush_log() {
-    for (const std::string& line : robot_.take_log()) std::cerr << "mnemo: " << line << "\n";
-  }
   bool broke = false, violated = false;
 
  private:
-  robot::Robot& robot_;
   bool stop_;
   bool held_ = false, stuck_ = false;
 };
@@ -97,15 +90,9 @@ int run_run(const RunArgs& args) {
   const std::vector<sim::Place> places = sim::places_of(d);
   const sim::MapGeometry geometry(d.pieces);
   std::unique_ptr<robot::Robot> robot = robot::make_robot(config, geometry, model, places);
-  double rate = config.rate;
-  double duration = args.duration.value_or(0);
-  SourceLocation start_where = SourceLocation::whole_file(config.path);
-  if (auto* sim_robot = dynamic_cast<robot::SimRobot*>(robot.get())) {
-    for (const auto& [name, value] : sim_robot->scenario().initial_actions) model.initial_actions[name] = value;
-    rate = sim_robot->rate();
-    if (!args.duration) duration = sim_robot->scenario().duration;
-    start_where = sim_robot->scenario().start_where;
-  }
+  const robot::RobotRunSetup setup = robot::robot_run_setup(config, *robot, model);
+  const double rate = setup.rate;
+  const double duration = args.duration.value_or(setup.duration);
   if (duration > 0 && !sim::fits_one_run(duration, rate))
     throw InputError(SourceLocation{}, fmt::format("--duration {:g} is too long at {:g} ticks a second", duration, rate),
                      {fmt::format("expected at most {:g} s", static_cast<double>(sim::kMaxTicks) / rate)});
@@ -125,37 +112,29 @@ int run_run(const RunArgs& args) {
   else
     std::cout << "RESULT: realizable (symbolic controller)" << std::endl;
 
-  if (auto missing = robot->wait_ready(std::max(5.0, 5 * config.timeout_s))) {
+  g_stop.store(false);
+  if (auto missing = robot::wait_for_robot(*robot, config, &g_stop)) {
     robot->shutdown();
     throw InputError(config.where.count("url") ? config.where.at("url") : SourceLocation::whole_file(config.path),
                      "the robot is not ready: " + *missing, {"expected the robot to answer within a few seconds"});
   }
-  g_stop.store(false);
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
 
   Run run(*controller.strategy, model, robot->handlers(), &task.spec);
   sim::RunRecorder recorder;
   sim::TraceStream trace((std::filesystem::path(args.out) / "trace.jsonl").string(), d.pieces, places);
-  Narrator narrator(*robot, args.on_violation == "stop");
+  Narrator narrator(args.on_violation == "stop");
   DriveOptions options;
   options.rate = rate;
   options.duration = duration;
   options.wall_clock = true;
   options.time_scale = args.time_scale.value_or(config.time_scale);
   options.stop = &g_stop;
-  options.before_tick = [&](double t) { robot->before_tick(t); };
-  options.hold = [&](double t) { return robot->hold(t); };
   options.sinks = {&recorder, &trace, &narrator};
   const auto wall_start = std::chrono::steady_clock::now();
-  try {
-    drive(run, start_where, options);
-  } catch (...) {
-    robot->shutdown();
-    throw;
-  }
-  robot->shutdown();
-  narrator.flush_log();
+  robot::drive_robot(run, *robot, setup.start_where, options,
+                     [](const std::string& line) { std::cerr << "mnemo: " << line << "\n"; });
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   std::cerr << "mnemo: the robot is stopped and every action is at its safe value\n";

@@ -4,18 +4,14 @@
 #include <cmath>
 
 #include "automaton/explicit_strategy.hpp"
-#include "studio/symbolic_child.hpp"
 #include "draw/map_svg.hpp"
 #include "draw/timeline_svg.hpp"
-#include "exec/run.hpp"
 #include "exec/task_model.hpp"
-#include "sim/geometry.hpp"
-#include "sim/manual_sensors.hpp"
-#include "sim/places.hpp"
+#include "robot/make_robot.hpp"
 #include "sim/report.hpp"
-#include "sim/robot.hpp"
-#include "sim/simulate.hpp"
 #include "studio/api_error.hpp"
+#include "studio/live_world.hpp"
+#include "studio/symbolic_child.hpp"
 
 namespace mnemo::studio {
 
@@ -25,26 +21,6 @@ namespace {
 
 constexpr double kRate = 20;  // ticks a second of run time (LTLMoP's)
 constexpr auto kPeriod = std::chrono::milliseconds(50);
-
-class NoActuators : public ActuatorHandler {
- public:
-  void set(const std::string&, bool) override {}
-};
-
-// The page's buttons, and the scenario's story when there is one: a sensor is on when either says so.
-class PageSensors : public SensorHandler {
- public:
-  explicit PageSensors(sim::ManualSensors& manual) : manual_(manual) {}
-  void play(sim::ScenarioSensors* scenario) { scenario_ = scenario; }
-  bool read(const std::string& sensor) override {
-    bool by_hand = manual_.read(sensor);  // read in any case: a pulse waits for its first read
-    return (scenario_ && scenario_->read(sensor)) || by_hand;
-  }
-
- private:
-  sim::ManualSensors& manual_;
-  sim::ScenarioSensors* scenario_ = nullptr;
-};
 
 // The place to start in when neither the request nor the scenario names one: where the
 // controller's first initial state is (its region variables decode to a piece; the first place over it).
@@ -64,6 +40,8 @@ std::string event_text(const char* kind, const PropositionChange& c) {
   return std::string(kind) + " " + c.name + (c.value ? " set" : " reset");
 }
 
+}  // namespace
+
 void add_events(json& out, const RunEvents& e) {
   for (const auto& c : e.memory_changes)
     out.push_back({{"kind", "memory"}, {"name", c.name}, {"value", c.value}, {"t", c.time}, {"text", event_text("memory", c)}});
@@ -80,68 +58,66 @@ void add_events(json& out, const RunEvents& e) {
                    {"text", "line " + std::to_string(b.where.line) + ": the readings break '" + b.requirement + "'"}});
 }
 
-}  // namespace
+std::string LiveRun::step_message(World& w) {
+  if (!w.last) return {};
+  json line = json::parse(sim::trace_line(w.last->row, w.run->columns(), w.plan->task.decomposition.pieces, w.places));
+  line["type"] = "step";
+  line["goal"] = w.strategy->rank(w.last->row.state);
+  line["events"] = std::move(w.pending_events);
+  w.pending_events = json::array();
+  return line.dump();
+}
 
-// Everything one run is made of, built in dependency order; restart builds a new one.
-struct LiveRun::World {
-  std::shared_ptr<const RunPlan> plan;
-  ExecutionModel model;
-  std::vector<sim::Place> places;
-  sim::MapGeometry geometry;
-  sim::Scenario setup;  // the scenario, or an empty one carrying the start
-  Pose start;
-  std::unique_ptr<Strategy> strategy;
-  std::optional<sim::SimulatedRobot> robot;
-  sim::ManualSensors manual;
-  std::optional<sim::ScenarioSensors> scenario_sensors;
-  PageSensors sensors;
-  NoActuators actuators;
-  std::optional<Run> run;
-  sim::RunRecorder recorder;
-  double time = 0;
-  long ticks = 0;
-  double duration = 0;  // a scenario's; 0: until kMaxTicks
-  json pending_events = json::array();
-  std::optional<RunStep> last;
-
-  World(std::shared_ptr<const RunPlan> p, const LiveRunOptions& options)
-      : plan(std::move(p)),
-        model(task_execution_model(plan->task)),
-        places(sim::places_of(plan->task.decomposition)),
-        geometry(plan->task.decomposition.pieces),
-        strategy(plan->symbolic ? std::unique_ptr<Strategy>(std::make_unique<SymbolicChild>(*plan->symbolic, options.controller_memory_bytes))
-                                : std::make_unique<ExplicitStrategy>(plan->controller.value())),
-        manual(model.sensors),
-        sensors(manual) {
-    if (model.region_names.empty())
-      for (const auto& r : plan->task.decomposition.pieces.regions) model.region_names.push_back(r.name);
-    if (options.scenario) setup = *options.scenario;
-    if (options.start_region) setup.start_region = options.start_region, setup.start_point.reset();
-    if (options.start_point) setup.start_point = options.start_point, setup.start_region.reset();
-    if (!setup.start_region && !setup.start_point) setup.start_region = default_start(*plan, *strategy, places);
-    for (const auto& [name, value] : setup.initial_actions) model.initial_actions[name] = value;
-    start = sim::check_scenario(setup, model, geometry, places);
-    robot.emplace(geometry, start, setup.speed.value_or(geometry.scale() / 30), 1.0 / kRate);
-    if (options.scenario) {
-      duration = setup.duration;
-      scenario_sensors.emplace(setup, setup.seed, setup.duration);
-      sensors.play(&*scenario_sensors);
-      scenario_sensors->advance(0, robot->region());
-    }
-    run.emplace(*strategy, model, RobotHandlers{sensors, actuators, *robot, *robot}, &plan->task.spec);
-    RunEvents events = run->start(setup.start_where, 0);
-    recorder.on_start(*run, 0, events);
-    recorder.result.places = places;
-    add_events(pending_events, events);
+LiveRun::World::World(std::shared_ptr<const RunPlan> p, const LiveRunOptions& options)
+    : plan(std::move(p)),
+      model(task_execution_model(plan->task)),
+      places(sim::places_of(plan->task.decomposition)),
+      geometry(plan->task.decomposition.pieces),
+      strategy(plan->symbolic ? std::unique_ptr<Strategy>(std::make_unique<SymbolicChild>(*plan->symbolic, options.controller_memory_bytes))
+                              : std::make_unique<ExplicitStrategy>(plan->controller.value())),
+      manual(model.sensors),
+      sensors(manual) {
+  if (model.region_names.empty())
+    for (const auto& r : plan->task.decomposition.pieces.regions) model.region_names.push_back(r.name);
+  recorder.result.places = places;
+  if (options.robot) {  // started by the robot loop once the robot is ready, where the robot is
+    config = options.robot;
+    robot::check_robot_config(*config, model);
+    device = robot::make_robot(*config, geometry, model, places);
+    robot_setup = robot::robot_run_setup(*config, *device, model);
+    run.emplace(*strategy, model, device->handlers(), &plan->task.spec);
+    return;
   }
+  if (options.scenario) setup = *options.scenario;
+  if (options.start_region) setup.start_region = options.start_region, setup.start_point.reset();
+  if (options.start_point) setup.start_point = options.start_point, setup.start_region.reset();
+  if (!setup.start_region && !setup.start_point) setup.start_region = default_start(*plan, *strategy, places);
+  for (const auto& [name, value] : setup.initial_actions) model.initial_actions[name] = value;
+  start = sim::check_scenario(setup, model, geometry, places);
+  robot.emplace(geometry, start, setup.speed.value_or(geometry.scale() / 30), 1.0 / kRate);
+  if (options.scenario) {
+    duration = setup.duration;
+    scenario_sensors.emplace(setup, setup.seed, setup.duration);
+    sensors.play(&*scenario_sensors);
+    scenario_sensors->advance(0, robot->region());
+  }
+  run.emplace(*strategy, model, RobotHandlers{sensors, actuators, *robot, *robot}, &plan->task.spec);
+  RunEvents events = run->start(setup.start_where, 0);
+  recorder.on_start(*run, 0, events);
+  add_events(pending_events, events);
+}
 
-  sim::SimulationResult result_so_far() const {
-    sim::SimulationResult r = recorder.result;
-    r.duration = time;
+sim::SimulationResult LiveRun::World::result_so_far() const {
+  sim::SimulationResult r = recorder.result;
+  r.duration = time;
+  if (robot) {
     r.distance = robot->distance();
-    return r;
+  } else {
+    for (std::size_t k = 1; k < r.trace.size(); ++k)
+      r.distance += std::hypot(r.trace[k].pose.x - r.trace[k - 1].pose.x, r.trace[k].pose.y - r.trace[k - 1].pose.y);
   }
-};
+  return r;
+}
 
 std::unique_ptr<LiveRun::World> LiveRun::build(std::shared_ptr<const RunPlan> plan) const {
   return std::make_unique<World>(std::move(plan), options_);
@@ -151,7 +127,12 @@ LiveRun::LiveRun(std::string id, PlanMaker maker, std::shared_ptr<const RunPlan>
     : id_(std::move(id)), maker_(std::move(maker)), options_(std::move(options)) {
   world_ = build(std::move(plan));
   speed_ = std::clamp(options_.speed, 1, 50);
-  thread_ = std::thread([this] { loop(); });
+  thread_ = std::thread([this] {
+    if (options_.robot)
+      robot_loop();
+    else
+      loop();
+  });
 }
 
 LiveRun::~LiveRun() { end("the run was deleted"); }
@@ -163,6 +144,7 @@ void LiveRun::end(const std::string& reason) {
       ending_ = true;
       end_reason_ = reason;
     }
+    drive_stop_ = true;
   }
   wake_.notify_all();
   if (thread_.joinable() && thread_.get_id() != std::this_thread::get_id()) thread_.join();
@@ -174,11 +156,18 @@ json LiveRun::describe() const {
   for (const auto& m : world_->plan->task.memories) memory.push_back(m.name);
   return {{"run", id_}, {"columns", world_->run->columns()}, {"sensors", world_->model.sensors},
           {"actions", world_->model.actions}, {"memory", memory}, {"controller", world_->strategy->kind()},
-          {"note", world_->plan->note}};
+          {"note", world_->plan->note}, {"robot", options_.robot ? json(options_.robot_file) : json(nullptr)}};
 }
 
 std::string LiveRun::status_message() const {
-  return json{{"type", "status"}, {"running", true}, {"paused", paused_.load()}, {"speed", speed_.load()}}.dump();
+  json s{{"type", "status"}, {"running", !over_.load()}, {"paused", paused_.load()}, {"speed", speed_.load()}};
+  if (options_.robot) {
+    s["robot"] = options_.robot_file;
+    std::lock_guard lock(robot_status_mutex_);
+    if (!waiting_.empty()) s["waiting"] = waiting_;
+    if (!holding_.empty()) s["holding"] = holding_;
+  }
+  return s.dump();
 }
 
 int LiveRun::subscribe(std::function<void(const std::string&)> send) {
@@ -229,6 +218,13 @@ std::optional<std::string> LiveRun::command(const std::string& text) {
     if (!j.contains("value") || !j["value"].is_boolean()) return error("stay_there: \"value\" must be true or false");
   } else if (t != "pause" && t != "resume" && t != "step" && t != "restart") {
     return error("unknown message type '" + t + "' (expected pulse, set, speed, pause, resume, step, restart, stay_there)");
+  }
+  if (options_.robot) {
+    const std::string& robot = options_.robot_file;
+    if (t == "pulse" || t == "set") return error(t + ": the sensors are the robot's (" + robot + "), not the page's");
+    if (t == "step") return error("step: a real robot runs in real time; pause and resume it instead");
+    if (t == "speed" && j["value"].get<double>() != 1) return error("speed: a real robot runs in real time (speed 1 only)");
+    if (over_) return error(t + ": the run is over; start a new one");
   }
   {
     std::lock_guard lock(command_mutex_);
@@ -304,14 +300,7 @@ void LiveRun::tick_batch(int ticks) {
       add_events(w.pending_events, step.events);
       w.last = std::move(step);
     }
-    if (w.last) {
-      json line = json::parse(sim::trace_line(w.last->row, w.run->columns(), w.plan->task.decomposition.pieces, w.places));
-      line["type"] = "step";
-      line["goal"] = w.strategy->rank(w.last->row.state);
-      line["events"] = std::move(w.pending_events);
-      w.pending_events = json::array();
-      message = line.dump();
-    }
+    message = step_message(w);
   }
   if (!message.empty()) {
     {

@@ -9,6 +9,10 @@
 // the next period, on the run's thread, so the run's objects are never shared between threads;
 // downloads take the same lock the ticks hold. The run keeps every tick for the downloads; at
 // sim::kMaxTicks (or at a scenario's duration) it pauses with an "end" message until restarted.
+//
+// With a robot (ROBOT.json, robot/make_robot.hpp) the handlers are the robot's and the run is the
+// robot loop of `mnemo run` (robot/robot_run.hpp: wait for the robot, drive on the wall clock at
+// its rate, hold, shut down however it ends), on the same thread; studio/live_run_robot.cpp.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -31,6 +35,10 @@
 #include "exec/handlers.hpp"
 #include "sim/scenario.hpp"
 
+namespace mnemo::robot {
+struct RobotConfig;
+}
+
 namespace mnemo::studio {
 
 // A compiled task and its controller, explicit or symbolic (exactly one): what a run starts from.
@@ -52,6 +60,11 @@ struct LiveRunOptions {
   std::optional<std::string> start_region;
   std::optional<Pose> start_point;
   std::size_t controller_memory_bytes = std::size_t{8} << 30;  // a symbolic controller's child
+  // The robot the run drives (its sensors, pose and motion) instead of the simulated point; its
+  // path is the task folder's. With it, a broken assumption ends the run unless !stop_on_violation.
+  std::shared_ptr<const robot::RobotConfig> robot;
+  std::string robot_file;  // its path as the request gave it
+  bool stop_on_violation = true;
 };
 
 struct Download {
@@ -67,7 +80,8 @@ class LiveRun {
   LiveRun(const LiveRun&) = delete;
   LiveRun& operator=(const LiveRun&) = delete;
 
-  // {"run", "columns", "sensors", "actions", "memory", "controller" ("explicit" or "symbolic"), "note"}
+  // {"run", "columns", "sensors", "actions", "memory", "controller" ("explicit" or "symbolic"), "note",
+  //  "robot" (ROBOT.json's path, or null for the built-in simulator)}
   nlohmann::json describe() const;
   // `send` gets every message from now on (it must not block: the server queues it); a "status"
   // message and the latest "step" come at once.
@@ -83,8 +97,15 @@ class LiveRun {
 
  private:
   struct World;
+  class RobotSink;
   std::unique_ptr<World> build(std::shared_ptr<const RunPlan> plan) const;
   void loop();
+  void robot_loop();  // instead of loop() with a robot
+  void apply_on_robot(const nlohmann::json& command);
+  void set_robot_status(const std::string& waiting, const std::string& holding);
+  // The "step" message of the last tick with the events pending since the last one (which it
+  // takes); "" before the first tick.
+  static std::string step_message(World& w);
   void apply(const nlohmann::json& command);
   void tick_batch(int ticks);
   void broadcast(const std::string& message);
@@ -110,6 +131,13 @@ class LiveRun {
 
   std::atomic<int> speed_{1};
   std::atomic<bool> paused_{false};
+  // With a robot: the drive's stop flag (set by end(), a restart, a broken assumption), the restart
+  // asked for, what the robot is waited for or held by, and whether the run is over.
+  std::atomic<bool> drive_stop_{false};
+  std::optional<nlohmann::json> restart_;  // the run's thread only
+  mutable std::mutex robot_status_mutex_;
+  std::string waiting_, holding_;
+  std::atomic<bool> over_{false};
   std::thread thread_;
 };
 

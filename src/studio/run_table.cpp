@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "robot/robot_config.hpp"
 #include "sim/scenario.hpp"
 #include "studio/api_error.hpp"
 #include "studio/compile_view.hpp"
@@ -45,6 +46,29 @@ LiveRunOptions run_options(const TaskFolder& folder, const json& body, bool stay
     if (!it->is_string()) throw ApiError(400, "'scenario' must be the path of a scenario .json file");
     std::string path = *it;
     o.scenario = sim::parse_scenario(folder.read(path), path);
+  }
+  if (auto it = body.find("robot"); it != body.end() && !it->is_null()) {
+    if (!it->is_string()) throw ApiError(400, "'robot' must be the path of a ROBOT.json file (docs/robots.md)");
+    const std::string path = *it;
+    // Located errors (file:line:column) come out as InputError: a 400 as compile errors are.
+    robot::RobotConfig config = robot::parse_robot_config(folder.read(path), path);
+    // The scenario a sim robot's file names is the task folder's too, relative to the file.
+    if (config.transport == robot::Transport::Sim)
+      config.scenario =
+          folder.resolve(std::filesystem::path(config.scenario).lexically_normal().generic_string(), "the robot's scenario").string();
+    // A jsonl robot's program starts in the file's folder: the task folder's, not the studio's own.
+    if (config.transport == robot::Transport::Jsonl && !config.command.empty()) config.path = folder.resolve(path).string();
+    o.robot = std::make_shared<const robot::RobotConfig>(std::move(config));
+    o.robot_file = path;
+    for (const char* key : {"scenario", "start"})
+      if (body.contains(key) && !body[key].is_null())
+        throw ApiError(400, fmt::format("'{}' cannot go with 'robot': the robot's sensors are read and it starts where it is", key));
+    if (o.speed != 1) throw ApiError(400, "'speed' must be 1 with 'robot': a real robot runs in real time");
+  }
+  if (auto it = body.find("on_violation"); it != body.end() && !it->is_null()) {
+    if (!it->is_string() || (*it != "stop" && *it != "wait"))
+      throw ApiError(400, "'on_violation' must be \"stop\" or \"wait\"");
+    o.stop_on_violation = *it == "stop";
   }
   if (auto it = body.find("start"); it != body.end() && !it->is_null()) {
     if (it->is_string()) {

@@ -168,7 +168,8 @@ HttpAnswer Studio::route(const std::string& method, const std::string& path,
   if (path == "/api/files") {
     if (method != "GET") return wrong_method("GET");
     FolderListing l = folder_.list();
-    return json_answer({{"root", l.root}, {"specs", l.specs}, {"regions", l.regions}, {"scenarios", l.scenarios}});
+    return json_answer({{"root", l.root}, {"specs", l.specs}, {"regions", l.regions}, {"scenarios", l.scenarios},
+                        {"robots", l.robots}});
   }
   if (path == "/api/file") {
     if (method == "GET") {

@@ -1,6 +1,8 @@
 #include "studio/task_folder.hpp"
 
 #include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <system_error>
 
@@ -48,6 +50,20 @@ fs::path TaskFolder::resolve(const std::string& relative, const std::string& wha
   return full;
 }
 
+namespace {
+
+// A ROBOT.json names its transport (docs/robots.md); a scenario never has that key. Small files only:
+// the listing reads each .json.
+bool is_robot_file(const fs::path& p) {
+  std::error_code ec;
+  if (fs::file_size(p, ec) > (64u << 10) || ec) return false;
+  std::ifstream in(p, std::ios::binary);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  return j.is_object() && j.contains("transport");
+}
+
+}  // namespace
+
 FolderListing TaskFolder::list() const {
   FolderListing out;
   out.root = root_.filename().string();
@@ -67,9 +83,9 @@ FolderListing TaskFolder::list() const {
     std::string extension = p.extension().string();
     if (extension == ".spec") out.specs.push_back(relative);
     else if (extension == ".regions") out.regions.push_back(relative);
-    else if (extension == ".json") out.scenarios.push_back(relative);
+    else if (extension == ".json") (is_robot_file(p) ? out.robots : out.scenarios).push_back(relative);
   }
-  for (auto* list : {&out.specs, &out.regions, &out.scenarios}) std::sort(list->begin(), list->end());
+  for (auto* list : {&out.specs, &out.regions, &out.scenarios, &out.robots}) std::sort(list->begin(), list->end());
   return out;
 }
 

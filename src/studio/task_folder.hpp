@@ -21,6 +21,7 @@ bool path_inside(const std::filesystem::path& root, const std::filesystem::path&
 struct FolderListing {
   std::string root;  // the folder's own name
   std::vector<std::string> specs, regions, scenarios;  // relative paths, sorted
+  std::vector<std::string> robots;  // the .json files that are ROBOT.json files (a "transport" key), not in scenarios
 };
 
 class TaskFolder {

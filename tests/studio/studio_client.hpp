@@ -14,6 +14,7 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include <memory>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
@@ -162,9 +164,23 @@ class LiveClient {
     beast::error_code ignored;
     ws_.next_layer().close(ignored);
   }
-  json next() {
+  // The next message, within `seconds`: an asynchronous read run for that long, since a blocking
+  // one waits for ever once the socket's receive timeout has passed (Asio polls again after EAGAIN).
+  json next(double seconds = 10) {
     beast::flat_buffer buffer;
-    ws_.read(buffer);
+    beast::error_code ec;
+    bool done = false;
+    ws_.async_read(buffer, [&](beast::error_code e, std::size_t) { ec = e, done = true; });
+    io_.restart();
+    io_.run_for(std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::duration<double>(seconds)));
+    if (!done) {
+      beast::error_code ignored;
+      ws_.next_layer().cancel(ignored);
+      io_.restart();
+      io_.run_for(std::chrono::seconds(1));
+      throw std::runtime_error("no message from the live run within " + std::to_string(seconds) + " s");
+    }
+    if (ec) throw beast::system_error(ec);
     return json::parse(beast::buffers_to_string(buffer.data()));
   }
   void send(const json& message) { send_text(message.dump()); }
@@ -176,8 +192,14 @@ class LiveClient {
   template <class F>
   std::optional<json> read_until(F until, double seconds) {
     auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (std::chrono::steady_clock::now() < end) {
-      json m = next();
+    for (auto now = std::chrono::steady_clock::now(); now < end; now = std::chrono::steady_clock::now()) {
+      json m;
+      try {
+        m = next(std::min(10.0, std::chrono::duration<double>(end - now).count() + 0.01));
+      } catch (const std::runtime_error&) {  // silent until the deadline
+        if (std::chrono::steady_clock::now() >= end) return std::nullopt;
+        throw;
+      }
       if (until(m)) return m;
     }
     return std::nullopt;

@@ -25,6 +25,7 @@
 #include "analysis/play.hpp"
 #include "analysis/play_check.hpp"
 #include "formula/formula.hpp"
+#include "support/temp_folder.hpp"
 #include "unsynth_cases.hpp"
 
 namespace mnemo::analysis {
@@ -163,15 +164,7 @@ TEST(BestPlay, TheCheckerIsNoRubberStamp) {
   EXPECT_FALSE(check_play(p.spec, *e.best_play, &e.counterstrategy->automaton, goal, p.semantics).ok);
 }
 
-class BestPlayFiles : public ::testing::Test {
- protected:
-  void SetUp() override {
-    folder_ = std::filesystem::temp_directory_path() / ("mnemo-best-play-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(folder_);
-  }
-  void TearDown() override { std::filesystem::remove_all(folder_); }
-  std::filesystem::path folder_;
-};
+using BestPlayFiles = test_support::TempFolder;
 
 TEST_F(BestPlayFiles, StayThereNamesTheSensorAndTheSentence) {
   // The restaurant without its kitchen assumption (the example's last sentence).
@@ -187,9 +180,9 @@ TEST_F(BestPlayFiles, StayThereNamesTheSensorAndTheSentence) {
     out << line << "\n";
   }
   ASSERT_TRUE(dropped);
-  std::ofstream(folder_ / "restaurant.spec") << out.str();
-  std::filesystem::copy_file(example + "restaurant.regions", folder_ / "restaurant.regions");
-  Problem p = load_problem((folder_ / "restaurant.spec").string());
+  std::ofstream(dir_ / "restaurant.spec") << out.str();
+  std::filesystem::copy_file(example + "restaurant.regions", dir_ / "restaurant.regions");
+  Problem p = load_problem((dir_ / "restaurant.spec").string());
   Explanation e = explain(p);
   ASSERT_EQ(cause_id(e.classification.cause), std::string("sys-liveness-unreal"));
   expect_a_believable_play(p, e);
@@ -217,7 +210,7 @@ TEST_F(BestPlayFiles, UnsynthCorpusCases) {
   const std::string original = std::string(MNEMO_SHARED_DIR) + "/corpus/ltlmop/unsynth/unsynth_simple.spec";
   if (!std::filesystem::exists(original)) GTEST_SKIP() << "no shared corpus at " << MNEMO_SHARED_DIR;
   int told = 0;
-  for (const auto& c : testing::cut_unsynth_cases(original, folder_)) {
+  for (const auto& c : testing::cut_unsynth_cases(original, dir_)) {
     SCOPED_TRACE(c.name);
     Problem p = load_problem(c.path);
     Explanation e = explain(p);

@@ -14,6 +14,7 @@
 
 #include "cli/commands.hpp"
 #include "support/cli_command.hpp"
+#include "support/temp_folder.hpp"
 
 namespace mnemo::cli {
 Command add_check_command(CLI::App& parent);
@@ -29,25 +30,14 @@ const char* kLosing = "[INPUT]\na\n[OUTPUT]\nb\n[SYS_INIT]\n! b\n[SYS_TRANS]\n| 
 const char* kUnrealizable =
     "[INPUT]\na\nc\n[OUTPUT]\nb\n[ENV_INIT]\n! a\n[SYS_INIT]\n! b\n[SYS_TRANS]\n| ! a' b'\n| ! a' ! b'\n";
 
-class CheckCommand : public ::testing::Test {
+class CheckCommand : public test_support::TempFolder {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("mnemo-check-cli-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::string p = (dir_ / name).string();
-    std::ofstream(p) << text;
-    return p;
-  }
   // Runs `check ARGS`, returning the exit code; standard output in out.
   int run(std::vector<std::string> args, std::string& out) {
     test_support::CommandRun r = test_support::run_cli_command(cli::add_check_command, "check", std::move(args));
     out = r.out;
     return r.code;
   }
-  std::filesystem::path dir_;
 };
 
 TEST_F(CheckCommand, RestaurantHasNoWarnings) {

@@ -15,6 +15,7 @@
 #include "analysis/checks/well_separation.hpp"
 #include "analysis/game_checks.hpp"
 #include "analysis/sentence_game.hpp"
+#include "support/temp_folder.hpp"
 
 namespace mnemo::analysis {
 namespace {
@@ -163,13 +164,8 @@ TEST(VacuousRequirement, SilentOnTasksWhoseSentencesAllMatter) {
   }
 }
 
-class StayBlocksGoal : public ::testing::Test {
+class StayBlocksGoal : public test_support::TempFolder {
  protected:
-  void SetUp() override {
-    folder_ = std::filesystem::temp_directory_path() / ("mnemo-checks-game-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(folder_);
-  }
-  void TearDown() override { std::filesystem::remove_all(folder_); }
   // examples/<dir><name>.spec without the line `drop`, beside its map in a folder of the test's;
   // "" when the line is not there.
   std::string without(const std::string& dir, const std::string& name, const std::string& drop) {
@@ -184,14 +180,13 @@ class StayBlocksGoal : public ::testing::Test {
       out << line << "\n";
     }
     if (!dropped) return "";
-    std::filesystem::create_directories(folder_ / name);
-    const std::string file = (folder_ / name / (name + ".spec")).string();
+    std::filesystem::create_directories(dir_ / name);
+    const std::string file = (dir_ / name / (name + ".spec")).string();
     std::ofstream(file) << out.str();
     for (const auto& e : std::filesystem::directory_iterator(kExamples + dir))
-      if (e.path().extension() == ".regions") std::filesystem::copy_file(e.path(), folder_ / name / e.path().filename());
+      if (e.path().extension() == ".regions") std::filesystem::copy_file(e.path(), dir_ / name / e.path().filename());
     return file;
   }
-  std::filesystem::path folder_;
 };
 
 TEST_F(StayBlocksGoal, TheTutorialsHouseWithoutItsBellAssumption) {

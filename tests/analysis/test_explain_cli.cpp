@@ -19,6 +19,7 @@
 #include "io/aut.hpp"
 #include "io/slugsin.hpp"
 #include "support/cli_command.hpp"
+#include "support/temp_folder.hpp"
 
 namespace mnemo::cli {
 Command add_explain_command(CLI::App& parent);
@@ -32,20 +33,8 @@ const char* kUnrealizable =
     "[INPUT]\na\n[OUTPUT]\nb\n[ENV_INIT]\n! a\n[SYS_INIT]\n! b\n[SYS_TRANS]\n| ! a' b'\n| ! a' ! b'\n";
 const char* kRealizable = "[INPUT]\na\n[OUTPUT]\nb\n[ENV_INIT]\n! a\n[SYS_INIT]\n! b\n[SYS_TRANS]\n| ! a' b'\n";
 
-class ExplainCommand : public ::testing::Test {
+class ExplainCommand : public test_support::TempFolder {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("mnemo-explain-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::string p = (dir_ / name).string();
-    std::ofstream(p) << text;
-    return p;
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
   // Runs `explain ARGS`, returning the exit code; standard output in out, standard error in *err.
   int run(std::vector<std::string> args, std::string& out, std::string* err = nullptr) {
     test_support::CommandRun r = test_support::run_cli_command(cli::add_explain_command, "explain", std::move(args));
@@ -53,7 +42,6 @@ class ExplainCommand : public ::testing::Test {
     if (err) *err = r.err;
     return r.code;
   }
-  std::filesystem::path dir_;
 };
 
 TEST_F(ExplainCommand, UnrealizableGivesCauseCoreAndCounterstrategy) {

@@ -1,7 +1,9 @@
 // The live run: POST /api/runs, then the WebSocket /api/runs/ID/live. Steps are queued as they arrive
 // and drawn once a frame (the server batches when fast), so a run at x50 does not redraw 1000 times a
 // second. Sensors are buttons: a click is a pulse of the set length, or, with the sensor's switch on,
-// toggles it. Memory events are lettered A, B, ... on the map and the timeline.
+// toggles it. Memory events are lettered A, B, ... on the map and the timeline. With a robot picked
+// (a ROBOT.json of the folder) the run is the robot's: its sensors (the buttons are disabled), real
+// time (no speed, no single step), and the status line says what the robot is waited for or held by.
 import { api } from './api.js';
 import { Timeline } from './timeline.js';
 
@@ -27,6 +29,8 @@ export class LiveRun {
     $('btn-step').onclick = () => this.send({ type: 'step' });
     $('btn-restart').onclick = () => this.restart({ type: 'restart' });
     $('speed').onchange = () => this.send({ type: 'speed', value: this.speed() });
+    // A robot's sensors are its own: no scenario plays them.
+    $('robot').onchange = () => { $('scenario').disabled = !!$('robot').value; };
     $('stay-there').addEventListener('change', () => {
       if (this.ws) this.restart({ type: 'stay_there', value: $('stay-there').checked });
     });
@@ -50,6 +54,7 @@ export class LiveRun {
   setRunning(on) {
     for (const id of ['btn-stop', 'btn-pause', 'btn-step', 'btn-restart']) $(id).disabled = !on;
     $('btn-run').disabled = on;
+    if (on && this.robot) $('btn-step').disabled = true;  // a real robot runs in real time
   }
 
   resetDrawing() {
@@ -64,19 +69,22 @@ export class LiveRun {
   async start() {
     await this.stop();
     const scenario = $('scenario').value;
+    const robot = $('robot').value;
     let res;
     try {
-      res = await api.startRun({ ...this.request(), speed: this.speed(), pulse_seconds: this.pulseSeconds(),
-                                 ...(scenario ? { scenario } : {}) });
+      res = await api.startRun({ ...this.request(), pulse_seconds: this.pulseSeconds(),
+                                 ...(robot ? { robot, speed: 1 } : { speed: this.speed(), ...(scenario ? { scenario } : {}) }) });
     } catch (e) {
       this.status(`run: ${e.message}`, 'error');
       return;
     }
     this.id = res.run;
+    this.robot = res.robot ?? null;
+    $('speed').disabled = !!this.robot;
     this.restarting = false;
     this.columns = res.columns ?? [];
     this.resetDrawing();
-    this.sensorButtons(res.sensors ?? []);
+    this.sensorButtons(res.sensors ?? [], !!this.robot);
     this.downloads();
     Object.assign(this.metrics.live, { messages: 0, steps: 0, frames: 0, started: performance.now() });
     const ws = new WebSocket(api.liveUrl(this.id));
@@ -86,8 +94,9 @@ export class LiveRun {
     ws.onopen = () => this.setRunning(true);
     $('run-state').textContent = 'running';
     // A large task runs on the symbolic controller: say so, with the server's reason.
-    this.status(res.controller === 'symbolic' ? `run ${this.id} started on the symbolic controller${res.note ? ` (${res.note})` : ''}`
-                                              : `run ${this.id} started`);
+    const on = this.robot ? ` on the robot ${this.robot}` : '';
+    this.status(res.controller === 'symbolic' ? `run ${this.id} started${on} on the symbolic controller${res.note ? ` (${res.note})` : ''}`
+                                              : `run ${this.id} started${on}`);
     this.frame();
   }
 
@@ -97,6 +106,7 @@ export class LiveRun {
     this.id = null;
     ws?.close();
     this.setRunning(false);
+    $('speed').disabled = false;
     if (id) { try { await api.stopRun(id); } catch { /* it may have ended already */ } }
   }
 
@@ -112,10 +122,15 @@ export class LiveRun {
       this.restarting = false;
       this.paused = !!msg.paused;
       $('btn-pause').textContent = this.paused ? 'Resume' : 'Pause';
-      $('run-state').textContent = msg.running ? (msg.paused ? 'paused' : `running x${msg.speed}`) : 'stopped';
-      $('run-state').dataset.state = msg.running ? (msg.paused ? 'paused' : 'running') : 'stopped';
+      const state = !msg.running ? 'stopped' : msg.waiting ? 'waiting' : msg.holding ? 'holding' : msg.paused ? 'paused' : 'running';
+      const what = { stopped: 'stopped', paused: 'paused', running: msg.robot ? 'running' : `running x${msg.speed}`,
+                     waiting: `waiting for the robot: ${msg.waiting}`, holding: `holding: ${msg.holding}` }[state];
+      $('run-state').textContent = msg.robot ? `robot ${msg.robot} · ${what}` : what;
+      $('run-state').dataset.state = state;
+    } else if (msg.type === 'events') {  // a robot's holds and log lines, between steps
+      this.events(msg.t, msg.events ?? [], null);
     } else if (msg.type === 'end') {
-      $('run-state').textContent = `ended: ${msg.reason}`;
+      $('run-state').textContent = `${this.robot ? `robot ${this.robot} · ` : ''}ended: ${msg.reason}`;
       $('run-state').dataset.state = 'ended';
     }
   }
@@ -139,21 +154,26 @@ export class LiveRun {
                     events: s.events ?? [] });
     if (typeof s.x === 'number') this.map.moveRobot(s.x, s.y);
     this.timeline.step(s.t, s.props ?? {});
-    for (const e of s.events ?? []) {
+    this.events(s.t, s.events ?? [], s);
+    for (const b of document.querySelectorAll('#sensor-buttons button[data-sensor]')) {
+      b.classList.toggle('on', !!s.props?.[b.dataset.sensor]);
+    }
+  }
+
+  // Lists the events (newest first); memory events of a step are lettered on the map and the timeline.
+  events(t, events, s) {
+    for (const e of events) {
       const li = document.createElement('div');
       li.className = `event ${e.kind}`;
       li.dataset.testid = 'run-event';
       let tag = '';
-      if (e.kind === 'memory') {
+      if (e.kind === 'memory' && s) {
         tag = String.fromCharCode(65 + (this.letterCount++ % 26));
         this.map.letter(s.x, s.y, tag, `${e.name} = ${e.value} at ${s.t.toFixed(2)} s: ${e.text ?? ''}`);
         this.timeline.letter(s.t, e.name, tag, e.text ?? e.name);
       }
-      li.textContent = `${s.t.toFixed(2)} s ${tag ? tag + ' ' : ''}${e.text ?? `${e.kind}: ${e.name} = ${e.value}`}`;
+      li.textContent = `${(t ?? 0).toFixed(2)} s ${tag ? tag + ' ' : ''}${e.text ?? `${e.kind}: ${e.name} = ${e.value}`}`;
       $('run-events').prepend(li);
-    }
-    for (const b of document.querySelectorAll('#sensor-buttons button[data-sensor]')) {
-      b.classList.toggle('on', !!s.props?.[b.dataset.sensor]);
     }
   }
 
@@ -164,7 +184,8 @@ export class LiveRun {
     box.textContent = `t ${s.t.toFixed(2)} s · in ${s.region} · going to ${s.target ?? '-'} · state ${s.state} · goal ${s.goal}`;
   }
 
-  sensorButtons(sensors) {
+  // With a robot the sensors are its topics: the buttons only show them.
+  sensorButtons(sensors, robot) {
     const box = $('sensor-buttons');
     box.replaceChildren();
     for (const name of sensors) {
@@ -178,6 +199,8 @@ export class LiveRun {
       sw.type = 'checkbox';
       sw.dataset.testid = `sensor-switch-${name}`;
       sw.title = 'switch: a click toggles the sensor instead of a pulse';
+      b.disabled = sw.disabled = robot;
+      if (robot) b.title = 'read from the robot (its ROBOT.json), not played by the page';
       b.onclick = () => {
         if (sw.checked) this.send({ type: 'set', sensor: name, value: !b.classList.contains('on') });
         else this.send({ type: 'pulse', sensor: name, seconds: this.pulseSeconds() });

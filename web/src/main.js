@@ -241,6 +241,10 @@ async function refreshFiles() {
   const chosen = sel.value;
   sel.replaceChildren(new Option('sensors by hand', ''), ...(res.scenarios ?? []).map((s) => new Option(s, s)));
   sel.value = chosen;
+  const robot = $('robot');
+  const chosenRobot = robot.value;
+  robot.replaceChildren(new Option('built-in simulator', ''), ...(res.robots ?? []).map((r) => new Option(r, r)));
+  robot.value = chosenRobot;
   markCurrent();
 }
 

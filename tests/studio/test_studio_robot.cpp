@@ -4,8 +4,10 @@
 // read from the WebSocket (and the stand-in's own record of what it was sent): the robot moves region
 // to region as the controller says, the sensors are the stand-in's topics (a scripted order pulse
 // sets the order's memory), the page cannot play them, a pause stops the robot, DELETE leaves every
-// action at its safe value, a dropped link holds the run and it goes on, a symbolic controller
-// drives the robot too, bad ROBOT.json files are located 400s. Every wait has a deadline.
+// action at its safe value, a dropped link holds the run and it goes on, a restart starts again
+// from where the robot is (or ends the run, saying why), a broken assumption ends the run with the
+// robot shut down, a symbolic controller drives the robot too, bad ROBOT.json files are
+// located 400s, a robot that never answers ends the run saying so. Every wait has a deadline.
 #include <atomic>
 
 #include "stand_in.hpp"
@@ -56,13 +58,16 @@ struct Story {
 
 class StudioRobot : public StudioFixture {
  protected:
-  void start_robot() {
+  void start_robot(std::function<void(StandInWorld&)> script = {}) {
     StandInOptions o;
     o.x = 525 * 0.01;  // the entrance
     o.y = 4 - 340 * 0.01;
     o.speed = 1.0;  // metres a second: a region in a second or two, so the test takes seconds
     stand_in = std::make_unique<StandInRobot>(o);
-    stand_in->script(story);
+    if (script)
+      stand_in->script(script);
+    else
+      stand_in->script(story);
   }
   // Writes tasks/robots/<name> and returns its path in the task folder.
   std::string robot_file(const std::string& name, const std::string& text) {
@@ -196,6 +201,35 @@ TEST_F(StudioRobot, ADroppedLinkHoldsTheRunThenItGoesOnOnTheSymbolicController) 
   auto later = live.read_until([&](const json& m) { return m["type"] == "step" && m["t"].get<double>() > t + 0.5; }, 10);
   EXPECT_TRUE(later) << "the run did not go on after the link came back";
   EXPECT_GE(stand_in->connections(), 2);
+  // Restart starts again from where the robot is, over a new link: here (past the check-in desk)
+  // the task, which starts in the entrance, has no state for it, and the run ends saying so.
+  const int links = stand_in->connections();
+  live.send({{"type", "restart"}});
+  auto error = live.read_until([](const json& m) { return m["type"] == "error"; }, 15);
+  ASSERT_TRUE(error) << "no answer to the restart";
+  EXPECT_NE((*error)["rendered"].get<std::string>().find("the robot starts in region"), std::string::npos) << *error;
+  auto end = live.read_until([](const json& m) { return m["type"] == "end"; }, 10);
+  ASSERT_TRUE(end);
+  EXPECT_NE((*end)["reason"].get<std::string>().find("no state of the controller matches the robot's start"), std::string::npos);
+  EXPECT_GT(stand_in->connections(), links);
+  EXPECT_EQ(stand_in->published("/wear_tux").back().message, (json{{"data", true}})) << "shut down: the safe value";
+}
+
+TEST_F(StudioRobot, ABrokenAssumptionEndsTheRunWithTheRobotShutDown) {
+  // An order that never stops: the robot goes to the kitchen, where the task assumes no order.
+  start_robot([](StandInWorld& w) {
+    w.set("/truck", {{"data", false}});
+    w.set("/customer", {{"data", false}});
+    w.set("/order", {{"data", true}});
+  });
+  Reply r = start_run(stand_in_file());
+  ASSERT_EQ(r.status, 200) << r.body;
+  LiveClient live(port(), r.j()["run"]);
+  auto end = live.read_until([](const json& m) { return m["type"] == "end"; }, 20);
+  ASSERT_TRUE(end) << "the run did not stop";
+  EXPECT_NE((*end)["reason"].get<std::string>().find("If you were in kitchen then do not order"), std::string::npos) << *end;
+  EXPECT_TRUE(test::eventually([&] { return stand_in->published("/wear_tux").back().message == json{{"data", true}}; }, 5))
+      << "every action at its safe value";
 }
 
 TEST_F(StudioRobot, BadRobotFilesAreLocated400s) {

@@ -1,13 +1,14 @@
 // A live run of the studio on a robot: POST /api/runs with "robot" naming a ROBOT.json of the task
 // folder that points at the stand-in rosbridge robot (tests/robot/stand_in.hpp: a real rosbridge
 // v2 server on 127.0.0.1, a port the OS chooses). The restaurant, on the wall clock; everything is
-// read from the WebSocket (and the stand-in's own record of what it was sent): the robot moves region
-// to region as the controller says, the sensors are the stand-in's topics (a scripted order pulse
-// sets the order's memory), the page cannot play them, a pause stops the robot, DELETE leaves every
-// action at its safe value, a dropped link holds the run and it goes on, a restart starts again
-// from where the robot is (or ends the run, saying why), a broken assumption ends the run with the
-// robot shut down, a symbolic controller drives the robot too, bad ROBOT.json files are
-// located 400s, a robot that never answers ends the run saying so. Every wait has a deadline.
+// read from the WebSocket (and the stand-in's own record of what it was sent): the robot moves
+// region to region as the controller says, the sensors are the stand-in's topics (a scripted order
+// sets the order's memory), the page cannot play them, a pause stops the robot, DELETE leaves
+// every action at its safe value, a dropped link holds the run and it goes on, a restart starts
+// again from where the robot is (or ends the run, saying why), a broken assumption and the studio
+// stopping end the run with the robot shut down, a symbolic controller drives the robot too, bad
+// ROBOT.json files are located 400s, a robot that never answers ends the run saying so. Every
+// wait has a deadline.
 #include <atomic>
 
 #include "stand_in.hpp"
@@ -228,6 +229,21 @@ TEST_F(StudioRobot, ABrokenAssumptionEndsTheRunWithTheRobotShutDown) {
   auto end = live.read_until([](const json& m) { return m["type"] == "end"; }, 20);
   ASSERT_TRUE(end) << "the run did not stop";
   EXPECT_NE((*end)["reason"].get<std::string>().find("If you were in kitchen then do not order"), std::string::npos) << *end;
+  EXPECT_TRUE(test::eventually([&] { return stand_in->published("/wear_tux").back().message == json{{"data", true}}; }, 5))
+      << "every action at its safe value";
+}
+
+TEST_F(StudioRobot, TheStudioStoppingShutsTheRobotDown) {
+  start_robot();
+  Reply r = start_run(stand_in_file());
+  ASSERT_EQ(r.status, 200) << r.body;
+  {
+    LiveClient live(port(), r.j()["run"]);
+    ASSERT_TRUE(live.read_until([](const json& m) { return m["type"] == "step" && in(m, "check_in_desk"); }, 20));
+  }
+  const int cancels = stand_in->cancels();
+  studio_->shutdown();  // what the server's stop does first (Ctrl-C, SIGTERM of `mnemo studio`)
+  EXPECT_TRUE(test::eventually([&] { return stand_in->cancels() > cancels; }, 5)) << "the robot is stopped";
   EXPECT_TRUE(test::eventually([&] { return stand_in->published("/wear_tux").back().message == json{{"data", true}}; }, 5))
       << "every action at its safe value";
 }

@@ -109,13 +109,7 @@ LiveRun::World::World(std::shared_ptr<const RunPlan> p, const LiveRunOptions& op
 
 sim::SimulationResult LiveRun::World::result_so_far() const {
   sim::SimulationResult r = recorder.result;
-  r.duration = time;
-  if (robot) {
-    r.distance = robot->distance();
-  } else {
-    for (std::size_t k = 1; k < r.trace.size(); ++k)
-      r.distance += std::hypot(r.trace[k].pose.x - r.trace[k - 1].pose.x, r.trace[k].pose.y - r.trace[k - 1].pose.y);
-  }
+  r.duration = time;  // the distance is the recorder's, along the poses the run saw, on any robot
   return r;
 }
 

@@ -10,6 +10,7 @@
 // ROBOT.json files are located 400s, a robot that never answers ends the run saying so. Every
 // wait has a deadline.
 #include <atomic>
+#include <cmath>
 
 #include "stand_in.hpp"
 #include "studio_client.hpp"
@@ -169,6 +170,23 @@ TEST_F(StudioRobot, TheRobotRunsTheTaskPausesAndEndsSafe) {
     previous = row;
   }
   EXPECT_GE(moves, 3);
+
+  // The summary's distance is the path through the poses the run saw (once: the trace, fetched
+  // first, holds a little less of the run than the summary does).
+  double path = 0;
+  std::istringstream again(trace.body);
+  json before;
+  for (std::string line; std::getline(again, line);) {
+    json row = json::parse(line);
+    if (!before.is_null())
+      path += std::hypot(row["x"].get<double>() - before["x"].get<double>(), row["y"].get<double>() - before["y"].get<double>());
+    before = row;
+  }
+  Reply summary = call("GET", "/api/runs/" + id + "/summary.json");
+  ASSERT_EQ(summary.status, 200);
+  const double distance = summary.j()["distance"].get<double>();
+  EXPECT_GE(distance, path - 1e-6);
+  EXPECT_LT(distance, path * 1.1 + 5) << "the distance is counted more than once";
 
   // DELETE: the run ends with the robot stopped and wear_tux at its safe value (true in this file).
   const auto tux = stand_in->published("/wear_tux");

@@ -247,19 +247,7 @@ void LiveRun::apply(const json& c) {
     tick_batch(1);
   } else if (t == "restart" || t == "stay_there") {
     try {
-      std::shared_ptr<const RunPlan> plan;
-      {
-        std::lock_guard lock(world_mutex_);
-        plan = world_->plan;
-      }
-      if (t == "stay_there" && c["value"].get<bool>() != options_.stay_there) {
-        plan = maker_(c["value"].get<bool>());  // compiles and synthesizes: may take a while
-        options_.stay_there = c["value"].get<bool>();
-      }
-      std::unique_ptr<World> fresh = build(plan);
-      std::lock_guard lock(world_mutex_);
-      world_ = std::move(fresh);
-      paused_ = false;
+      rebuild(c);
     } catch (const InputError& e) {
       broadcast(json{{"type", "error"}, {"message", e.diagnostic().message}, {"rendered", render(e.diagnostic(), "mnemo")}}.dump());
     } catch (const std::exception& e) {
@@ -267,6 +255,22 @@ void LiveRun::apply(const json& c) {
     }
   }
   broadcast(status_message());
+}
+
+void LiveRun::rebuild(const json& c) {
+  std::shared_ptr<const RunPlan> plan;
+  {
+    std::lock_guard lock(world_mutex_);
+    plan = world_->plan;
+  }
+  if (c["type"] == "stay_there" && c["value"].get<bool>() != options_.stay_there) {
+    plan = maker_(c["value"].get<bool>());  // compiles and synthesizes: may take a while
+    options_.stay_there = c["value"].get<bool>();
+  }
+  std::unique_ptr<World> fresh = build(plan);
+  std::lock_guard lock(world_mutex_);
+  world_ = std::move(fresh);
+  paused_ = false;
 }
 
 void LiveRun::tick_batch(int ticks) {

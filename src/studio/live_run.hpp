@@ -107,6 +107,9 @@ class LiveRun {
   // takes); "" before the first tick.
   static std::string step_message(World& w);
   void apply(const nlohmann::json& command);
+  // restart / stay_there: a new World from the plan (recompiled when stay_there changes); throws
+  // InputError (no state for the start) or what the synthesis throws.
+  void rebuild(const nlohmann::json& command);
   void tick_batch(int ticks);
   void broadcast(const std::string& message);
   std::string status_message() const;

@@ -197,19 +197,7 @@ void LiveRun::robot_loop() {
     const json c = *restart_;
     restart_.reset();
     try {
-      std::shared_ptr<const RunPlan> plan;
-      {
-        std::lock_guard lock(world_mutex_);
-        plan = world_->plan;
-      }
-      if (c["type"] == "stay_there" && c["value"].get<bool>() != options_.stay_there) {
-        plan = maker_(c["value"].get<bool>());
-        options_.stay_there = c["value"].get<bool>();
-      }
-      std::unique_ptr<World> fresh = build(plan);
-      std::lock_guard lock(world_mutex_);
-      world_ = std::move(fresh);
-      paused_ = false;
+      rebuild(c);  // a new link to the robot
     } catch (const InputError& e) {
       broadcast(json{{"type", "error"}, {"message", e.diagnostic().message}, {"rendered", render(e.diagnostic(), "mnemo")}}.dump());
       reason = "the restart failed: " + e.diagnostic().message;

@@ -203,6 +203,30 @@ struct RosbridgeClient::Impl {
     });
   }
 
+  // The end: what was sent is written first (a shutdown's safe values are the last messages, and a
+  // socket closed under a write loses them), then the WebSocket closing handshake (bounded by the
+  // stream's handshake timeout), then the loop stops. Past `deadline` the socket is just closed.
+  void finish(Clock::time_point deadline) {
+    stopping = true;
+    auto c = conn;
+    if (c && c->open && (c->writing || !c->queue.empty()) && Clock::now() < deadline) {
+      timer.expires_after(std::chrono::milliseconds(5));  // also cancels a reconnection's wait
+      timer.async_wait([this, deadline](beast::error_code) { finish(deadline); });
+      return;
+    }
+    if (c && c->open && !c->writing) {
+      conn.reset();  // the pending read's failure is now an earlier link's
+      c->ws.async_close(websocket::close_code::normal, [this, c](beast::error_code) {
+        beast::error_code ignored;
+        beast::get_lowest_layer(c->ws).socket().close(ignored);
+        io.stop();
+      });
+      return;
+    }
+    close();
+    io.stop();
+  }
+
   void close() {
     stopping = true;
     timer.cancel();
@@ -227,10 +251,11 @@ RosbridgeClient::RosbridgeClient(const std::string& url, RosbridgeOptions option
 
 RosbridgeClient::~RosbridgeClient() {
   Impl* p = impl_.get();
-  // Handlers run in the order posted: the socket is closed, then the loop stops (the work guard
-  // keeps run() from returning by itself); what is left pending dies with the io_context.
-  net::post(p->io, [p] { p->close(); });
-  net::post(p->io, [p] { p->io.stop(); });
+  // Posted after every publish and call already asked for, so finish() sees them queued; the loop
+  // stops when it is done (the work guard keeps run() from returning by itself), and what is left
+  // pending dies with the io_context.
+  const Clock::time_point deadline = Clock::now() + std::chrono::seconds(1);
+  net::post(p->io, [p, deadline] { p->finish(deadline); });
   p->thread.join();
 }
 

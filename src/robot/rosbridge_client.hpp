@@ -37,7 +37,8 @@ class RosbridgeClient {
   // Starts connecting at once (in the background). Throws std::invalid_argument on a URL that is not
   // ws://host:port[/path].
   explicit RosbridgeClient(const std::string& url, RosbridgeOptions options = {});
-  ~RosbridgeClient();  // closes the socket and joins the thread
+  // Writes what was sent (for at most a second), closes the WebSocket and joins the thread.
+  ~RosbridgeClient();
   RosbridgeClient(const RosbridgeClient&) = delete;
   RosbridgeClient& operator=(const RosbridgeClient&) = delete;
 

@@ -33,6 +33,23 @@ TEST(RosbridgeClient, SubscribesPublishesAndCallsServices) {
   EXPECT_TRUE(subscribed);
 }
 
+// A run's shutdown publishes every action's safe value and then the robot, with its client, is
+// gone at once: what was sent before the client ends must reach the server, not die in its queue.
+TEST(RosbridgeClient, WhatWasSentBeforeTheClientEndsIsWritten) {
+  StandInRobot server;
+  {
+    RosbridgeClient client(server.url());
+    client.advertise("/wear_tux", "std_msgs/Bool");
+    ASSERT_TRUE(client.wait_connected(5));
+    EXPECT_TRUE(client.call_service("/navigate_to_pose/_action/cancel_goal", nlohmann::json::object()));
+    for (int i = 0; i < 200; ++i) EXPECT_TRUE(client.publish("/wear_tux", {{"data", i % 2 == 0}}));
+  }
+  ASSERT_TRUE(eventually([&] { return server.published("/wear_tux").size() == 200; }, 5))
+      << server.published("/wear_tux").size() << " of 200 arrived";
+  EXPECT_EQ(server.published("/wear_tux").back().message, (nlohmann::json{{"data", false}})) << "the last one last";
+  EXPECT_EQ(server.cancels(), 1);
+}
+
 TEST(RosbridgeClient, MalformedMessagesAreLoggedAndIgnored) {
   StandInRobot server;
   RosbridgeClient client(server.url());

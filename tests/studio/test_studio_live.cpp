@@ -113,6 +113,9 @@ TEST_F(Live, AScenarioPlaysTheSensorsAndBadRunsAreRefused) {
   LiveClient live(port(), run["run"]);
   auto customer = live.read_until([](const json& m) { return m["type"] == "step" && m["props"]["customer"] == true; }, 30);
   EXPECT_TRUE(customer) << "the scenario's customer was never sensed";
+  // The run ends first: a synthesis child forked while the run's thread allocates at x50 hung once
+  // under AddressSanitizer (its allocator's locks are not fork-safe), and the refusals below fork.
+  EXPECT_EQ(call("DELETE", "/api/runs/" + run["run"].get<std::string>()).status, 200);
   EXPECT_EQ(call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"scenario", "../x.json"}}).status, 403);
   EXPECT_EQ(call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"start", "kichen"}}).status, 400);
   std::string text = spec_text() + "\nAlways not kitchen.\n";

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "child.hpp"
+#include "restaurant_frame.hpp"
 #include "stand_in.hpp"
 
 namespace mnemo::test {
@@ -24,15 +25,6 @@ namespace fs = std::filesystem;
 
 const std::string kSpec = std::string(MNEMO_SOURCE_DIR) + "/examples/restaurant/restaurant.spec";
 constexpr double kScale = 5;
-
-// Map (the regions file, y down, 600 x 400) to robot (metres, y up): robot = 0.01 map, flipped.
-bool in_rect(const StandInWorld& w, double x0, double y0, double x1, double y1) {
-  const double mx = w.x / 0.01, my = (4 - w.y) / 0.01;
-  return mx > x0 && mx < x1 && my > y0 && my < y1;
-}
-bool in_desk(const StandInWorld& w) { return in_rect(w, 450, 160, 600, 280); }
-bool in_room2(const StandInWorld& w) { return in_rect(w, 200, 0, 400, 160); }
-bool in_kitchen(const StandInWorld& w) { return in_rect(w, 0, 160, 450, 280); }
 
 // The order-pulse story, told by where the robot is: a customer a second after the robot first
 // reaches the check-in desk, an order half a second after it first enters room2 (while it moves on).

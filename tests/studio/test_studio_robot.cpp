@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "restaurant_frame.hpp"
 #include "stand_in.hpp"
 #include "studio_client.hpp"
 
@@ -21,6 +22,9 @@ namespace {
 using test::StandInOptions;
 using test::StandInRobot;
 using test::StandInWorld;
+using test::in_desk;
+using test::in_kitchen;
+using test::in_room2;
 
 bool in(const json& step, const std::string& place) {
   return std::find(step["in"].begin(), step["in"].end(), place) != step["in"].end();
@@ -31,16 +35,6 @@ bool has_event(const json& m, const std::string& kind, const std::string& name, 
     if (e["kind"] == kind && e["name"] == name && e["value"] == value) return true;
   return false;
 }
-
-// Map (the regions file, y down, 600 x 400) to robot (metres, y up): robot = 0.01 map, flipped.
-bool in_rect(const StandInWorld& w, double x0, double y0, double x1, double y1) {
-  const double mx = w.x / 0.01, my = (4 - w.y) / 0.01;
-  return mx > x0 && mx < x1 && my > y0 && my < y1;
-}
-bool in_desk(const StandInWorld& w) { return in_rect(w, 450, 160, 600, 280); }
-bool in_kitchen(const StandInWorld& w) { return in_rect(w, 0, 160, 450, 280); }
-
-bool in_room2(const StandInWorld& w) { return in_rect(w, 200, 0, 400, 160); }
 
 // The stand-in's sensors: no truck; a customer for half a second of robot time, a quarter of a
 // second after the robot first reaches the check-in desk (it then visits the dining rooms until an

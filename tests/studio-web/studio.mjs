@@ -2,6 +2,9 @@
 // over it on a free port (the URL read from its first line, the process stopped at the end), and
 // Debian's chromium driven by playwright-core with a fresh profile (no browser download). Everything
 // is bounded in time, so a hung server or page fails the test instead of hanging CTest.
+// A test file calls `useStudio()` once at its top: the fixture below does all of it before the
+// file's tests and undoes it after them.
+import { before, after } from 'node:test';
 import { spawn, spawnSync } from 'node:child_process';
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
@@ -38,7 +41,8 @@ export async function startStudio(folder) {
   const url = await withTimeout(new Promise((ok, no) => {
     const read = (chunk) => {
       output += chunk;
-      const m = /studio: (http:\/\/127\.0\.0\.1:\d+\/)/.exec(output);
+      // The whole URL, its query (a token) too: up to the end of its line.
+      const m = /studio: (http:\/\/127\.0\.0\.1:\d+\/\S*)\r?\n/.exec(output);
       if (m) ok(m[1]);
     };
     child.stdout.on('data', read);
@@ -81,9 +85,57 @@ export async function launchBrowser() {
 export async function openTask(context, url, spec) {
   const page = await context.newPage();
   page.on('dialog', (d) => d.accept());
-  await page.goto(`${url}?open=${encodeURIComponent(spec)}`);
+  const at = new URL(url);   // the printed URL may carry a query (a token): keep it
+  at.searchParams.set('open', spec);
+  await page.goto(at.href);
   await page.waitForFunction((p) => window.__mnemo?.task.path === p && window.__mnemo.task.lastCompile, spec);
   return page;
+}
+
+// The fixture of every browser test file: before its tests, a temporary copy of examples/ (given to
+// `prepare(folder)` first, to add files), `mnemo studio` over it, chromium, and a page with the task
+// `open` compiled (`open: null`: no page); after them, all of it stopped and removed. Returns an
+// object whose fields are filled in by then:
+//   why       why the tests cannot run here (pass as `{ skip: f.why }`), or false
+//   folder    the temporary examples/ folder the studio serves
+//   url       the studio's URL as printed (what a page is opened at)
+//   context   the browser context; errors: the pages' uncaught errors
+//   page      the page with `open` (null without)
+//   requests  every URL the pages asked for; failed: those that failed or were answered >= 400
+//   open(spec)  another page with the task `spec` open and compiled
+//   blank()     another page at the studio's URL, no task asked for (the first screen)
+export function useStudio({ open = 'restaurant/restaurant.spec', prepare } = {}) {
+  const f = {
+    why: missing() ?? false, folder: null, url: null, context: null, errors: [], page: null,
+    requests: [], failed: [], studio: null, browser: null,
+    open: (spec) => openTask(f.context, f.url, spec),
+    blank: async () => {
+      const page = await f.context.newPage();
+      page.on('dialog', (d) => d.accept());
+      await page.goto(f.url);
+      return page;
+    },
+  };
+  before(async () => {
+    if (f.why) return;
+    f.folder = tempExamples();
+    if (prepare) await prepare(f.folder);
+    f.studio = await startStudio(f.folder);
+    f.url = f.studio.url;
+    f.browser = await launchBrowser();
+    f.context = f.browser.context;
+    f.errors = f.browser.errors;
+    f.context.on('request', (r) => f.requests.push(r.url()));
+    f.context.on('requestfailed', (r) => f.failed.push(`${r.url()}: ${r.failure()?.errorText}`));
+    f.context.on('response', (r) => { if (r.status() >= 400) f.failed.push(`${r.url()}: ${r.status()}`); });
+    if (open) f.page = await f.open(open);
+  });
+  after(async () => {
+    await f.browser?.close();
+    await f.studio?.stop();
+    if (f.folder) fs.rmSync(path.dirname(f.folder), { recursive: true, force: true });
+  });
+  return f;
 }
 
 export async function screenshot(page, testid, name) {

@@ -1,27 +1,14 @@
 // Tasks as files: an unrealizable task saved under a new name marks exactly the core sentences
 // `mnemo synth` names; opening another task with unsaved changes asks first; a second tab compiles
 // while the first one's synthesis runs, which can be cancelled.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import * as s from './studio.mjs';
 
-const why = s.missing() ?? false;
-let folder, studio, browser;
-
-before(async () => {
-  if (why) return;
-  folder = s.tempExamples();
-  writeGrid(path.join(folder, 'grid'), 14, 8);
-  studio = await s.startStudio(folder);
-  browser = await s.launchBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await studio?.stop();
-  if (folder) fs.rmSync(path.dirname(folder), { recursive: true, force: true });
-});
+const f = s.useStudio({ open: null, prepare: (folder) => writeGrid(path.join(folder, 'grid'), 14, 8) });
+const why = f.why;
 
 // A task whose synthesis takes seconds: an n x n grid, k remembered sensors, each sending the robot
 // to a cell of its own.
@@ -44,7 +31,7 @@ function writeGrid(dir, n, k) {
 }
 
 test('an unrealizable task, saved as a new file, marks exactly the core sentences of mnemo synth', { skip: why }, async () => {
-  const page = await s.openTask(browser.context, studio.url, 'restaurant/restaurant.spec');
+  const page = await f.open('restaurant/restaurant.spec');
   await page.evaluate(() => {
     const v = window.__mnemo.editor.view;
     v.dispatch({ selection: { anchor: v.state.doc.length } });
@@ -57,7 +44,7 @@ test('an unrealizable task, saved as a new file, marks exactly the core sentence
   page.once('dialog', (d) => d.accept('restaurant/unreal.spec'));
   await page.getByTestId('btn-save-as').click();
   await page.waitForFunction(() => window.__mnemo.task.path === 'restaurant/unreal.spec' && document.getElementById('dirty-mark').hidden);
-  const file = path.join(folder, 'restaurant/unreal.spec');
+  const file = path.join(f.folder, 'restaurant/unreal.spec');
   assert.equal(fs.readFileSync(file, 'utf8'), await page.evaluate(() => window.__mnemo.editor.text()));
   await page.getByTestId('spec-restaurant/unreal.spec').waitFor();
 
@@ -79,7 +66,7 @@ test('an unrealizable task, saved as a new file, marks exactly the core sentence
 });
 
 test('opening another task with unsaved changes asks first', { skip: why }, async () => {
-  const page = await s.openTask(browser.context, studio.url, 'restaurant/restaurant.spec');
+  const page = await f.open('restaurant/restaurant.spec');
   await page.evaluate(() => { const v = window.__mnemo.editor.view; v.dispatch({ selection: { anchor: 0 } }); v.focus(); });
   await page.keyboard.type('# edited\n');
   page.removeAllListeners('dialog');
@@ -95,11 +82,11 @@ test('opening another task with unsaved changes asks first', { skip: why }, asyn
 });
 
 test('a second tab works while the first synthesizes; the synthesis can be cancelled', { skip: why }, async () => {
-  const first = await s.openTask(browser.context, studio.url, 'grid/grid.spec');
+  const first = await f.open('grid/grid.spec');
   await first.getByTestId('btn-synth').click();
   await first.waitForFunction(() => document.getElementById('synth-result').dataset.state === 'running');
 
-  const second = await s.openTask(browser.context, studio.url, 'restaurant/restaurant.spec');
+  const second = await f.open('restaurant/restaurant.spec');
   const text = await second.evaluate(() => window.__mnemo.editor.text());
   const line = s.lineOf(text, 'Go to check_in_desk');
   await s.select(second, line, 7, 7 + 'check_in_desk'.length);
@@ -112,11 +99,11 @@ test('a second tab works while the first synthesizes; the synthesis can be cance
   await first.waitForFunction(() => document.getElementById('synth-result').dataset.state === 'cancelled');
   await first.close();
   await second.close();
-  assert.deepEqual(browser.errors, []);
+  assert.deepEqual(f.errors, []);
 });
 
 test('a task with locatives: the map draws the pieces faintly and outlines the locative areas', { skip: why }, async () => {
-  const page = await s.openTask(browser.context, studio.url, 'locatives/locatives.spec');
+  const page = await f.open('locatives/locatives.spec');
   const compiled = await page.evaluate(() => window.__mnemo.task.lastCompile.map);
   assert.ok(compiled.locatives.length >= 2, 'between A and B, within 30 of pond');
   assert.equal(await page.getByTestId('locative').count(), compiled.locatives.length);
@@ -128,7 +115,7 @@ test('a task with locatives: the map draws the pieces faintly and outlines the l
 });
 
 test('new, then save: the file is created with the text of the editor; a second save overwrites it', { skip: why }, async () => {
-  const page = await s.openTask(browser.context, studio.url, 'restaurant/restaurant.spec');
+  const page = await f.open('restaurant/restaurant.spec');
   await page.getByTestId('btn-new').click();
   await page.waitForFunction(() => window.__mnemo.task.path === null);
   // The forms fill in the new task's settings.
@@ -142,7 +129,7 @@ test('new, then save: the file is created with the text of the editor; a second 
   page.once('dialog', (d) => d.accept('restaurant/fresh.spec'));
   await page.getByTestId('btn-save').click();   // no name yet: asks for one
   await page.waitForFunction(() => window.__mnemo.task.path === 'restaurant/fresh.spec' && document.getElementById('dirty-mark').hidden);
-  const file = path.join(folder, 'restaurant/fresh.spec');
+  const file = path.join(f.folder, 'restaurant/fresh.spec');
   const text = fs.readFileSync(file, 'utf8');
   assert.match(text, /^RegionFile:.*\nrestaurant\.regions$/m);
   assert.match(text, /^Sensors:.*\norder, 1$/m);

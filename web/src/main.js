@@ -14,6 +14,7 @@ const $ = (id) => document.getElementById(id);
 
 const metrics = { keystroke: null, diagnostics: [], live: {} };
 const task = {
+  open: false,           // false on the first screen: no task opened nor started, nothing to check
   path: null,            // the .spec being edited, relative to FOLDER (null: new, not saved yet)
   savedText: '',
   regionsPath: null,     // its .regions
@@ -44,6 +45,7 @@ function compileRequest() {
 // The lint source: one /api/compile per pause in typing; its answer also feeds the names, the map
 // and the compiled view.
 async function check(view) {
+  if (!task.open) return [];   // the first screen: no text was written, so nothing is wrong
   const doc = view.state.doc;
   const typed = metrics.keystroke;
   const t0 = performance.now();
@@ -84,6 +86,7 @@ let writingSettings = false;
 const editor = createEditor($('editor'), {
   check,
   onDoc: () => {
+    if (!task.open) startTask();   // typed into the first screen's editor: a new task, checked from now on
     metrics.keystroke ??= performance.now();
     if (!writingSettings) form.fromText(editor.text());
     showDirty();
@@ -171,6 +174,12 @@ async function saveRegions() {
   editor.recheck();
 }
 
+// Leaves the first screen: the welcome goes, the editor's text is a task to check from now on.
+function startTask() {
+  task.open = true;
+  $('welcome').hidden = true;
+}
+
 const unsavedOk = () => (!specDirty() && !regionsDirty()) || confirm('Unsaved changes will be lost. Continue?');
 
 async function openSpec(path) {
@@ -181,6 +190,7 @@ async function openSpec(path) {
     task.path = path;
     task.savedText = res.text;
     task.lastCompile = null;
+    startTask();
     editor.setText(res.text);
     form.fromText(res.text);
     $('file-name').textContent = path;
@@ -246,6 +256,13 @@ async function refreshFiles() {
   robot.replaceChildren(new Option('built-in simulator', ''), ...(res.robots ?? []).map((r) => new Option(r, r)));
   robot.value = chosenRobot;
   markCurrent();
+  // The welcome's one click: the restaurant, the main job's task, when the folder has it.
+  const example = (res.specs ?? []).find((p) => p.endsWith('restaurant/restaurant.spec')) ?? res.specs?.[0];
+  $('btn-open-example').hidden = !example;
+  if (example) {
+    $('btn-open-example').textContent = example.endsWith('restaurant.spec') ? 'Open the restaurant example' : `Open ${example}`;
+    $('btn-open-example').onclick = () => openSpec(example);
+  }
 }
 
 function markCurrent() {
@@ -256,6 +273,7 @@ $('btn-new').onclick = () => {
   if (!unsavedOk()) return;
   task.path = null;
   task.savedText = '';
+  startTask();
   editor.setText(kNewTask);
   form.fromText(kNewTask);
   $('file-name').textContent = 'new task (not saved)';

@@ -9,3 +9,8 @@ add_subdirectory(checks)
 mnemo_library(mnemo_play
   SOURCES play_session.cpp environment_game.cpp robot_game.cpp
   DEPS mnemo_analysis mnemo_exec)
+# `mnemo explain --fix` (issue 31): assumptions mined from the counterstrategy, said in the task's
+# own language and checked (realizable, well separated, each needed) on the repaired text.
+mnemo_library(mnemo_repair
+  SOURCES assumption_mining.cpp repair_sentences.cpp repair.cpp
+  DEPS mnemo_checks mnemo_analysis nlohmann_json::nlohmann_json)

@@ -2,7 +2,7 @@
 add_executable(mnemo main.cpp load_spec.cpp outputs.cpp cmd_compile.cpp cmd_synth.cpp cmd_verify.cpp cmd_explain.cpp
   cmd_simulate.cpp)
 target_link_libraries(mnemo PRIVATE mnemo_io mnemo_synth mnemo_explicit mnemo_english
-  mnemo_analysis mnemo_exec_task mnemo_sim mnemo_draw CLI11::CLI11 fmt::fmt)
+  mnemo_analysis mnemo_repair mnemo_exec_task mnemo_sim mnemo_draw CLI11::CLI11 fmt::fmt)
 target_compile_definitions(mnemo PRIVATE MNEMO_VERSION="${PROJECT_VERSION}")
 # The executable lands at the top of the build directory: `make run` calls build/mnemo.
 set_target_properties(mnemo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -8,7 +8,7 @@ target_link_libraries(bench_core PRIVATE mnemo_analysis)
 target_compile_definitions(bench_core PRIVATE MNEMO_SHARED_DIR="${MNEMO_SHARED_DIR}")
 # The explain subcommand's own file, driven through CLI11 without the rest of the command line.
 mnemo_test(test_analysis_cli SOURCES test_explain_cli.cpp ${CMAKE_SOURCE_DIR}/src/cli/cmd_explain.cpp
-  ${CMAKE_SOURCE_DIR}/src/cli/load_spec.cpp DEPS mnemo_analysis CLI11::CLI11)
+  ${CMAKE_SOURCE_DIR}/src/cli/load_spec.cpp DEPS mnemo_analysis mnemo_repair CLI11::CLI11)
 # The told play: real, a best effort, and citing the core (issue 22).
 mnemo_test(test_analysis_best_play SOURCES test_best_play.cpp DEPS mnemo_analysis)
 # mnemo check's game checks (issue 19): tasks that trigger them and tasks that must not, and an
@@ -24,3 +24,6 @@ mnemo_test(test_analysis_checks_model_oracle SOURCES test_checks_model_oracle.cp
 # The check subcommand's own file, driven through CLI11: text, JSON, exit codes.
 mnemo_test(test_analysis_check_cli SOURCES test_check_cli.cpp ${CMAKE_SOURCE_DIR}/src/cli/cmd_check.cpp
   ${CMAKE_SOURCE_DIR}/src/cli/load_spec.cpp DEPS mnemo_checks CLI11::CLI11)
+# `mnemo explain --fix` (issue 31): the restaurant's assumption found again, every language's
+# sentences, the checks recomputed on the repaired text, and an explicit-state oracle.
+mnemo_test(test_analysis_repair SOURCES test_repair.cpp DEPS mnemo_repair mnemo_explicit)

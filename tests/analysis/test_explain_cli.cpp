@@ -18,6 +18,7 @@
 #include "diag/diagnostic.hpp"
 #include "io/aut.hpp"
 #include "io/slugsin.hpp"
+#include "io/text_file.hpp"
 #include "support/cli_command.hpp"
 #include "support/temp_folder.hpp"
 
@@ -87,6 +88,30 @@ TEST_F(ExplainCommand, JsonForTools) {
   std::ifstream in(path("c.json"));
   auto written = nlohmann::json::parse(in);
   EXPECT_EQ(written["nodes"]["0"]["rank"], "(0,0)");
+}
+
+TEST_F(ExplainCommand, FixListsCheckedRepairsAndFixOutWritesTheFirst) {
+  std::string spec = write("u.slugsin", kUnrealizable);
+  std::string out, err;
+  EXPECT_EQ(run({spec, "--fix", "--fix-out", path("fixed.slugsin")}, out, &err), 1);
+  EXPECT_NE(out.find("REPAIRS (best first, in slugsin):"), std::string::npos) << out;
+  EXPECT_NE(out.find("checked: the repaired task is realizable; it is well separated"), std::string::npos) << out;
+  EXPECT_NE(err.find("wrote " + path("fixed.slugsin")), std::string::npos) << err;
+  // Every original line kept, one assumption added, and the result realizable.
+  const std::string fixed = read_text_file(path("fixed.slugsin"));
+  EXPECT_EQ(fixed.rfind(kUnrealizable, 0), 0u) << fixed;
+  EXPECT_EQ(run({path("fixed.slugsin")}, out), 0) << out;
+  // JSON: what was checked, for each repair.
+  EXPECT_EQ(run({spec, "--fix", "--json"}, out), 1);
+  const nlohmann::json j = nlohmann::json::parse(out);
+  ASSERT_FALSE(j["repair"]["repairs"].empty()) << out;
+  const nlohmann::json& first = j["repair"]["repairs"][0];
+  EXPECT_EQ(first["kind"], "assumption");
+  EXPECT_EQ(first["checked"], (nlohmann::json{{"realizable", true}, {"well_separated", true},
+                                               {"already_not_well_separated", false}, {"each_needed", true}}));
+  // No repair (a realizable task): no file.
+  EXPECT_EQ(run({path("fixed.slugsin"), "--fix-out", path("none.slugsin")}, out, &err), 0);
+  EXPECT_FALSE(std::filesystem::exists(path("none.slugsin")));
 }
 
 TEST_F(ExplainCommand, RealizableReportsNoProblemAndWritesNothing) {

@@ -19,8 +19,9 @@ long job_number(const std::string& id) {
 
 }  // namespace
 
-std::string JobTable::start(english::CompiledTask task) {
-  auto job = std::make_shared<ChildJob>(synthesis_work(std::move(task), false), limits_);
+std::string JobTable::start(english::CompiledTask task, std::string spec_text) {
+  auto job = std::make_shared<ChildJob>(synthesis_work(std::move(task), false, false, kMaxLiveController, std::move(spec_text)),
+                                        limits_);
   std::lock_guard lock(mutex_);
   long n = next_++;
   jobs_[n] = job;

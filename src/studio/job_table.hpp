@@ -20,7 +20,8 @@ class JobTable {
   static constexpr std::size_t kKept = 64;
 
   explicit JobTable(ChildLimits limits) : limits_(limits) {}
-  std::string start(english::CompiledTask task);
+  // spec_text: the task's text as edited, for the repairs of an unrealizable result.
+  std::string start(english::CompiledTask task, std::string spec_text = {});
   // {"job", "state", "result"?, "error"?}; ApiError 404 for an unknown id.
   nlohmann::json status(const std::string& id) const;
   nlohmann::json cancel(const std::string& id);

@@ -202,8 +202,9 @@ HttpAnswer Studio::route(const std::string& method, const std::string& path,
     return json_answer({{"path", p}, {"bytes", folder_.write(p, text, false)}});
   }
   if (is("POST", "/api/synthesize")) {
-    english::CompiledTask task = compile_request(folder_, task_request(parse_body(body)));
-    return json_answer({{"job", jobs_.start(std::move(task))}});
+    TaskRequest request = task_request(parse_body(body));
+    english::CompiledTask task = compile_request(folder_, request);
+    return json_answer({{"job", jobs_.start(std::move(task), std::move(request.text))}});
   }
   if (path.starts_with("/api/jobs/")) {
     std::string id = path.substr(10);

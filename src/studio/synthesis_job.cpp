@@ -7,6 +7,8 @@
 
 #include "analysis/explain.hpp"
 #include "analysis/problem.hpp"
+#include "analysis/repair.hpp"
+#include "ltlmop/spec_file.hpp"
 #include "synth/result_codec.hpp"
 #include "synth/run_synthesis.hpp"
 
@@ -35,11 +37,27 @@ json explanation_fields(const analysis::Problem& problem, const analysis::Explan
           {"play", e.play}};
 }
 
+// The repairs of an unrealizable task, each with the whole repaired text for the page's editor.
+json repairs_field(const english::CompiledTask& task, analysis::Problem problem, const analysis::Explanation& e,
+                   const std::string& text) {
+  problem.file = task.file.path;
+  const analysis::RereadTask reread = [&](const std::string& edited) {
+    return analysis::problem_from_task(
+        english::compile_spec(ltlmop::parse_spec_file(edited, task.file.path), task.decomposition.original));
+  };
+  const analysis::RepairReport report = analysis::find_repairs(problem, e, text, reread);
+  json j = analysis::repairs_json(problem, report);
+  for (std::size_t k = 0; k < report.repairs.size(); ++k)
+    j["repairs"][k]["text"] = analysis::repaired_text(text, report.repairs[k]);
+  j["words"] = analysis::repairs_text(problem, report);
+  return j;
+}
+
 }  // namespace
 
 std::function<std::string()> synthesis_work(english::CompiledTask task, bool with_controller, bool symbolic,
-                                            std::size_t max_controller) {
-  return [task = std::move(task), with_controller, symbolic, max_controller]() -> std::string {
+                                            std::size_t max_controller, std::string spec_text) {
+  return [task = std::move(task), with_controller, symbolic, max_controller, spec_text = std::move(spec_text)]() -> std::string {
     auto begin = std::chrono::steady_clock::now();
     RunSynthesis run = synthesize_for_run(task.spec, {InitSemantics::Robotics, symbolic, max_controller});
     SynthesisResult& r = run.result;
@@ -58,6 +76,7 @@ std::function<std::string()> synthesis_work(english::CompiledTask task, bool wit
       analysis::Problem problem = analysis::problem_from_task(task);
       analysis::Explanation e = analysis::explain(problem);
       result.update(explanation_fields(problem, e));
+      if (!spec_text.empty()) result["repair"] = repairs_field(task, problem, e, spec_text);
     }
     std::string text = result.dump();
     std::string out = std::to_string(text.size()) + "\n" + text;

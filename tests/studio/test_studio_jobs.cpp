@@ -67,6 +67,23 @@ TEST_F(Jobs, AnUnrealizableTaskGivesTheCauseCoreAndPlayOfMnemoExplain) {
   std::vector<int> lines;
   for (const json& c : result["core"]) lines.push_back(c["line"]);
   EXPECT_EQ(lines, (std::vector<int>{40, 50}));  // the order's sentence and the new one
+  // The repairs are those of `mnemo explain --fix`, each with the whole repaired text.
+  json fix = json::parse(shell("cd '" + folder_.tasks().string() + "' && '" MNEMO_BINARY "' explain restaurant/never_kitchen.spec --fix --json 2>/dev/null"));
+  EXPECT_EQ(result["repair"]["assumptions_cannot_help"], fix["repair"]["assumptions_cannot_help"]);
+  ASSERT_EQ(result["repair"]["repairs"].size(), fix["repair"]["repairs"].size()) << result["repair"];
+  ASSERT_FALSE(fix["repair"]["repairs"].empty()) << fix["repair"];
+  for (std::size_t i = 0; i < fix["repair"]["repairs"].size(); ++i) {
+    const json& page = result["repair"]["repairs"][i];
+    const json& command = fix["repair"]["repairs"][i];
+    EXPECT_EQ(page["kind"], command["kind"]);
+    EXPECT_EQ(page["checked"], command["checked"]);
+    ASSERT_EQ(page["sentences"].size(), command["sentences"].size());
+    for (std::size_t k = 0; k < page["sentences"].size(); ++k) {
+      EXPECT_EQ(page["sentences"][k]["line"], command["sentences"][k]["line"]);
+      EXPECT_EQ(page["sentences"][k]["text"], command["sentences"][k]["text"]);
+      EXPECT_NE(page["text"].get<std::string>().find(command["sentences"][k]["text"].get<std::string>()), std::string::npos);
+    }
+  }
 }
 
 TEST_F(Jobs, ASecondRequestIsAnsweredWhileASynthesisRunsAndCancelKillsIt) {

@@ -102,6 +102,16 @@ export function createEditor(parent, { check, onDoc, onCursor }) {
     setText(text) {
       view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text }, effects: setCore.of([]) });
     },
+    // One undoable edit that changes only what differs (a repair's added lines), so undo restores the
+    // text and the cursor stays where it was.
+    replaceText(text) {
+      const old = view.state.doc.toString();
+      let from = 0;
+      while (from < old.length && from < text.length && old[from] === text[from]) from++;
+      let end = 0;
+      while (end < old.length - from && end < text.length - from && old[old.length - 1 - end] === text[text.length - 1 - end]) end++;
+      view.dispatch({ changes: { from, to: old.length - end, insert: text.slice(from, text.length - end) }, userEvent: 'input.repair' });
+    },
     setNames: (names) => view.dispatch({ effects: setNames.of(names) }),
     setCore: (lines) => view.dispatch({ effects: setCore.of(lines) }),
     recheck: () => view.dispatch({ effects: recheckEffect.of(null) }),

@@ -1,6 +1,8 @@
 // Synthesis from the page: POST /api/synthesize starts a job on the server (a child process, so the
 // server keeps answering other tabs), polled until it ends; Cancel deletes it. An unrealizable task
-// shows its cause, marks its core sentences in the editor and tells the environment's play.
+// shows its cause, marks its core sentences in the editor, tells the environment's play and lists the
+// repairs (`mnemo explain --fix`'s, each checked by the server): "Add" puts one into the editor as an
+// undoable edit and synthesizes again.
 import { api } from './api.js';
 
 const $ = (id) => document.getElementById(id);
@@ -24,8 +26,10 @@ export class SynthPanel {
     box.innerHTML = '<p class="muted">synthesizing…</p>';
     this.editor.setCore([]);
     let job;
+    const request = this.request();
+    this.synthesizedText = request.text;
     try {
-      job = (await api.synthesize(this.request())).job;
+      job = (await api.synthesize(request)).job;
     } catch (e) {
       box.dataset.state = 'failed';
       box.innerHTML = `<p class="bad">${esc(e.message)}</p>`;
@@ -76,7 +80,37 @@ export class SynthPanel {
     box.innerHTML = `<p class="bad" data-testid="synth-verdict">unrealizable</p>
       <p data-testid="synth-cause">${esc(res.cause ?? '')}</p>
       <p>core sentences:</p><ol data-testid="synth-core">${core.map((c) => `<li>line ${c.line}: ${esc(c.text)}</li>`).join('')}</ol>
+      ${repairsHtml(res.repair)}
       ${res.play?.length ? `<p>the environment's play:</p><ol data-testid="synth-play">${res.play.map((s) => `<li>${esc(s)}</li>`).join('')}</ol>` : ''}`;
+    box.querySelectorAll('button[data-repair]').forEach((b) => {
+      b.onclick = () => this.addRepair(res.repair.repairs[Number(b.dataset.repair)]);
+    });
     this.status('unrealizable');
   }
+
+  addRepair(repair) {
+    if (this.editor.text() !== this.synthesizedText) {
+      this.status('the task changed since this synthesis: synthesize again for its repairs');
+      return;
+    }
+    this.editor.replaceText(repair.text);
+    this.start();
+  }
+}
+
+function repairsHtml(repair) {
+  if (!repair?.attempted) return '';
+  const items = repair.repairs.map((r, k) => {
+    const what = r.kind === 'assumption' ? 'assume of the environment' : 'weaken your goals: leave out';
+    const lines = r.sentences.map((s) => `<code>line ${s.line}: ${esc(s.text)}</code>`).join('<br>');
+    const checked = `checked: realizable, ${r.checked.already_not_well_separated ? 'not well separated before (the added sentences not to blame)' : 'well separated'}${r.kind === 'assumption' ? ', each assumption needed' : ''}`;
+    return `<li data-testid="synth-repair">${what}<br>${lines}<br><span class="muted">${esc(checked)}</span>
+      <button data-repair="${k}" data-testid="synth-repair-add">${r.kind === 'assumption' ? 'Add' : 'Leave out'}</button></li>`;
+  }).join('');
+  const none = repair.assumptions_cannot_help
+    ? 'no assumption about the environment can make this possible: the robot\'s own sentences conflict (the core above)'
+    : 'no assumption about the environment was found that makes this possible';
+  return `<p>repairs${repair.repairs.length ? ', best first' : ''}:</p>
+    ${repair.repairs.length && repair.repairs[0].kind === 'assumption' ? '' : `<p data-testid="synth-no-assumption">${esc(none)}</p>`}
+    <ol data-testid="synth-repairs">${items}</ol>`;
 }

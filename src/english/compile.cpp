@@ -4,6 +4,8 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "english/fast_slow.hpp"
+#include "formula/substitution.hpp"
 #include "english/lexer.hpp"
 #include "english/ltl_spec.hpp"
 #include "english/option_warnings.hpp"
@@ -13,38 +15,6 @@
 #include "ltlmop/region_encoding.hpp"
 
 namespace mnemo::english {
-
-namespace {
-
-// f with every atom replaced: shared subformulas are rewritten once.
-class Substitution {
- public:
-  explicit Substitution(std::function<Formula(int, bool)> atom) : atom_(std::move(atom)) {}
-  Formula operator()(const Formula& f) {
-    auto it = memo_.find(f.get());
-    if (it != memo_.end()) return it->second;
-    Formula out;
-    switch (f->op) {
-      case Op::False:
-      case Op::True: out = f; break;
-      case Op::Atom: out = atom_(f->var, f->primed); break;
-      case Op::Not: out = f_not((*this)(f->lhs)); break;
-      case Op::And: out = f_and((*this)(f->lhs), (*this)(f->rhs)); break;
-      case Op::Or: out = f_or((*this)(f->lhs), (*this)(f->rhs)); break;
-      case Op::Xor: out = f_xor((*this)(f->lhs), (*this)(f->rhs)); break;
-      case Op::Implies: out = f_implies((*this)(f->lhs), (*this)(f->rhs)); break;
-      case Op::Iff: out = f_iff((*this)(f->lhs), (*this)(f->rhs)); break;
-    }
-    memo_.emplace(f.get(), out);
-    return out;
-  }
-
- private:
-  std::function<Formula(int, bool)> atom_;
-  std::unordered_map<const FormulaNode*, Formula> memo_;
-};
-
-}  // namespace
 
 Grammar grammar_of(const ltlmop::SpecFile& file, const CompileOptions& options) {
   if (options.grammar) return *options.grammar;
@@ -113,9 +83,16 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
     region_var.push_back(v.add(name.name, PropKind::Region));
   }
   v.add("stay_there", PropKind::Stay);
+  // Fast-slow (english/fast_slow.hpp): the executor takes each transition in the tick it is chosen,
+  // so no memory is lost during a motion and the stay-there conditions, the cure for that loss, are
+  // left out; with them the environment could cancel every move by pulsing the sensors that set a
+  // memory (each stay turns the robot back to where it is), and tasks such as the restaurant would
+  // become unrealizable. A sentence's own "stay there" keeps its fast-slow meaning.
+  const bool fast_slow = fast_slow_option(file);
+  const bool stay_there = options.stay_there && !fast_slow;
   Translation t;
   if (task.grammar == Grammar::Ltl) t.vocabulary = std::move(v);  // read below, once the bits are known
-  else t = translate(sentences, std::move(v), MeaningOptions{task.grammar, options.stay_there});
+  else t = translate(sentences, std::move(v), MeaningOptions{task.grammar, stay_there});
   task.task_names = t.vocabulary.names();
 
   // Layer 3: the GR(1) variables (sensors, actions, customs, memories, bits) and the encoding.
@@ -126,14 +103,38 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
       if (props[i].kind == kind) to_spec[i] = task.spec.add_variable(props[i].name, owner);
   };
   declare(PropKind::Sensor, Owner::Env);
+  const bool on_bits = options.region_bits ? *options.region_bits : region_bit_encoding_option(file);
+  const ltlmop::RegionCoding coding = on_bits ? ltlmop::RegionCoding::Bits : ltlmop::RegionCoding::OnePerRegion;
+  // Fast-slow: the completions are inputs, declared before any output (english/fast_slow.hpp).
+  std::vector<int> region_done;
+  std::vector<std::pair<std::size_t, int>> action_done;  // (proposition, its completion)
+  if (fast_slow) {
+    auto where = file.compile_option_where.find("fastslow");
+    const SourceLocation option_where =
+        where != file.compile_option_where.end() ? where->second : SourceLocation::whole_file(file.path);
+    auto declare_completion = [&](const std::string& name, const std::string& of) {
+      if (task.spec.find(name) || t.vocabulary.find(name) >= 0)
+        throw InputError(option_where, "'fastslow: True' needs the proposition '" + name + "' for the completion of '" + of +
+                                           "', and the task has one",
+                         {"rename the task's '" + name + "'"});
+      return task.spec.add_variable(name, Owner::Env);
+    };
+    std::vector<std::string> taken;
+    for (std::size_t i = 0; i < props.size(); ++i) {
+      if (props[i].kind == PropKind::Action) action_done.emplace_back(i, declare_completion(action_completion_name(props[i].name), props[i].name));
+      if (props[i].kind == PropKind::Action || props[i].kind == PropKind::Custom || props[i].kind == PropKind::Memory)
+        taken.push_back(props[i].name);
+    }
+    for (const auto& name : region_variable_names(d.pieces, coding, taken))
+      region_done.push_back(declare_completion(region_completion_name(name), name));
+    task.fast_slow.where = option_where;
+  }
   declare(PropKind::Action, Owner::Sys);
   declare(PropKind::Custom, Owner::Sys);
   declare(PropKind::Memory, Owner::Sys);
   // The bits (or one proposition each) encode pieces; a name is the disjunction of its pieces
   // (english/regions.hpp).
-  const bool on_bits = options.region_bits ? *options.region_bits : region_bit_encoding_option(file);
-  ltlmop::RegionEncoding encoding(d.pieces, task.spec,
-                                  on_bits ? ltlmop::RegionCoding::Bits : ltlmop::RegionCoding::OnePerRegion);
+  ltlmop::RegionEncoding encoding(d.pieces, task.spec, coding);
   task.regions = encoding.region_names();
   if (!on_bits)
     for (int var : encoding.bit_vars()) task.region_props.push_back(task.spec.variables[static_cast<std::size_t>(var)].name);
@@ -151,17 +152,52 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
     direct.push_back(name);
     direct_var.push_back(b);
   }
-  Substitution encode([&](int var, bool primed) -> Formula {
-    if (static_cast<std::size_t>(var) >= props.size())  // a region bit named in parser: ltl
-      return f_atom(direct_var[static_cast<std::size_t>(var) - props.size()], primed);
-    const TaskProposition& p = props[static_cast<std::size_t>(var)];
-    if (p.kind == PropKind::Stay) return encoding.stay();
-    if (p.kind == PropKind::Region) {
-      auto i = static_cast<std::size_t>(name_of[static_cast<std::size_t>(var)]);
-      return primed ? meaning.next[i] : meaning.now[i];
-    }
-    return f_atom(to_spec[static_cast<std::size_t>(var)], primed);
-  });
+  std::optional<FastSlowEncoding> slow;
+  if (fast_slow) {
+    FastSlowVariables vars{region_done, {}};
+    for (auto [prop, done] : action_done) vars.action_done.emplace_back(to_spec[prop], done);
+    slow.emplace(encoding, std::move(vars), task.fast_slow.where);
+    for (int done : region_done) task.fast_slow.region_done.push_back(task.spec.variables[static_cast<std::size_t>(done)].name);
+    for (auto [prop, done] : action_done)
+      task.fast_slow.action_done.emplace_back(props[prop].name, task.spec.variables[static_cast<std::size_t>(done)].name);
+  }
+  // How a region and an action read (english/fast_slow.hpp): without fast-slow, as the robot's
+  // outputs; with it, elsewhere than in a goal a region is where the robot is (Completion), and a
+  // goal must hold of the commands and of what is done alike (Output and Done).
+  enum class Reading { Output, Completion, Done };
+  auto encoder = [&](Reading reading) {
+    return AtomSubstitution([&, reading](int var, bool primed) -> Formula {
+      if (static_cast<std::size_t>(var) >= props.size())  // a region bit named in parser: ltl
+        return f_atom(direct_var[static_cast<std::size_t>(var) - props.size()], primed);
+      const TaskProposition& p = props[static_cast<std::size_t>(var)];
+      if (p.kind == PropKind::Stay) return slow ? slow->stay() : encoding.stay();
+      const int out = to_spec[static_cast<std::size_t>(var)];
+      if (p.kind == PropKind::Region) {
+        auto i = static_cast<std::size_t>(name_of[static_cast<std::size_t>(var)]);
+        Formula heading = primed ? meaning.next[i] : meaning.now[i];
+        return reading == Reading::Output ? heading : slow->done(heading);
+      }
+      if (p.kind == PropKind::Action && reading == Reading::Done) return f_atom(slow->completion_of(out), primed);
+      return f_atom(out, primed);
+    });
+  };
+  AtomSubstitution encode = encoder(Reading::Output), encode_done = encoder(Reading::Completion),
+                   encode_all_done = encoder(Reading::Done);
+  // "Infinitely often not light" is then the light off and done off, not merely switched off.
+  auto encode_goal = [&](const Formula& f) { return f_and(encode(f), encode_all_done(f)); };
+  // Pushes one requirement of a sentence, read as the part demands.
+  auto push = [&](Part part, const Formula& f, const SourceLocation& where, int origin) {
+    if (!fast_slow || part == Part::SysInit) task.spec[part].push_back({encode(f), where, origin});
+    else task.spec[part].push_back({part == Part::SysLiveness ? encode_goal(f) : encode_done(f), where, origin});
+    if (!fast_slow || part != Part::SysInit) return;
+    // The start region holds of where the robot is too (LTLMoP copies it into env_init).
+    bool regions_only = true;
+    for_each_atom(f, [&](int var, bool) {
+      regions_only = regions_only && static_cast<std::size_t>(var) < props.size() &&
+                     props[static_cast<std::size_t>(var)].kind == PropKind::Region;
+    });
+    if (regions_only) task.spec[Part::EnvInit].push_back({encode_done(f), where, origin});
+  };
 
   if (task.grammar == Grammar::Ltl) {
     task.task_names.insert(task.task_names.end(), direct.begin(), direct.end());
@@ -174,7 +210,7 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
       for (const auto& c : lines[i].conjuncts) {
         auto& part = task.spec[c.part];
         out.requirements.push_back({c.part, c.formula, part.size()});
-        part.push_back({encode(c.formula), out.where, out.index});
+        push(c.part, c.formula, out.where, out.index);
       }
       task.sentences.push_back(std::move(out));
     }
@@ -189,14 +225,15 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
     for (const auto& r : t.sentences[i].requirements) {
       auto& part = task.spec[r.part];
       out.requirements.push_back({r.part, r.formula, part.size()});
-      part.push_back({encode(r.formula), out.where, s.index});
+      push(r.part, r.formula, out.where, s.index);
     }
     task.sentences.push_back(std::move(out));
   }
   for (const auto& m : t.memories)
     task.memories.push_back({m.name, m.remembers, to_spec[static_cast<std::size_t>(m.var)], m.sentence,
-                             m.stay && options.stay_there});
-  encoding.add_topology(task.spec);
+                             m.stay && stay_there});
+  if (slow) slow->add_requirements(task.spec);
+  else encoding.add_topology(task.spec);
   check_parts(task.spec);
   return task;
 }

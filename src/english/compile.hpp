@@ -58,6 +58,14 @@ struct CompiledMemory {
   bool stay = false;      // sensor-triggered (a stay-there condition is added unless disabled)
 };
 
+// With `fastslow: True` (english/fast_slow.hpp): the completion propositions, inputs of the spec.
+struct CompiledFastSlow {
+  SourceLocation where;                                      // the option's line
+  std::vector<std::string> region_done;                      // beside the region variables (bits or region_props)
+  std::vector<std::pair<std::string, std::string>> action_done;  // (action, its completion)
+  bool on() const { return !region_done.empty(); }
+};
+
 struct CompiledTask {
   Gr1Spec spec;
   Grammar grammar = Grammar::Structured;
@@ -72,6 +80,7 @@ struct CompiledTask {
   std::vector<std::string> task_names;  // names of the task-level propositions (see CompiledRequirement)
   std::vector<CompiledSentence> sentences;
   std::vector<CompiledMemory> memories;
+  CompiledFastSlow fast_slow;
   // What was done with the file's CompileOptions (english/option_warnings.hpp): warnings and notes
   // for the faces to show; they never stop the compilation.
   std::vector<Diagnostic> warnings;

@@ -39,6 +39,12 @@ bool convexify_option(const ltlmop::SpecFile& file) {
   return option_flag(it->second).value_or(false);
 }
 
+bool fast_slow_option(const ltlmop::SpecFile& file) {
+  auto it = file.compile_options.find("fastslow");
+  if (it == file.compile_options.end()) return false;
+  return option_flag(it->second).value_or(false);
+}
+
 std::vector<Diagnostic> option_warnings(const ltlmop::SpecFile& file) {
   std::vector<Diagnostic> out;
   for (const auto& [key, value] : file.compile_options) {
@@ -65,11 +71,6 @@ std::vector<Diagnostic> option_warnings(const ltlmop::SpecFile& file) {
     if (key == "symbolic") {
       out.push_back(at_option(file, key, Severity::Note, "'symbolic: " + value + "' is accepted and not used",
                               {"choose a symbolic controller on the command line: 'mnemo synth --symbolic', 'simulate --symbolic'"}));
-    } else if (key == "fastslow" && *flag) {
-      out.push_back(at_option(file, key, Severity::Warning,
-                              "'fastslow: True' is not implemented: the task is synthesized with instantaneous actions",
-                              {"LTLMoP's fast-slow semantics (Raman, Piterman and Kress-Gazit, ICRA 2013) lets actions "
-                               "take time; mnemo's controllers assume every action and move completes in one step"}));
     }
   }
   std::stable_sort(out.begin(), out.end(), [](const Diagnostic& a, const Diagnostic& b) { return a.where.line < b.where.line; });

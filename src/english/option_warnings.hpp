@@ -7,11 +7,10 @@
 //                                          per region (ltlmop/region_encoding.hpp);
 //   convexify                              honoured: True cuts every non-convex piece into convex ones
 //                                          (decompose/convex_pieces.hpp);
-//   fastslow: True                         a warning: LTLMoP's fast-slow semantics (Raman, Piterman and
-//                                          Kress-Gazit, "Provably correct continuous control for
-//                                          high-level robot behaviors with actions of arbitrary
-//                                          execution durations", ICRA 2013) is not implemented: the
-//                                          task is synthesized with instantaneous actions and moves;
+//   fastslow                               honoured: True compiles the task with actions and moves
+//                                          that take time, their completion sensed
+//                                          (english/fast_slow.hpp, Raman, Piterman and Kress-Gazit,
+//                                          ICRA 2013);
 //   synthesizer, symbolic                  a note: accepted, mnemo has one GR(1) solver (BuDDy) and
 //                                          chooses symbolic controllers on the command line;
 //   anything else                          a warning, with the closest known option.
@@ -42,5 +41,7 @@ std::optional<bool> option_flag(const std::string& value);
 bool region_bit_encoding_option(const ltlmop::SpecFile& file);
 // The file's `convexify:` (LTLMoP's default False).
 bool convexify_option(const ltlmop::SpecFile& file);
+// The file's `fastslow:` (LTLMoP's default False).
+bool fast_slow_option(const ltlmop::SpecFile& file);
 
 }  // namespace mnemo::english

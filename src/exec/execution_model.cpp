@@ -72,7 +72,8 @@ ResolvedModel::ResolvedModel(const ExecutionModel& model, const std::vector<std:
       memory(columns_of(model.memory, columns, "memory proposition")),
       region_bits(columns_of(model.region_bits, columns, "region bit")),
       region_props(columns_of(model.region_props, columns, "region proposition")),
-      region_of_code(model.region_of_code), region_names(model.region_names) {
+      region_of_code(model.region_of_code), region_names(model.region_names), fast_slow(model.fast_slow.enabled),
+      region_done(columns_of(model.fast_slow.region_done, columns, "region completion")) {
   for (const auto& [name, value] : model.initial_actions) {
     auto col = column_of(columns, name);
     if (!col) throw std::invalid_argument("the controller has no column for the initial action '" + name + "'");
@@ -116,18 +117,24 @@ std::optional<std::vector<std::pair<int, bool>>> ResolvedModel::region_code(int 
 }
 
 int ResolvedModel::region(const std::vector<bool>& valuation) const {
+  return decode(valuation, region_props.empty() ? region_bits : region_props);
+}
+
+int ResolvedModel::sensed_region(const std::vector<bool>& readings) const { return decode(readings, region_done); }
+
+int ResolvedModel::decode(const std::vector<bool>& valuation, const std::vector<int>& columns) const {
   if (!region_props.empty()) {
     int found = -1;
-    for (std::size_t k = 0; k < region_props.size(); ++k) {
-      if (!valuation[static_cast<std::size_t>(region_props[k])]) continue;
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      if (!valuation[static_cast<std::size_t>(columns[k])]) continue;
       if (found >= 0) return -1;  // two regions at once: no place
       found = region_of_code[k];
     }
     return found;
   }
-  if (region_bits.empty()) return region_of_code.size() == 1 ? region_of_code[0] : -1;
+  if (columns.empty()) return region_of_code.size() == 1 ? region_of_code[0] : -1;
   std::size_t code = 0;
-  for (int bit : region_bits) code = code * 2 + (valuation[static_cast<std::size_t>(bit)] ? 1 : 0);
+  for (int bit : columns) code = code * 2 + (valuation[static_cast<std::size_t>(bit)] ? 1 : 0);
   return code < region_of_code.size() ? region_of_code[code] : -1;
 }
 

@@ -19,6 +19,20 @@
 
 namespace mnemo {
 
+// A fast-slow controller (english/fast_slow.hpp): its commands take time, and their completions
+// are inputs, sensed by the run (exec/completion.hpp) rather than read from the robot's sensors.
+struct FastSlowModel {
+  bool enabled = false;
+  std::vector<std::string> region_done;  // where the robot is: beside region_bits (or region_props), same places
+  std::vector<std::pair<std::string, std::string>> action_done;  // (action, its completion)
+  // How long each action takes to complete, in run seconds (unlisted: done at the next tick): the
+  // world's, not the controller's; set from the scenario or the robot file.
+  std::map<std::string, double> action_seconds;
+  // Completions the robot reports itself (a real robot that knows when it is done): read from its
+  // sensor handler like any sensor.
+  std::vector<std::string> reported;
+};
+
 struct ExecutionModel {
   std::vector<std::string> sensors;      // controller inputs, read from the SensorHandler
   std::vector<std::string> actions;      // outputs sent to the ActuatorHandler
@@ -31,6 +45,7 @@ struct ExecutionModel {
   // Values the start state must have (LTLMoP's initial actuator values); unlisted ones are free.
   std::map<std::string, bool> initial_actions;
   std::vector<std::string> region_names;  // by RegionMap index, for messages
+  FastSlowModel fast_slow;
 };
 
 // The proposition regions of a map (not the boundary, not obstacles), in file order: region code i
@@ -52,6 +67,8 @@ struct ResolvedModel {
   std::vector<int> region_of_code;
   std::vector<std::pair<int, bool>> initial_actions;  // column, value
   std::vector<std::string> region_names;
+  bool fast_slow = false;
+  std::vector<int> region_done;  // fast-slow: the completion columns beside region_bits / region_props
 
   // Throws std::invalid_argument when a named column is missing or an input is not a sensor.
   ResolvedModel(const ExecutionModel& model, const std::vector<std::string>& columns, std::size_t num_inputs);
@@ -60,10 +77,15 @@ struct ResolvedModel {
   // The RegionMap index a valuation's region bits encode, or -1 (no bits, or an unused code; one
   // proposition per region: unless exactly one holds).
   int region(const std::vector<bool>& valuation) const;
+  // Fast-slow: the RegionMap index the completion columns of `readings` encode (where the robot is), or -1.
+  int sensed_region(const std::vector<bool>& readings) const;
   // The region bits' (or propositions') values (column, value) of a state in `region`; nullopt
   // when no code stands for it. Empty when the model has no bits and its one region (or none) is `region`.
   std::optional<std::vector<std::pair<int, bool>>> region_code(int wanted) const;
   std::string region_name(int region) const;  // "#3" when the model has no names
+
+ private:
+  int decode(const std::vector<bool>& values, const std::vector<int>& columns) const;
 };
 
 }  // namespace mnemo

@@ -49,6 +49,7 @@ std::vector<int> Executor::candidates() const { return strategy_.moves(current_,
 
 TickReport Executor::tick() {
   if (current_ < 0) throw std::logic_error("Executor::tick before start");
+  if (model_.fast_slow) return tick_fast_slow();
   TickReport report;
   read_sensors();
   std::vector<int> cands = candidates();

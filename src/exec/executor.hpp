@@ -19,6 +19,10 @@
 // executor choose again from the old state: the memory the first choice would have set is lost.
 // This is Problem 2 of Raman, Xu and Kress-Gazit, "Avoiding Forgetfulness" (IROS 2012), Sec. III,
 // and the executor reproduces it on purpose: the cure belongs in the specification (stay there).
+//
+// A fast-slow controller (`fastslow: True`, ExecutionModel::fast_slow) is run by other rules, its
+// own tick (exec/fast_slow_tick.cpp): its commands take time and their completions are inputs, so a
+// transition is taken in the tick it is chosen, and the motion follows the current state's command.
 #pragma once
 
 #include <vector>
@@ -69,6 +73,7 @@ class Executor {
   void halt();
 
  private:
+  TickReport tick_fast_slow();  // exec/fast_slow_tick.cpp
   void read_sensors();
   std::vector<int> candidates() const;
   void commit();

@@ -9,11 +9,16 @@ namespace mnemo {
 void Run::RecordingActuators::set(const std::string& action, bool value) {
   inner_.set(action, value);
   sent.emplace_back(action, value);
+  if (completions) completions->commanded(action, value);
 }
 
 Run::Run(Strategy& strategy, const ExecutionModel& model, RobotHandlers handlers, const Gr1Spec* spec)
     : strategy_(strategy), model_(model), pose_(handlers.pose), actuators_(handlers.actuators),
-      exec_(strategy, model_, {handlers.sensors, actuators_, handlers.pose, handlers.motion}) {
+      completions_(model.fast_slow.enabled ? std::make_unique<CompletionSensors>(handlers.sensors, handlers.pose, model)
+                                           : nullptr),
+      exec_(strategy, model_,
+            {completions_ ? *completions_ : handlers.sensors, actuators_, handlers.pose, handlers.motion}) {
+  actuators_.completions = completions_.get();
   if (spec) monitor_.emplace(*spec, strategy);
   goal_active_.assign(num_goals(), false);
 }
@@ -39,6 +44,7 @@ void Run::note_changes(int from, int to, double time, RunEvents& events) {
 }
 
 RunEvents Run::start(const SourceLocation& where, double time) {
+  if (completions_) completions_->set_time(time);
   exec_.start(where);
   RunEvents events;
   note_changes(-1, exec_.current_state(), time, events);
@@ -47,6 +53,7 @@ RunEvents Run::start(const SourceLocation& where, double time) {
 
 RunStep Run::tick(double time) {
   RunStep step;
+  if (completions_) completions_->set_time(time);
   step.tick = exec_.tick();
   const ResolvedModel& cols = exec_.model();
   if (step.tick.stuck && !stuck_) {

@@ -14,11 +14,13 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "automaton/strategy.hpp"
+#include "exec/completion.hpp"
 #include "exec/executor.hpp"
 #include "exec/monitor.hpp"
 #include "gr1/spec.hpp"
@@ -98,6 +100,7 @@ class Run {
     explicit RecordingActuators(ActuatorHandler& inner) : inner_(inner) {}
     void set(const std::string& action, bool value) override;
     std::vector<std::pair<std::string, bool>> sent;
+    CompletionSensors* completions = nullptr;  // told every command (fast-slow)
 
    private:
     ActuatorHandler& inner_;
@@ -109,6 +112,7 @@ class Run {
   ExecutionModel model_;
   PoseHandler& pose_;
   RecordingActuators actuators_;
+  std::unique_ptr<CompletionSensors> completions_;  // fast-slow: the completions, sensed here
   Executor exec_;
   std::optional<RuntimeMonitor> monitor_;
   std::vector<bool> goal_active_;

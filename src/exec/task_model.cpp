@@ -17,6 +17,11 @@ ExecutionModel propositions(const english::CompiledTask& task) {
   m.region_props = task.region_props;
   for (int b = 0; m.region_props.empty() && task.spec.find("bit" + std::to_string(b)); ++b)
     m.region_bits.push_back("bit" + std::to_string(b));
+  if (task.fast_slow.on()) {
+    m.fast_slow.enabled = true;
+    m.fast_slow.region_done = task.fast_slow.region_done;
+    m.fast_slow.action_done = task.fast_slow.action_done;
+  }
   auto in = [](const std::vector<std::string>& v, const std::string& n) { return std::find(v.begin(), v.end(), n) != v.end(); };
   for (int o : task.spec.outputs()) {
     const auto& n = vars[static_cast<std::size_t>(o)].name;

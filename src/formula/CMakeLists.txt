@@ -1,1 +1,1 @@
-mnemo_library(mnemo_formula SOURCES formula.cpp)
+mnemo_library(mnemo_formula SOURCES formula.cpp substitution.cpp)

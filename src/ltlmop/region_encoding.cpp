@@ -121,6 +121,22 @@ Formula RegionEncoding::stay() const {
   return f_and(same);
 }
 
+Formula RegionEncoding::valid_code(bool primed) const {
+  const int k = static_cast<int>(names_.size());
+  std::vector<Formula> codes;
+  for (int i = 0; i < k; ++i) {
+    if (coding_ == RegionCoding::Bits) {
+      codes.push_back(in_region(i, primed));
+      continue;
+    }
+    // LTLMoP's mutual exclusion: a disjunction of the k valuations with exactly one region.
+    std::vector<Formula> only;
+    for (int j = 0; j < k; ++j) only.push_back(i == j ? f_atom(bits_[j], primed) : f_not(f_atom(bits_[j], primed)));
+    codes.push_back(f_and(only));
+  }
+  return f_or(codes);
+}
+
 void RegionEncoding::add_topology(Gr1Spec& spec) const {
   const int k = static_cast<int>(names_.size());
   for (int i = 0; i < k; ++i) {
@@ -128,32 +144,16 @@ void RegionEncoding::add_topology(Gr1Spec& spec) const {
     for (int j : neighbours_[i]) next.push_back(in_region(j, true));
     spec[Part::SysTrans].push_back({f_implies(in_region(i), f_or(next)), where_[i], -1});
   }
-  if (coding_ == RegionCoding::OnePerRegion) {
-    // LTLMoP's mutual exclusion: a disjunction of the k valuations with exactly one region.
-    std::vector<Formula> now, next;
-    for (int i = 0; i < k; ++i) {
-      std::vector<Formula> only_now, only_next;
-      for (int j = 0; j < k; ++j) {
-        only_now.push_back(i == j ? f_atom(bits_[j], false) : f_not(f_atom(bits_[j], false)));
-        only_next.push_back(i == j ? f_atom(bits_[j], true) : f_not(f_atom(bits_[j], true)));
-      }
-      now.push_back(f_and(only_now));
-      next.push_back(f_and(only_next));
-    }
-    spec[Part::SysInit].push_back({f_or(now), SourceLocation::whole_file(map_path_), -1});
-    spec[Part::SysTrans].push_back({f_or(next), SourceLocation::whole_file(map_path_), -1});
-    return;
-  }
-  if (k == (1 << bits_.size())) return;  // every code names a region
-  std::vector<Formula> now, next;
-  for (int i = 0; i < k; ++i) {
-    now.push_back(in_region(i));
-    next.push_back(in_region(i, true));
-  }
+  add_valid_codes(spec);
+}
+
+void RegionEncoding::add_valid_codes(Gr1Spec& spec) const {
+  if (coding_ == RegionCoding::Bits && static_cast<int>(names_.size()) == (1 << bits_.size()))
+    return;  // every code names a region
   // From a valid code topology alone keeps the robot on valid codes; stating it for the next state
   // too keeps every transition relation self-contained (for checking and for readable diagnostics).
-  spec[Part::SysInit].push_back({f_or(now), SourceLocation::whole_file(map_path_), -1});
-  spec[Part::SysTrans].push_back({f_or(next), SourceLocation::whole_file(map_path_), -1});
+  spec[Part::SysInit].push_back({valid_code(false), SourceLocation::whole_file(map_path_), -1});
+  spec[Part::SysTrans].push_back({valid_code(true), SourceLocation::whole_file(map_path_), -1});
 }
 
 }  // namespace mnemo::ltlmop

@@ -57,9 +57,18 @@ class RegionEncoding {
   // X v = v for every region variable: the robot stays where it is.
   Formula stay() const;
 
+  // The variables hold the code of a region (one per region: exactly one proposition holds); true
+  // on bits when every code names a region.
+  Formula valid_code(bool primed = false) const;
+  const SourceLocation& where(int region) const { return where_.at(static_cast<std::size_t>(region)); }
+  const std::string& map_path() const { return map_path_; }
+
   // Topology and valid-code (or mutual exclusion) requirements, appended to spec's sys_trans and
   // sys_init.
   void add_topology(Gr1Spec& spec) const;
+  // The valid-code (or mutual exclusion) requirements alone (the fast-slow topology is its own:
+  // english/fast_slow.hpp).
+  void add_valid_codes(Gr1Spec& spec) const;
 
  private:
   RegionCoding coding_;

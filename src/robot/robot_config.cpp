@@ -137,7 +137,7 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
   JsonFields rd(doc);
   const json& top = rd.object("", doc.value(),
                               {"transport", "url", "sensors", "actions", "pose", "motion", "calibration", "frame_id",
-                               "address", "command", "scenario", "time_scale", "speed", "timeout_s", "rate"});
+                               "address", "command", "scenario", "time_scale", "speed", "timeout_s", "rate", "durations"});
   RobotConfig c;
   c.path = path;
   for (auto it = top.begin(); it != top.end(); ++it) c.where[it.key()] = rd.key_at(member_pointer("", it.key()));
@@ -229,6 +229,13 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
   if (top.contains("time_scale")) c.time_scale = rd.number("/time_scale", top["time_scale"], 0, true);
   if (top.contains("speed")) c.speed = rd.number("/speed", top["speed"], 0, true);
   if (top.contains("timeout_s")) c.timeout_s = rd.number("/timeout_s", top["timeout_s"], 0, true);
+  if (top.contains("durations")) {
+    const json& m = top["durations"];
+    if (!m.is_object()) rd.fail("/durations", "expected an object of action names and seconds");
+    for (auto it = m.begin(); it != m.end(); ++it)
+      c.durations.push_back({it.key(), rd.number(member_pointer("/durations", it.key()), it.value(), 0),
+                             rd.key_at(member_pointer("/durations", it.key()))});
+  }
   if (top.contains("rate")) {
     c.rate = rd.number("/rate", top["rate"], 0, true);
     if (c.rate > 1000) rd.fail("/rate", "a rate above 1000 ticks a second", {"expected at most 1000"});
@@ -253,6 +260,8 @@ void check_robot_config(const RobotConfig& c, const ExecutionModel& model) {
       unknown_name(a.where, "action", a.name, model.actions,
                    is(model.sensors, a.name) ? std::vector<std::string>{"'" + a.name + "' is a sensor of the task"}
                                              : std::vector<std::string>{});
+  for (const auto& d : c.durations)
+    if (!is(model.actions, d.action)) unknown_name(d.where, "action", d.action, model.actions, {});
   if (c.transport != Transport::Rosbridge) return;
   // Every sensor must be read and every action reach the robot: a task run with a proposition
   // silently unmapped would not be the task that was synthesized.
@@ -262,8 +271,15 @@ void check_robot_config(const RobotConfig& c, const ExecutionModel& model) {
                      "the task's " + what + " '" + name + "' has no topic here",
                      {"expected \"" + key + "\": {\"" + name + "\": {\"topic\": \"/" + name + "\", \"type\": \"std_msgs/Bool\"}, ...}"});
   };
+  // A fast-slow run senses the completions itself (exec/completion.hpp) unless the robot reports them.
+  auto completion = [&](const std::string& name) {
+    if (is(model.fast_slow.region_done, name)) return true;
+    for (const auto& [action, done] : model.fast_slow.action_done)
+      if (done == name) return true;
+    return false;
+  };
   for (const auto& name : model.sensors)
-    if (!c.sensor(name)) missing("sensor", "sensors", name);
+    if (!c.sensor(name) && !completion(name)) missing("sensor", "sensors", name);
   for (const auto& name : model.actions)
     if (!c.action(name)) missing("action", "actions", name);
 }

@@ -76,6 +76,14 @@ struct RobotConfig {
   // all
   double timeout_s = 1;          // a pose or sensor older than this is stale (wall seconds)
   double rate = 20;              // ticks per second of run time
+  // Fast-slow (`fastslow: True`): how long each action takes to complete, in run seconds (an action
+  // whose completion `<action>_ac` is mapped as a sensor is complete when the robot says so).
+  struct Duration {
+    std::string action;
+    double seconds = 0;
+    SourceLocation where;
+  };
+  std::vector<Duration> durations;
   std::map<std::string, SourceLocation> where;  // of each top-level key written
 
   const SensorTopic* sensor(const std::string& name) const;

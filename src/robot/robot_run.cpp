@@ -33,8 +33,11 @@ RobotRunSetup robot_run_setup(const RobotConfig& config, Robot& robot, Execution
   RobotRunSetup s;
   s.rate = config.rate;
   s.start_where = SourceLocation::whole_file(config.path);
+  for (const auto& d : config.durations) model.fast_slow.action_seconds[d.action] = d.seconds;
+  for (const auto& [action, done] : model.fast_slow.action_done)
+    if (config.sensor(done)) model.fast_slow.reported.push_back(done);
   if (auto* sim_robot = dynamic_cast<SimRobot*>(&robot)) {
-    for (const auto& [name, value] : sim_robot->scenario().initial_actions) model.initial_actions[name] = value;
+    sim::apply_scenario(sim_robot->scenario(), model);
     s.rate = sim_robot->rate();
     s.duration = sim_robot->scenario().duration;
     s.start_where = sim_robot->scenario().start_where;

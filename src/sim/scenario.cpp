@@ -82,7 +82,7 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
   LocatedJson doc(text, path);
   JsonFields rd(doc);
   const json& top = rd.object("", doc.value(),
-                              {"duration", "rate", "speed", "seed", "start", "actions", "sensors", "events"});
+                              {"duration", "rate", "speed", "seed", "start", "actions", "sensors", "durations", "events"});
   Scenario sc;
   sc.path = path;
   sc.start_where = SourceLocation::whole_file(path);
@@ -121,6 +121,14 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
       bool v = rd.boolean(member_pointer(ptr, it.key()), it.value());
       (std::string(key) == "actions" ? sc.initial_actions : sc.initial_sensors)[it.key()] = v;
       sc.name_where[std::string(key) + ":" + it.key()] = rd.key_at(member_pointer(ptr, it.key()));
+    }
+  }
+  if (top.contains("durations")) {
+    const json& m = top["durations"];
+    if (!m.is_object()) rd.fail("/durations", "expected an object of action names and seconds");
+    for (auto it = m.begin(); it != m.end(); ++it) {
+      sc.action_seconds[it.key()] = rd.number(member_pointer("/durations", it.key()), it.value(), 0);
+      sc.name_where["durations:" + it.key()] = rd.key_at(member_pointer("/durations", it.key()));
     }
   }
   if (top.contains("events")) {
@@ -164,6 +172,22 @@ Pose check_scenario(Scenario& sc, const ExecutionModel& model, const MapGeometry
     if (!is(model.sensors, name)) unknown(sc.name_where.at("sensors:" + name), "sensor", name, model.sensors);
   for (const auto& [name, v] : sc.initial_actions)
     if (!is(model.actions, name)) unknown(sc.name_where.at("actions:" + name), "action", name, model.actions);
+  for (const auto& [name, v] : sc.action_seconds)
+    if (!is(model.actions, name)) unknown(sc.name_where.at("durations:" + name), "action", name, model.actions);
+  // A completion is sensed from its command and duration, never set by the scenario.
+  auto completion = [&](const std::string& name, const SourceLocation& where) {
+    for (const auto& [action, done] : model.fast_slow.action_done)
+      if (done == name)
+        throw InputError(where, "'" + name + "' is the completion of the action '" + action + "': it cannot be set",
+                         {"the run senses it: '" + name + "' follows '" + action + "' after its duration, \"durations\": {\"" +
+                          action + "\": seconds}"});
+    for (const auto& done : model.fast_slow.region_done)
+      if (done == name)
+        throw InputError(where, "'" + name + "' says where the robot is: it cannot be set",
+                         {"the run senses it from the robot's position"});
+  };
+  for (const auto& ev : sc.events) completion(ev.sensor, ev.sensor_where);
+  for (const auto& [name, v] : sc.initial_sensors) completion(name, sc.name_where.at("sensors:" + name));
   if (sc.start_point) {
     const Pose p = *sc.start_point;
     const int r = geo.locate(p);
@@ -195,6 +219,11 @@ Pose check_scenario(Scenario& sc, const ExecutionModel& model, const MapGeometry
     if (double a = std::abs(bg::area(geo.polygon(r))); a > best_area) best = r, best_area = a;
   if (best < 0) throw InputError(sc.start_where, "the region '" + *sc.start_region + "' has no piece in the map");
   return geo.interior_point(best);
+}
+
+void apply_scenario(const Scenario& sc, ExecutionModel& model) {
+  for (const auto& [name, value] : sc.initial_actions) model.initial_actions[name] = value;
+  for (const auto& [name, seconds] : sc.action_seconds) model.fast_slow.action_seconds[name] = seconds;
 }
 
 Pose check_scenario(Scenario& sc, const ExecutionModel& model, const MapGeometry& geo) {

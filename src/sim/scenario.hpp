@@ -58,6 +58,8 @@ struct Scenario {
   SourceLocation start_where;         // of `start` (the whole file when absent)
   std::map<std::string, bool> initial_actions;
   std::map<std::string, bool> initial_sensors;
+  // Fast-slow (`fastslow: True`): how long each action takes to complete, in simulated seconds.
+  std::map<std::string, double> action_seconds;
   std::map<std::string, SourceLocation> name_where;  // where each action/sensor name above is written
   std::vector<SensorEvent> events;
 };
@@ -74,6 +76,9 @@ Pose check_scenario(Scenario& scenario, const ExecutionModel& model, const MapGe
                     const std::vector<Place>& places);
 // The same with one place per proposition region of the geometry's map.
 Pose check_scenario(Scenario& scenario, const ExecutionModel& model, const MapGeometry& geometry);
+
+// What the scenario sets on a run's model: the initial actions and the actions' durations.
+void apply_scenario(const Scenario& scenario, ExecutionModel& model);
 
 // The scenario as the executor's sensor handler. advance() moves its clock (and sees the robot's
 // region, for region-tied events) before each tick. A region condition holds while the robot is in

@@ -55,7 +55,7 @@ SimulationResult simulate(Strategy& strategy, const ExecutionModel& model_in, co
                           Scenario scenario, const SimulationOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   ExecutionModel model = model_in;
-  for (const auto& [name, value] : scenario.initial_actions) model.initial_actions[name] = value;
+  apply_scenario(scenario, model);
   if (model.region_names.empty())
     for (const auto& r : map.regions) model.region_names.push_back(r.name);
 

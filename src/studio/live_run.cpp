@@ -92,7 +92,7 @@ LiveRun::World::World(std::shared_ptr<const RunPlan> p, const LiveRunOptions& op
   if (options.start_region) setup.start_region = options.start_region, setup.start_point.reset();
   if (options.start_point) setup.start_point = options.start_point, setup.start_region.reset();
   if (!setup.start_region && !setup.start_point) setup.start_region = default_start(*plan, *strategy, places);
-  for (const auto& [name, value] : setup.initial_actions) model.initial_actions[name] = value;
+  sim::apply_scenario(setup, model);
   start = sim::check_scenario(setup, model, geometry, places);
   robot.emplace(geometry, start, setup.speed.value_or(geometry.scale() / 30), 1.0 / kRate);
   if (options.scenario) {

@@ -145,7 +145,7 @@ TEST_F(ExplainCommand, ACompileOptionNotImplementedIsAWarningAtItsLine) {
   text << in.rdbuf();
   std::string spec_text = text.str();
   const std::string options = "CompileOptions:\n";
-  spec_text.insert(spec_text.find(options) + options.size(), "fastslow: True\n");
+  spec_text.insert(spec_text.find(options) + options.size(), "fastslow: maybe\n");
   std::string spec = write("t.spec", spec_text);
   std::string out, err;
   EXPECT_EQ(run({spec, "--no-core"}, out, &err), 1);

@@ -49,7 +49,6 @@ struct Expected {
 
 TEST(OptionWarnings, EachOptionIsWarnedAtItsLine) {
   const std::vector<Expected> cases = {
-      {"fastslow: True", Severity::Warning, "'fastslow: True' is not implemented", "Raman, Piterman and Kress-Gazit"},
       {"synthesizer: jtlv", Severity::Note, "'synthesizer: jtlv' is accepted and not used", "BuDDy"},
       {"symbolic: True", Severity::Note, "'symbolic: True' is accepted and not used", "--symbolic"},
       {"decompse: False", Severity::Warning, "unknown compile option 'decompse' is ignored", "did you mean 'decompose'?"},
@@ -69,18 +68,20 @@ TEST(OptionWarnings, EachOptionIsWarnedAtItsLine) {
   }
 }
 
-// Honoured both: no word about them (the encoding is tested in test_region_coding.cpp, the convex
-// pieces in tests/decompose/test_convex.cpp).
-TEST(OptionWarnings, RegionBitEncodingFalseAndConvexifyTrueAreHonouredInSilence) {
+// Honoured all: no word about them (the encoding is tested in test_region_coding.cpp, the convex
+// pieces in tests/decompose/test_convex.cpp, fast-slow in test_fast_slow.cpp).
+TEST(OptionWarnings, RegionBitEncodingFalseConvexifyAndFastSlowTrueAreHonouredInSilence) {
   TaskDir dir;
-  CompiledTask t = compile_task(task_with(dir, {"use_region_bit_encoding: False", "convexify: True"}));
+  CompiledTask t =
+      compile_task(task_with(dir, {"use_region_bit_encoding: False", "convexify: True", "fastslow: True"}));
   EXPECT_TRUE(t.warnings.empty()) << render(t.warnings.at(0));
   EXPECT_FALSE(t.region_props.empty());
+  EXPECT_TRUE(t.fast_slow.on());
 }
 
 TEST(OptionWarnings, WarningsComeInFileOrder) {
   TaskDir dir;
-  CompiledTask t = compile_task(task_with(dir, {"symbolic: True", "fastslow: True", "synthesizer: jtlv"}));
+  CompiledTask t = compile_task(task_with(dir, {"symbolic: True", "fastslow: maybe", "synthesizer: jtlv"}));
   ASSERT_EQ(t.warnings.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(t.warnings[i].where.line, kParserLine + 1 + static_cast<int>(i));
 }
@@ -95,14 +96,14 @@ TEST(OptionWarnings, AnUnknownParserIsAnErrorAtItsLine) {
 
 TEST(OptionWarnings, CompilePrintsThemAndStillSucceeds) {
   TaskDir dir;
-  std::string spec = task_with(dir, {"fastslow: True"});
+  std::string spec = task_with(dir, {"fastslow: maybe"});
   std::string err;
   EXPECT_EQ(run_compile({spec, "--slugsin", dir.path("out.slugsin")}, &err), 0);
   EXPECT_TRUE(std::filesystem::exists(dir.path("out.slugsin")));
-  EXPECT_NE(err.find(spec + ":" + std::to_string(kParserLine + 1) + ":1: warning: 'fastslow: True' is not implemented"),
+  EXPECT_NE(err.find(spec + ":" + std::to_string(kParserLine + 1) + ":1: warning: 'fastslow: maybe' is not True or False"),
             std::string::npos)
       << err;
-  EXPECT_NE(err.find("    fastslow: True\n    ^~~~~~~~\n"), std::string::npos) << err;  // the caret under the key
+  EXPECT_NE(err.find("    fastslow: maybe\n    ^~~~~~~~\n"), std::string::npos) << err;  // the caret under the key
 }
 
 }  // namespace

@@ -21,3 +21,8 @@ mnemo_test(sim_demonstration_tests
 mnemo_test(sim_locatives_tests
   SOURCES test_locatives.cpp
   DEPS mnemo_exec_task mnemo_ltlmop mnemo_sim mnemo_synth mnemo_io)
+
+# Issue #27 item 4: `fastslow: True`, from the formulas to the simulated run.
+mnemo_test(sim_fast_slow_tests
+  SOURCES test_fast_slow.cpp
+  DEPS mnemo_exec_task mnemo_ltlmop mnemo_sim mnemo_synth mnemo_explicit mnemo_robot)

@@ -17,39 +17,28 @@
 #include "robot/robot_config.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulate.hpp"
+#include "support/shell.hpp"
+#include "support/temp_folder.hpp"
 #include "synth/synthesis.hpp"
 
 namespace mnemo {
 namespace {
 
-// A task over the tutorial's map (hall | kitchen | office in a row), one proposition per region as
-// LTLMoP names them without bits (or on bits), action `light`, sensor `bell`.
-class FastSlowTask {
- public:
-  FastSlowTask() {
-    static int counter = 0;
-    dir_ = std::filesystem::temp_directory_path() /
-           ("mnemo_fastslow_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    std::filesystem::create_directories(dir_);
-    std::filesystem::copy_file(std::string(MNEMO_SOURCE_DIR) + "/examples/tutorial/house.regions", dir_ / "house.regions");
+// Tasks over the tutorial's map (hall | kitchen | office in a row), one proposition per region as
+// LTLMoP names them without bits (or on bits), action `light`, sensor `bell`, in the test's folder.
+class FastSlow : public test_support::TempFolder {
+ protected:
+  void SetUp() override {
+    TempFolder::SetUp();
+    std::filesystem::copy_file(std::string(MNEMO_SOURCE_DIR) + "/examples/tutorial/house.regions", path("house.regions"));
   }
-  ~FastSlowTask() {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
+  english::CompiledTask compile(const std::vector<std::string>& spec, bool bits = false) const {
+    std::string text = "======== SETTINGS ========\n\nActions:\nlight, 1\n\nCompileOptions:\nparser: memory\n";
+    text += std::string("use_region_bit_encoding: ") + (bits ? "True" : "False") + "\ndecompose: False\nfastslow: True\n\n";
+    text += "RegionFile:\nhouse.regions\n\nSensors:\nbell, 1\n\n======== SPECIFICATION ========\n\nSpec:\n";
+    for (const auto& line : spec) text += line + "\n";
+    return english::compile_task(write("task.spec", text));
   }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::vector<std::string>& spec, bool bits = false, bool fast_slow = true) const {
-    std::ofstream out(path("task.spec"));
-    out << "======== SETTINGS ========\n\nActions:\nlight, 1\n\nCompileOptions:\nparser: memory\n"
-        << "use_region_bit_encoding: " << (bits ? "True" : "False") << "\ndecompose: False\nfastslow: "
-        << (fast_slow ? "True" : "False") << "\n\nRegionFile:\nhouse.regions\n\nSensors:\nbell, 1\n\n"
-        << "======== SPECIFICATION ========\n\nSpec:\n";
-    for (const auto& line : spec) out << line << "\n";
-    return path("task.spec");
-  }
-
- private:
-  std::filesystem::path dir_;
 };
 
 // a <-> b on every valuation of their atoms where `context` holds.
@@ -90,9 +79,8 @@ Formula exactly_one(const std::vector<Formula>& props) {
 // The background LTLMoP's specCompiler writes with fastslow and without bits, for regions hall,
 // kitchen, office (hall~kitchen~office) and one action, against what mnemo compiles. LTLMoP's
 // formulas as its fragments write them, in its own names (e.hall_rc, s.hall, e.light_ac).
-TEST(FastSlow, TheFormulasAreLtlmopsForTheSameTask) {
-  FastSlowTask dir;
-  auto task = english::compile_task(dir.write({"Robot starts in hall.", "Repeatedly visit kitchen."}));
+TEST_F(FastSlow, TheFormulasAreLtlmopsForTheSameTask) {
+  auto task = compile({"Robot starts in hall.", "Repeatedly visit kitchen."});
   const Gr1Spec& spec = task.spec;
   HouseVars v(spec);
   const int n = spec.num_vars();
@@ -161,11 +149,10 @@ TEST(FastSlow, TheFormulasAreLtlmopsForTheSameTask) {
 // On bits the completions are LTLMoP's sbitK beside bitK, and a sentence's "stay there" is its
 // createStayFormula with fastslow: next(e.sbitK) <-> next(s.bitK), head for where the robot is. The
 // stay-there conditions of memories are left out: the fast-slow executor loses no memory.
-TEST(FastSlow, OnBitsTheCompletionsAreSbitsAndStayThereHeadsWhereTheRobotIs) {
-  FastSlowTask dir;
-  auto task = english::compile_task(dir.write(
+TEST_F(FastSlow, OnBitsTheCompletionsAreSbitsAndStayThereHeadsWhereTheRobotIs) {
+  auto task = compile(
       {"Robot starts in hall.", "After each time you have sensed bell, go to office.", "If you are sensing bell then stay there."},
-      true));
+      true);
   EXPECT_EQ(task.fast_slow.region_done, (std::vector<std::string>{"sbit0", "sbit1"}));
   HouseVars v(task.spec);
   const Formula stay = f_and(f_iff(v("bit0", true), v("sbit0", true)), f_iff(v("bit1", true), v("sbit1", true)));
@@ -184,7 +171,7 @@ SynthesisResult synthesized(const english::CompiledTask& task) {
   return r;
 }
 
-TEST(FastSlow, TasksAreRealizableWhereTheyShouldBe) {
+TEST_F(FastSlow, TasksAreRealizableWhereTheyShouldBe) {
   struct Case {
     std::vector<std::string> spec;
     bool realizable;
@@ -200,8 +187,7 @@ TEST(FastSlow, TasksAreRealizableWhereTheyShouldBe) {
   };
   for (bool bits : {false, true})
     for (const auto& c : cases) {
-      FastSlowTask dir;
-      auto task = english::compile_task(dir.write(c.spec, bits));
+      auto task = compile(c.spec, bits);
       auto r = synthesized(task);
       EXPECT_EQ(r.realizable, c.realizable) << c.spec[1] << (bits ? " (bits)" : "");
       if (r.realizable && r.controller) {
@@ -228,9 +214,8 @@ int column(const sim::SimulationResult& r, const std::string& name) {
 // An action that takes 2 s: the trace shows the command, then, 2 s later, the completion; the
 // controller keeps the command until it is complete, and the goal that wants the light on is
 // reached only then.
-TEST(FastSlow, AnActionThatTakesTwoSecondsIsCommandedThenCompleted) {
-  FastSlowTask dir;
-  auto task = english::compile_task(dir.write({"Robot starts in hall.", "Infinitely often light.", "Infinitely often not light."}));
+TEST_F(FastSlow, AnActionThatTakesTwoSecondsIsCommandedThenCompleted) {
+  auto task = compile({"Robot starts in hall.", "Infinitely often light.", "Infinitely often not light."});
   auto synth = synthesized(task);
   ASSERT_TRUE(synth.realizable && synth.controller);
   auto r = simulate_task(task, *synth.controller, R"({"duration": 20, "start": {"region": "hall"}, "durations": {"light": 2}})");
@@ -278,10 +263,9 @@ TEST(FastSlow, AnActionThatTakesTwoSecondsIsCommandedThenCompleted) {
 
 // Moves take their time: the robot is only ever sent to where it is or next door, the goal is
 // reached when it is in the office and told to stay, and it keeps patrolling.
-TEST(FastSlow, MovesAreSentOnlyNextDoorAndTheGoalsAreReachedInTheRoom) {
+TEST_F(FastSlow, MovesAreSentOnlyNextDoorAndTheGoalsAreReachedInTheRoom) {
   for (bool bits : {false, true}) {
-    FastSlowTask dir;
-    auto task = english::compile_task(dir.write({"Robot starts in hall.", "Repeatedly visit office.", "Repeatedly visit hall."}, bits));
+    auto task = compile({"Robot starts in hall.", "Repeatedly visit office.", "Repeatedly visit hall."}, bits);
     auto synth = synthesized(task);
     ASSERT_TRUE(synth.realizable && synth.controller);
     auto r = simulate_task(task, *synth.controller, R"({"duration": 60, "start": {"region": "hall"}})");
@@ -309,7 +293,7 @@ TEST(FastSlow, MovesAreSentOnlyNextDoorAndTheGoalsAreReachedInTheRoom) {
 
 // Random small fast-slow tasks over the house: every controller passes the explicit verifier, and
 // a minute of random bells finds no violation and no stuck step.
-TEST(FastSlow, RandomTasksControllersVerifyAndRunClean) {
+TEST_F(FastSlow, RandomTasksControllersVerifyAndRunClean) {
   const std::vector<std::string> pool = {
       "Repeatedly visit kitchen.", "Repeatedly visit office.", "Repeatedly visit hall.",
       "If you are in office then do light.", "Infinitely often light.", "Infinitely often not light.",
@@ -323,8 +307,7 @@ TEST(FastSlow, RandomTasksControllersVerifyAndRunClean) {
     for (const auto& s : pool)
       if (rng() % 3 == 0) spec.push_back(s);
     const bool bits = rng() % 2;
-    FastSlowTask dir;
-    auto task = english::compile_task(dir.write(spec, bits));
+    auto task = compile(spec, bits);
     auto synth = synthesized(task);
     std::string text;
     for (const auto& s : spec) text += s + " ";
@@ -353,9 +336,8 @@ InputError scenario_error(const english::CompiledTask& task, const std::string& 
   return InputError(SourceLocation{}, "none");
 }
 
-TEST(FastSlow, BadDurationsAreLocatedErrors) {
-  FastSlowTask dir;
-  auto task = english::compile_task(dir.write({"Robot starts in hall.", "Infinitely often light."}));
+TEST_F(FastSlow, BadDurationsAreLocatedErrors) {
+  auto task = compile({"Robot starts in hall.", "Infinitely often light."});
   auto negative = scenario_error(task, "{\n  \"durations\": {\"light\": -1}\n}");
   EXPECT_EQ(negative.diagnostic().where.line, 2);
   EXPECT_NE(render(negative.diagnostic()).find("at least 0"), std::string::npos) << render(negative.diagnostic());
@@ -384,10 +366,9 @@ TEST(FastSlow, BadDurationsAreLocatedErrors) {
 
 // The restaurant with `fastslow: True` synthesizes and runs ten simulated minutes without a
 // violation, its goals reached again and again.
-TEST(FastSlow, TheRestaurantSynthesizesAndRuns) {
+TEST_F(FastSlow, TheRestaurantSynthesizesAndRuns) {
   const std::string src = std::string(MNEMO_SOURCE_DIR) + "/examples/restaurant/";
-  FastSlowTask dir;
-  std::filesystem::copy_file(src + "restaurant.regions", dir.path("restaurant.regions"));
+  std::filesystem::copy_file(src + "restaurant.regions", path("restaurant.regions"));
   std::ifstream in(src + "restaurant.spec");
   std::stringstream text;
   text << in.rdbuf();
@@ -395,8 +376,8 @@ TEST(FastSlow, TheRestaurantSynthesizesAndRuns) {
   const std::string options = "CompileOptions:\n";
   ASSERT_NE(spec.find(options), std::string::npos);
   spec.insert(spec.find(options) + options.size(), "fastslow: True\n");
-  std::ofstream(dir.path("restaurant.spec")) << spec;
-  auto task = english::compile_task(dir.path("restaurant.spec"));
+  std::ofstream(path("restaurant.spec")) << spec;
+  auto task = english::compile_task(path("restaurant.spec"));
   ASSERT_TRUE(task.fast_slow.on());
   auto synth = synthesized(task);
   ASSERT_TRUE(synth.realizable && synth.controller);
@@ -412,6 +393,30 @@ TEST(FastSlow, TheRestaurantSynthesizesAndRuns) {
   EXPECT_TRUE(r.violations.empty());
   EXPECT_GT(r.goals.size(), 5u);
   EXPECT_GT(r.memory_changes.size(), 3u);
+}
+
+// The command line: `mnemo synth` writes the fast-slow controller, `mnemo verify` passes it, and
+// `mnemo simulate` runs it with the scenario's durations.
+TEST_F(FastSlow, SynthVerifyAndSimulateOnTheCommandLine) {
+  compile({"Robot starts in hall.", "Infinitely often light.", "Repeatedly visit office.", "Repeatedly visit hall."}, true);
+  const std::string mnemo = MNEMO_BINARY, spec = path("task.spec");
+  int status = -1;
+  std::string out = test_support::shell(mnemo + " synth " + spec + " --aut " + path("c.aut"), &status);
+  ASSERT_EQ(status, 0) << out;
+  out = test_support::shell(mnemo + " verify " + spec + " " + path("c.aut"), &status);
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("VERIFIED"), std::string::npos) << out;
+  write("s.json", R"({"duration": 30, "start": {"region": "hall"}, "durations": {"light": 2}})");
+  out = test_support::shell(mnemo + " simulate " + spec + " --scenario " + path("s.json") + " --out " + path("out"), &status);
+  EXPECT_EQ(status, 0) << out;
+  std::ifstream trace(path("out/trace.jsonl"));
+  std::string line;
+  bool commanded = false, completed = false;
+  while (std::getline(trace, line)) {
+    commanded = commanded || line.find("\"light\":true") != std::string::npos;
+    completed = completed || line.find("\"light_ac\":true") != std::string::npos;
+  }
+  EXPECT_TRUE(commanded && completed);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "english/compile.hpp"
@@ -417,6 +418,37 @@ TEST_F(FastSlow, SynthVerifyAndSimulateOnTheCommandLine) {
     completed = completed || line.find("\"light_ac\":true") != std::string::npos;
   }
   EXPECT_TRUE(commanded && completed);
+}
+
+// `mnemo run` on a robot (the sim transport, through the robot's handlers): ROBOT.json's duration
+// of the light is the time between the command and its completion in the trace.
+TEST_F(FastSlow, RunOnARobotTakesTheDurationFromRobotJson) {
+  compile({"Robot starts in hall.", "Infinitely often light.", "Infinitely often not light."});
+  write("s.json", R"({"duration": 10, "start": {"region": "hall"}})");
+  write("robot.json", "{\"transport\": \"sim\", \"scenario\": \"s.json\", \"time_scale\": 50,\n \"durations\": {\"light\": 1.5}}");
+  int status = -1;
+  const std::string out = test_support::shell(std::string(MNEMO_BINARY) + " run " + path("task.spec") + " --robot " +
+                                                  path("robot.json") + " --out " + path("run"),
+                                              &status);
+  ASSERT_EQ(status, 0) << out;
+  std::ifstream trace(path("run/trace.jsonl"));
+  std::string line;
+  std::vector<std::pair<double, std::pair<bool, bool>>> changes;  // time, (light, light_ac)
+  while (std::getline(trace, line)) {
+    auto row = nlohmann::json::parse(line);
+    const std::pair<bool, bool> now{row["props"]["light"].get<bool>(), row["props"]["light_ac"].get<bool>()};
+    if (changes.empty() || changes.back().second != now) changes.push_back({row["t"].get<double>(), now});
+  }
+  int completions = 0;
+  double commanded = changes.empty() ? 0 : changes[0].first;  // when the command last changed
+  for (std::size_t k = 1; k < changes.size(); ++k) {
+    if (changes[k].second.first != changes[k - 1].second.first) commanded = changes[k].first;
+    if (changes[k].second.second == changes[k - 1].second.second) continue;
+    ++completions;
+    EXPECT_EQ(changes[k].second.second, changes[k].second.first) << "done toward the command at " << changes[k].first;
+    EXPECT_NEAR(changes[k].first - commanded, 1.5, 0.05 + 1e-9) << "completion at " << changes[k].first;
+  }
+  EXPECT_GE(completions, 4);
 }
 
 }  // namespace

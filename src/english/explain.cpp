@@ -76,6 +76,16 @@ std::string explain(const CompiledTask& task) {
     out << "\nmemory propositions:\n";
     for (const auto& m : task.memories) out << "  " << m.name << ": " << memory_words(task, m) << "\n";
   }
+  if (task.fast_slow.on()) {
+    // The sentences above are read on commands and completions (english/fast_slow.hpp).
+    out << "\nfast-slow (" << task.fast_slow.where.file << ":" << task.fast_slow.where.line
+        << "): actions and moves take time; the robot senses their completion:\n";
+    for (const auto& [action, done] : task.fast_slow.action_done) out << "  " << done << ": " << action << " is done\n";
+    out << "  where the robot is:";
+    for (const auto& done : task.fast_slow.region_done) out << " " << done;
+    out << " (beside the region propositions, which say where it heads)\n"
+        << "  a goal holds of the commands and the completions alike; elsewhere a region is where the robot is\n";
+  }
   if (d.piece_count() > 0) {
     out << "\nregions on the map's " << d.piece_count() << " pieces (code and label):\n";
     for (const auto& name : d.names) {

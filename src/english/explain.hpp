@@ -2,7 +2,7 @@
 // of the GR(1) specification, then every memory proposition with what it remembers in English.
 // Formulas are shown over the task's propositions (regions by name, `stay_there` for X bits <-> bits),
 // as the paper writes them, not on the region bits (locatives in words, in brackets); last, each
-// region name with the map pieces it covers.
+// region name with the map pieces it covers; with `fastslow: True`, the completions the robot senses.
 #pragma once
 
 #include <string>

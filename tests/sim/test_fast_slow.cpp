@@ -13,6 +13,8 @@
 #include <set>
 
 #include "english/compile.hpp"
+#include "english/explain.hpp"
+#include "exec/completion.hpp"
 #include "exec/task_model.hpp"
 #include "explicit/explicit.hpp"
 #include "robot/robot_config.hpp"
@@ -24,6 +26,53 @@
 
 namespace mnemo {
 namespace {
+
+// The completions alone: an action's follows its command after the duration, restarting when the
+// command changes back and forth; one the robot reports is read from the robot; where the robot is
+// stays the last region while it is in none.
+struct FixedSensors : SensorHandler {
+  std::map<std::string, bool> values;
+  bool read(const std::string& s) override { return values[s]; }
+};
+struct FixedPose : PoseHandler {
+  int at = 0;
+  Pose pose() const override { return {}; }
+  int region() const override { return at; }
+};
+
+TEST(CompletionSensors, FollowTheCommandAfterTheDurationAndTheRobotWhereItIs) {
+  ExecutionModel m;
+  m.region_props = {"a", "b"};
+  m.region_of_code = {3, 5};
+  m.fast_slow.enabled = true;
+  m.fast_slow.region_done = {"a_rc", "b_rc"};
+  m.fast_slow.action_done = {{"light", "light_ac"}, {"arm", "arm_ac"}};
+  m.fast_slow.action_seconds = {{"light", 2}};
+  m.fast_slow.reported = {"arm_ac"};
+  FixedSensors robot;
+  FixedPose pose;
+  pose.at = 3;
+  CompletionSensors c(robot, pose, m);
+  c.set_time(0);
+  c.commanded("light", true);
+  EXPECT_FALSE(c.read("light_ac"));
+  c.set_time(1.5);
+  c.commanded("light", false);  // back before it was done: nothing pending
+  c.commanded("light", true);   // and on again: the 2 s count from now
+  c.set_time(3.4);
+  EXPECT_FALSE(c.read("light_ac"));
+  c.set_time(3.5);
+  EXPECT_TRUE(c.read("light_ac"));
+  robot.values["arm_ac"] = true;  // the robot says so, whatever was commanded
+  EXPECT_TRUE(c.read("arm_ac"));
+  EXPECT_TRUE(c.read("a_rc"));
+  EXPECT_FALSE(c.read("b_rc"));
+  pose.at = -1;  // on the border: still in a
+  EXPECT_TRUE(c.read("a_rc"));
+  pose.at = 5;
+  EXPECT_TRUE(c.read("b_rc"));
+  EXPECT_FALSE(c.read("a_rc"));
+}
 
 // Tasks over the tutorial's map (hall | kitchen | office in a row), one proposition per region as
 // LTLMoP names them without bits (or on bits), action `light`, sensor `bell`, in the test's folder.
@@ -83,6 +132,9 @@ Formula exactly_one(const std::vector<Formula>& props) {
 TEST_F(FastSlow, TheFormulasAreLtlmopsForTheSameTask) {
   auto task = compile({"Robot starts in hall.", "Repeatedly visit kitchen."});
   const Gr1Spec& spec = task.spec;
+  const std::string words = english::explain(task);
+  EXPECT_NE(words.find("light_ac: light is done"), std::string::npos) << words;
+  EXPECT_NE(words.find("where the robot is: hall_rc kitchen_rc office_rc"), std::string::npos) << words;
   HouseVars v(spec);
   const int n = spec.num_vars();
   const std::vector<std::string> rooms = {"hall", "kitchen", "office"};

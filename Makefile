@@ -38,7 +38,7 @@ sanitize: deps
 	@cmake --build $(SAN_BUILD) -j $(JOBS)
 	@cd $(SAN_BUILD) && ctest --output-on-failure -j $(JOBS) -L sanitize
 
-# The web studio over examples/ (http://127.0.0.1:PORT/, the port printed; Ctrl-C ends it).
+# The web studio over examples/ (open the address it prints, http://127.0.0.1:PORT/?token=...; Ctrl-C ends it).
 studio: build
 	@$(BUILD)/mnemo studio examples
 

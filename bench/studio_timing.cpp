@@ -99,6 +99,7 @@ int main(int argc, char** argv) {
   std::string line;
   for (char c; read(out[0], &c, 1) == 1 && c != '\n';) line += c;
   const auto port = static_cast<unsigned short>(std::stoi(line.substr(line.rfind(':') + 1)));
+  const std::string token = line.substr(line.find("?token=") + 7), host = "127.0.0.1:" + std::to_string(port);
 
   net::io_context io;
   int status_code = 0;
@@ -107,7 +108,8 @@ int main(int argc, char** argv) {
     socket.connect({net::ip::make_address("127.0.0.1"), port});
     auto call = [&](const std::string& target, const std::string& body) {
       http::request<http::string_body> request(http::verb::post, target, 11);
-      request.set(http::field::host, "127.0.0.1");
+      request.set(http::field::host, host);
+      request.set(http::field::authorization, "token " + token);
       request.keep_alive(true);
       request.body() = body;
       request.prepare_payload();
@@ -128,7 +130,7 @@ int main(int argc, char** argv) {
     json run = json::parse(call("/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", text}, {"speed", 1}}.dump()));
     beast::websocket::stream<tcp::socket> ws(io);
     ws.next_layer().connect({net::ip::make_address("127.0.0.1"), port});
-    ws.handshake("127.0.0.1", "/api/runs/" + run["run"].get<std::string>() + "/live");
+    ws.handshake(host, "/api/runs/" + run["run"].get<std::string>() + "/live?token=" + token);
     const double cpu_before = cpu_seconds(pid);
     const auto begin = Clock::now();
     long steps = 0;

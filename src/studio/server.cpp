@@ -13,9 +13,11 @@
 #include <deque>
 #include <optional>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "studio/api_error.hpp"
+#include "studio/request_guard.hpp"
 #include "studio/studio.hpp"
 
 namespace mnemo::studio {
@@ -98,8 +100,8 @@ class LiveSession : public std::enable_shared_from_this<LiveSession> {
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(tcp::socket&& socket, Studio& studio, std::size_t body_limit)
-      : stream_(std::move(socket)), studio_(studio), body_limit_(body_limit) {}
+  HttpSession(tcp::socket&& socket, Studio& studio, const RequestGuard& guard, std::size_t body_limit)
+      : stream_(std::move(socket)), studio_(studio), guard_(guard), body_limit_(body_limit) {}
 
   void start() { net::dispatch(stream_.get_executor(), beast::bind_front_handler(&HttpSession::read, shared_from_this())); }
 
@@ -108,7 +110,33 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     parser_.emplace();
     parser_->body_limit(body_limit_);
     stream_.expires_after(kIdle);
+    http::async_read_header(stream_, buffer_, *parser_, beast::bind_front_handler(&HttpSession::on_header, shared_from_this()));
+  }
+
+  // Who asks is decided from the headers, before the body is read (request_guard.hpp).
+  void on_header(beast::error_code ec, std::size_t bytes) {
+    // A body declared over the limit fails here, with its headers read: who asks comes first.
+    if (ec && ec != http::error::body_limit) return on_read(ec, bytes);
+    const auto& h = parser_->get();
+    auto header = [&](http::field f) { return std::string(h[f]); };
+    GuardVerdict verdict = guard_.check({std::string(h.target()), header(http::field::host), header(http::field::origin),
+                                         header(http::field::authorization), header(http::field::cookie)});
+    if (!verdict.allowed()) return reply_denied(verdict);
+    if (ec) return on_read(ec, bytes);
+    set_cookie_ = std::move(verdict.set_cookie);
     http::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
+  }
+
+  void reply_denied(const GuardVerdict& verdict) {
+    failed_ = true;
+    if (parser_->get().target().starts_with("/api/"))
+      return respond({verdict.status, "application/json", error_json(verdict.message).dump(), {}}, 11, false, false);
+    std::string text = verdict.message;
+    for (auto [from, to] : {std::pair{'&', "&amp;"}, std::pair{'<', "&lt;"}, std::pair{'>', "&gt;"}})
+      for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + 1)) text.replace(at, 1, to);
+    respond({verdict.status, "text/html; charset=utf-8",
+             "<!doctype html><title>mnemo studio</title><h1>mnemo studio: refused</h1><p>" + text + "</p>\n", {}},
+            11, false, false);
   }
 
   void on_read(beast::error_code ec, std::size_t) {
@@ -125,6 +153,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   void upgrade(http::request<http::string_body> request) {
     std::string target(request.target());
+    target = target.substr(0, target.find('?'));  // ?token=
     std::string id;
     const std::string prefix = "/api/runs/", suffix = "/live";
     if (target.starts_with(prefix) && target.ends_with(suffix) && target.size() > prefix.size() + suffix.size())
@@ -149,6 +178,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     response->set(http::field::cache_control, "no-store");
     if (!answer.filename.empty())
       response->set(http::field::content_disposition, "attachment; filename=\"" + answer.filename + "\"");
+    if (!set_cookie_.empty()) response->set(http::field::set_cookie, std::exchange(set_cookie_, {}));
     response->keep_alive(keep_alive);
     response->body() = std::move(answer.body);
     response->prepare_payload();
@@ -194,7 +224,9 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   beast::tcp_stream stream_;
   Studio& studio_;
+  const RequestGuard& guard_;
   std::size_t body_limit_;
+  std::string set_cookie_;
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
   std::shared_ptr<http::response<http::string_body>> response_;
@@ -211,7 +243,7 @@ struct Server::Impl {
   void accept() {
     acceptor.async_accept(net::make_strand(io), [this](beast::error_code ec, tcp::socket socket) {
       if (ec == net::error::operation_aborted || !acceptor.is_open()) return;
-      if (!ec) std::make_shared<HttpSession>(std::move(socket), studio, options.body_limit)->start();
+      if (!ec) std::make_shared<HttpSession>(std::move(socket), studio, *guard, options.body_limit)->start();
       accept();
     });
   }
@@ -222,6 +254,7 @@ struct Server::Impl {
   tcp::acceptor acceptor;
   net::signal_set signals;
   std::atomic<bool> stopping{false};
+  std::optional<RequestGuard> guard;  // once the port is known
 };
 
 Server::Server(Studio& studio, const ServerOptions& options) : impl_(std::make_unique<Impl>(studio, options)) {
@@ -231,6 +264,7 @@ Server::Server(Studio& studio, const ServerOptions& options) : impl_(std::make_u
   a.set_option(net::socket_base::reuse_address(true));
   a.bind(endpoint);
   a.listen(net::socket_base::max_listen_connections);
+  impl_->guard.emplace(GuardOptions{options.token, options.host, port()});
   if (options.stop_on_signals) {
     impl_->signals.add(SIGINT);
     impl_->signals.add(SIGTERM);

@@ -5,7 +5,9 @@
 // run's synthesis) never holds the others; synthesis itself happens in child processes. Each
 // connection is a strand. Bodies over `body_limit` are answered 413 (the rest of the upload is read
 // and dropped for a few seconds so that the client sees the answer), malformed HTTP 400, idle
-// connections time out after 60 s. stop() is safe from any thread and from a signal_set.
+// connections time out after 60 s. Every request passes studio/request_guard.hpp's checks (Host,
+// Origin, the secret) on its headers, before its body is read. stop() is safe from any thread and
+// from a signal_set.
 #pragma once
 
 #include <cstddef>
@@ -21,6 +23,9 @@ struct ServerOptions {
   unsigned short port = 0;  // 0: the system chooses
   int threads = 4;
   std::size_t body_limit = std::size_t{4} << 20;
+  // The secret every request must carry (studio/request_guard.hpp); "" asks none (--no-token).
+  // Host and Origin are checked either way.
+  std::string token;
   // SIGINT and SIGTERM stop the server, from its construction on (before anyone is told the
   // address, so that a signal sent as soon as the address is known is never missed).
   bool stop_on_signals = false;

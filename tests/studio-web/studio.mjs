@@ -34,7 +34,8 @@ export function tempExamples() {
 const withTimeout = (promise, ms, what) => Promise.race([promise,
   new Promise((_, no) => setTimeout(() => no(new Error(`${what}: no answer in ${ms} ms`)), ms).unref())]);
 
-// Starts `mnemo studio FOLDER --port 0`; resolves to {url, stop, output}.
+// Starts `mnemo studio FOLDER --port 0`; resolves to {url, token, origin, stop, output}: `url` is the
+// whole printed address, with its `?token=` (the page keeps the secret as a cookie once opened there).
 export async function startStudio(folder) {
   const child = spawn(mnemo, ['studio', folder, '--port', '0'], { stdio: ['ignore', 'pipe', 'pipe'] });
   let output = '';
@@ -57,17 +58,19 @@ export async function startStudio(folder) {
     await gone;
     clearTimeout(t);
   };
-  return { url, stop, output: () => output };
+  const u = new URL(url);
+  return { url, token: u.searchParams.get('token'), origin: u.origin, stop, output: () => output };
 }
 
-export async function launchBrowser() {
+// `args`: more of chromium's switches (the guard test maps a name to 127.0.0.1).
+export async function launchBrowser(args = []) {
   const { chromium } = require('playwright-core');
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'mnemo-chromium-'));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: chromiumPath,
     headless: true,
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-           '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+           '--disable-background-networking', '--disable-component-update', '--disable-sync', ...args],
     viewport: { width: 1600, height: 1000 },
     acceptDownloads: true,
   });

@@ -6,6 +6,7 @@ mnemo_test(test_studio_compile SOURCES test_studio_compile.cpp DEPS ${studio_tes
 mnemo_test(test_studio_jobs SOURCES test_studio_jobs.cpp DEPS ${studio_test_deps})
 mnemo_test(test_studio_live SOURCES test_studio_live.cpp DEPS ${studio_test_deps})
 mnemo_test(test_studio_cli SOURCES test_studio_cli.cpp DEPS ${studio_test_deps})
+mnemo_test(test_studio_guard SOURCES test_studio_guard.cpp DEPS ${studio_test_deps})
 # Live runs on a robot: the stand-in rosbridge robot of tests/robot (a real server on 127.0.0.1).
 mnemo_test(test_studio_robot SOURCES test_studio_robot.cpp DEPS ${studio_test_deps} mnemo_stand_in)
 mnemo_test(test_manual_sensors SOURCES test_manual_sensors.cpp DEPS mnemo_sim)

@@ -77,6 +77,11 @@ inline void set_timeouts(tcp::socket& socket, int seconds) {
   setsockopt(socket.native_handle(), SOL_SOCKET, SO_SNDTIMEO, &tv, sizeof tv);
 }
 
+// The secret of the in-process studios (mnemo studio makes a new one at each start).
+inline const std::string kTestToken = "0123456789abcdef0123456789abcdef0123456789abcdef";
+
+inline std::string host_of(unsigned short port) { return "127.0.0.1:" + std::to_string(port); }
+
 struct Reply {
   int status = 0;
   std::string body;
@@ -93,7 +98,9 @@ class StudioFixture : public ::testing::Test {
     options.web_dir = folder_.outside() / "no-web";
     options.limits.seconds = 120;
     studio_ = std::make_unique<studio::Studio>(options);
-    server_ = std::make_unique<studio::Server>(*studio_, studio::ServerOptions{});
+    studio::ServerOptions server_options;
+    server_options.token = kTestToken;
+    server_ = std::make_unique<studio::Server>(*studio_, server_options);
     thread_ = std::thread([this] { server_->run(); });
   }
   void TearDown() override {
@@ -116,7 +123,8 @@ class StudioFixture : public ::testing::Test {
   Reply call(const std::string& method, const std::string& target, const std::string& body = "") {
     tcp::socket socket = connect();
     http::request<http::string_body> request(http::string_to_verb(method), target, 11);
-    request.set(http::field::host, "127.0.0.1");
+    request.set(http::field::host, host_of(port()));
+    request.set(http::field::authorization, "token " + kTestToken);
     request.set(http::field::content_type, "application/json");
     request.body() = body;
     request.prepare_payload();
@@ -154,11 +162,14 @@ class StudioFixture : public ::testing::Test {
 // The live run's WebSocket, read with a deadline.
 class LiveClient {
  public:
-  LiveClient(unsigned short port, const std::string& run) : ws_(io_) {
+  LiveClient(unsigned short port, const std::string& run, const std::string& token = kTestToken) : ws_(io_) {
     tcp::socket& socket = ws_.next_layer();
     socket.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
     set_timeouts(socket, 10);
-    ws_.handshake("127.0.0.1", "/api/runs/" + run + "/live");
+    ws_.set_option(beast::websocket::stream_base::decorator([token](beast::websocket::request_type& r) {
+      r.set(http::field::authorization, "token " + token);
+    }));
+    ws_.handshake(host_of(port), "/api/runs/" + run + "/live");
   }
   ~LiveClient() {
     beast::error_code ignored;

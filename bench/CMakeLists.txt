@@ -9,3 +9,8 @@ add_executable(mnemo-mission-bench mission_patterns.cpp)
 target_link_libraries(mnemo-mission-bench PRIVATE mnemo_english mnemo_synth benchmark::benchmark)
 target_include_directories(mnemo-mission-bench PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(mnemo-mission-bench PRIVATE MNEMO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Issue #31: `mnemo explain --fix` on the corpus and the examples, and with each assumption deleted.
+add_executable(mnemo-repair-bench repair_bench.cpp)
+target_link_libraries(mnemo-repair-bench PRIVATE mnemo_repair fmt::fmt)
+target_include_directories(mnemo-repair-bench PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests/analysis)
+target_compile_definitions(mnemo-repair-bench PRIVATE MNEMO_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MNEMO_SHARED_DIR="${MNEMO_SHARED_DIR}")

@@ -6,6 +6,7 @@
 #include <set>
 #include <tuple>
 
+#include "analysis/checks/game_support.hpp"
 #include "analysis/game_checks.hpp"
 #include "synth/gr1_fixpoint.hpp"
 
@@ -132,6 +133,18 @@ class Miner {
     restore();
     return ok;
   }
+  // Well separated with the set added (the robot cannot force the environment out of its assumptions
+  // from an initial or a reachable state), as analysis/checks/well_separation.hpp decides it; not
+  // asked where the task already was not (repair.hpp then checks the added sentences are not to blame).
+  bool separated_with(const std::vector<MinedAssumption>& set) {
+    if (!options_.well_separated) return true;
+    impose(set);
+    const bdd init = g_.env_init & g_.sys_init;
+    const bdd lost = !env_winning(g_);
+    const bool ok = init == bddfalse || ((init & lost) == bddfalse && (reachable_states(g_) & lost) == bddfalse);
+    restore();
+    return ok;
+  }
   double forbidden(const std::vector<MinedAssumption>& set) const {
     if (all_moves_ <= 0) return 0;
     bdd allowed = base_trans_;
@@ -181,7 +194,7 @@ class Miner {
         b.when.push_back(c);
         if ((clause_and(b.when)) == bddfalse) continue;
         const double f = forbidden(with(b));
-        if (f >= best_forbidden || !may_help(b) || !realizable_with(with(b))) continue;
+        if (f >= best_forbidden || !may_help(b) || !realizable_with(with(b)) || !separated_with(with(b))) continue;
         best = b;
         best_forbidden = f;
         if (out_of_time()) break;
@@ -206,12 +219,14 @@ class Miner {
   std::vector<MinedRepair> singles(const std::vector<MinedAssumption>& fixed) {
     std::vector<MinedRepair> out;
     std::vector<std::vector<MinedRepair>> found;  // groups: a sentence, then its weakest form
+    std::size_t groups[2] = {0, 0};  // safeties, livenesses found
     for (const MinedAssumption& a : candidates()) {
       if (out_of_time()) break;
-      if (!may_help(a)) continue;
+      std::size_t& count = groups[a.liveness ? 1 : 0];
+      if (count >= (a.liveness ? options_.max_livenesses : options_.max_repairs) || !may_help(a)) continue;
       std::vector<MinedAssumption> set = fixed;
       set.push_back(a);
-      if (!realizable_with(set)) continue;
+      if (!realizable_with(set) || !separated_with(set)) continue;
       // The sentence with one condition (or none, where no condition can be added), then its weakest
       // form right after it.
       const std::vector<MinedAssumption> chain = narrowed(a, fixed);
@@ -227,8 +242,10 @@ class Miner {
         });
         if (!seen) group.push_back({form, forbidden(form)});
       }
-      if (!group.empty()) found.push_back(std::move(group));
-      if (found.size() >= options_.max_repairs) break;
+      if (!group.empty()) {
+        found.push_back(std::move(group));
+        ++count;
+      }
     }
     // Safeties before livenesses, then the weakest first (a sentence and its weakest form together).
     std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) {

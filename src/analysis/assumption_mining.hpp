@@ -17,7 +17,8 @@
 // inputs), so the assumption forbids as little as it can; its form with one condition (the easiest to
 // read; none where no condition can be added) comes first, its weakest form right after it. When no single assumption helps, the one
 // that most grows the system's winning region is taken and a second one looked for (greedy), and a
-// set is kept only if each of its assumptions is needed. The search has a time bound; what it
+// set is kept only if each of its assumptions is needed. A candidate that lets the robot force the
+// environment out of its assumptions (not well separated) is no repair and is passed over. The search has a time bound; what it
 // returns is what it decided, never a guess.
 #pragma once
 
@@ -54,7 +55,9 @@ struct MinedRepair {
 };
 
 struct MiningOptions {
-  std::size_t max_repairs = 4;
+  std::size_t max_repairs = 2;     // safety sentences (each with its weakest form)
+  std::size_t max_livenesses = 2;  // liveness sentences
+  bool well_separated = true;      // keep only candidates that leave the task well separated
   int max_conditions = 3;    // conditions one safety may be narrowed to
   int max_assumptions = 2;   // assumptions one repair may add (the greedy rounds)
   double seconds = 30;       // the time bound of the whole search

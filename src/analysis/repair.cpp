@@ -113,13 +113,14 @@ RepairReport find_repairs(const Problem& problem, const Explanation& e, const st
   {
     SentenceGame game(problem);
     was_well_separated = well_separated(game);
+    MiningOptions mining = options.mining;
+    mining.well_separated = was_well_separated;
     if (!report.assumptions_cannot_help)
-      mined = mine_assumptions(game, e.counterstrategy ? &*e.counterstrategy : nullptr, options.mining);
+      mined = mine_assumptions(game, e.counterstrategy ? &*e.counterstrategy : nullptr, mining);
   }
   report.games = mined.games;
   report.mining_timed_out = mined.timed_out;
   for (const MinedRepair& m : mined.repairs) {
-    if (report.repairs.size() >= options.max_repairs) break;
     Repair r;
     r.assumptions = m.assumptions;
     r.forbidden = m.forbidden;
@@ -164,7 +165,7 @@ std::string repairs_text(const Problem& p, const RepairReport& report) {
     out += std::string("  ") + std::to_string(++k) + ". ";
     if (r.kind == Repair::Kind::Assumption) {
       const bool live = std::all_of(r.assumptions.begin(), r.assumptions.end(), [](const auto& a) { return a.liveness; });
-      out += std::string("assume of the environment") + (live ? "" : std::string(" (it forbids ") + percent(r.forbidden) + " of its moves)") + ":\n";
+      out += std::string("assume of the environment") + (live ? std::string(" (a liveness)") : std::string(" (it forbids ") + percent(r.forbidden) + " of its moves)") + ":\n";
       for (std::size_t i = 0; i < r.sentences.size(); ++i)
         out += std::string("       ") + p.file + std::string(":") + std::to_string(r.lines[i]) + std::string(": ") + r.sentences[i] + "\n";
     } else {

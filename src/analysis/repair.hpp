@@ -48,7 +48,7 @@ struct Repair {
 };
 
 struct RepairOptions {
-  std::size_t max_repairs = 3;
+  std::size_t max_repairs = 3;  // weakenings shown (the assumptions: MiningOptions)
   MiningOptions mining;
 };
 

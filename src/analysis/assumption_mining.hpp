@@ -17,7 +17,10 @@
 // inputs), so the assumption forbids as little as it can; its form with one condition (the easiest to
 // read; none where no condition can be added) comes first, its weakest form right after it. When no single assumption helps, the one
 // that most grows the system's winning region is taken and a second one looked for (greedy), and a
-// set is kept only if each of its assumptions is needed. A candidate that lets the robot force the
+// set is kept only if each of its assumptions is needed. (slugs' --computeWeakenedSafetyAssumptions
+// goes the other way, from a realizable specification: it abstracts variables out of rho_e and
+// drops CNF clauses while it stays realizable; here the narrowing adds conditions, the dual of its
+// dropping literals, to a candidate that already makes the task realizable.) A candidate that lets the robot force the
 // environment out of its assumptions (not well separated) is no repair and is passed over. The search has a time bound; what it
 // returns is what it decided, never a guess.
 #pragma once

@@ -19,8 +19,8 @@ long job_number(const std::string& id) {
 
 }  // namespace
 
-std::string JobTable::start(english::CompiledTask task, std::string spec_text) {
-  auto job = std::make_shared<ChildJob>(synthesis_work(std::move(task), false, false, kMaxLiveController, std::move(spec_text)),
+std::string JobTable::start(english::CompiledTask task, std::optional<RepairRequest> repair) {
+  auto job = std::make_shared<ChildJob>(synthesis_work(std::move(task), false, false, kMaxLiveController, std::move(repair)),
                                         limits_);
   std::lock_guard lock(mutex_);
   long n = next_++;

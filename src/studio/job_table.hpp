@@ -8,10 +8,12 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "english/compile.hpp"
 #include "studio/child_job.hpp"
+#include "studio/synthesis_job.hpp"
 
 namespace mnemo::studio {
 
@@ -20,8 +22,8 @@ class JobTable {
   static constexpr std::size_t kKept = 64;
 
   explicit JobTable(ChildLimits limits) : limits_(limits) {}
-  // spec_text: the task's text as edited, for the repairs of an unrealizable result.
-  std::string start(english::CompiledTask task, std::string spec_text = {});
+  // With the text as edited, an unrealizable result lists its repairs.
+  std::string start(english::CompiledTask task, std::optional<RepairRequest> repair = std::nullopt);
   // {"job", "state", "result"?, "error"?}; ApiError 404 for an unknown id.
   nlohmann::json status(const std::string& id) const;
   nlohmann::json cancel(const std::string& id);

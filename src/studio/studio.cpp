@@ -204,7 +204,7 @@ HttpAnswer Studio::route(const std::string& method, const std::string& path,
   if (is("POST", "/api/synthesize")) {
     TaskRequest request = task_request(parse_body(body));
     english::CompiledTask task = compile_request(folder_, request);
-    return json_answer({{"job", jobs_.start(std::move(task), std::move(request.text))}});
+    return json_answer({{"job", jobs_.start(std::move(task), RepairRequest{std::move(request.text), request.stay_there})}});
   }
   if (path.starts_with("/api/jobs/")) {
     std::string id = path.substr(10);

@@ -39,11 +39,14 @@ json explanation_fields(const analysis::Problem& problem, const analysis::Explan
 
 // The repairs of an unrealizable task, each with the whole repaired text for the page's editor.
 json repairs_field(const english::CompiledTask& task, analysis::Problem problem, const analysis::Explanation& e,
-                   const std::string& text) {
+                   const RepairRequest& request) {
   problem.file = task.file.path;
+  const std::string& text = request.text;
+  english::CompileOptions options;
+  options.stay_there = request.stay_there;
   const analysis::RereadTask reread = [&](const std::string& edited) {
     return analysis::problem_from_task(
-        english::compile_spec(ltlmop::parse_spec_file(edited, task.file.path), task.decomposition.original));
+        english::compile_spec(ltlmop::parse_spec_file(edited, task.file.path), task.decomposition.original, options));
   };
   const analysis::RepairReport report = analysis::find_repairs(problem, e, text, reread);
   json j = analysis::repairs_json(problem, report);
@@ -56,8 +59,8 @@ json repairs_field(const english::CompiledTask& task, analysis::Problem problem,
 }  // namespace
 
 std::function<std::string()> synthesis_work(english::CompiledTask task, bool with_controller, bool symbolic,
-                                            std::size_t max_controller, std::string spec_text) {
-  return [task = std::move(task), with_controller, symbolic, max_controller, spec_text = std::move(spec_text)]() -> std::string {
+                                            std::size_t max_controller, std::optional<RepairRequest> repair) {
+  return [task = std::move(task), with_controller, symbolic, max_controller, repair = std::move(repair)]() -> std::string {
     auto begin = std::chrono::steady_clock::now();
     RunSynthesis run = synthesize_for_run(task.spec, {InitSemantics::Robotics, symbolic, max_controller});
     SynthesisResult& r = run.result;
@@ -76,7 +79,7 @@ std::function<std::string()> synthesis_work(english::CompiledTask task, bool wit
       analysis::Problem problem = analysis::problem_from_task(task);
       analysis::Explanation e = analysis::explain(problem);
       result.update(explanation_fields(problem, e));
-      if (!spec_text.empty()) result["repair"] = repairs_field(task, problem, e, spec_text);
+      if (repair) result["repair"] = repairs_field(task, problem, e, *repair);
     }
     std::string text = result.dump();
     std::string out = std::to_string(text.size()) + "\n" + text;

@@ -24,12 +24,18 @@ namespace mnemo::studio {
 constexpr std::size_t kMaxLiveController = 5'000'000;
 
 // The work to run in a child (studio/child_job.hpp).
-// `max_controller` is the bound past which the controller is symbolic. With the task's text as
-// edited, an unrealizable answer lists the repairs `mnemo explain --fix` finds (analysis/repair.hpp),
-// checked on the edited text read back with the task's own map.
+// The task's text as edited and how it was compiled, for the repairs of an unrealizable answer.
+struct RepairRequest {
+  std::string text;
+  bool stay_there = true;
+};
+
+// `max_controller` is the bound past which the controller is symbolic. With a RepairRequest, an
+// unrealizable answer lists the repairs `mnemo explain --fix` finds (analysis/repair.hpp), checked
+// on the edited text read back with the task's own map.
 std::function<std::string()> synthesis_work(english::CompiledTask task, bool with_controller, bool symbolic = false,
                                             std::size_t max_controller = kMaxLiveController,
-                                            std::string spec_text = {});
+                                            std::optional<RepairRequest> repair = std::nullopt);
 
 struct SynthesisAnswer {
   // {"realizable", "states", "transitions", "seconds", "cause", "cause_id", "core": [{"line",

@@ -3,6 +3,8 @@
 //     assumption or a weaker one, in English, at the line it was deleted from.
 //   - Every repair shown passes its checks again, recomputed here from the repaired text.
 //   - A task whose robot contradicts itself gets no assumption, and says so.
+//   - On each case of LTLMoP's unsynth_simple.spec: what is shown passes its checks again, and the
+//     cases whose robot contradicts itself are said to be beyond any assumption.
 //   - The sentences of each language read back as the assumption that was mined.
 //   - On small random .slugsin specifications, every repair's checks (realizable, well separated,
 //     each added assumption needed) recomputed by the explicit engine, without BDDs.
@@ -23,6 +25,7 @@
 #include "io/slugsin.hpp"
 #include "io/text_file.hpp"
 #include "support/temp_folder.hpp"
+#include "unsynth_cases.hpp"
 
 namespace mnemo::analysis {
 namespace {
@@ -145,6 +148,39 @@ TEST_F(Repairs, TheRobotContradictingItselfGetsNoAssumption) {
     EXPECT_NE(repaired_text(text, r).find("# " + r.sentences.front()), std::string::npos);
   }
   EXPECT_NE(words.find("weaken your goals"), std::string::npos) << words;
+}
+
+TEST_F(Repairs, LtlmopsUnsynthCasesGetOnlyRepairsThatHold) {
+  const std::string original = std::string(MNEMO_SHARED_DIR) + "/corpus/ltlmop/unsynth/unsynth_simple.spec";
+  if (!std::filesystem::exists(original)) GTEST_SKIP() << "no shared corpus at " << original;
+  int unrealizable = 0, repaired = 0, beyond = 0;
+  std::filesystem::create_directories(path("cases"));
+  for (const auto& c : testing::cut_unsynth_cases(original, path("cases"))) {
+    SCOPED_TRACE(c.name);
+    const Problem p = load_problem(c.path);
+    const std::string text = read_text_file(c.path);
+    const Explanation e = explain(p);
+    const RepairReport report = find_repairs(p, e, text, reread_as_file(p));
+    if (!report.attempted) continue;
+    ++unrealizable;
+    repaired += !report.repairs.empty();
+    const Cause cause = e.classification.cause;
+    const bool conflict = cause == Cause::SysInitUnsat || cause == Cause::SysSafetyUnsat ||
+                          cause == Cause::SysSafetyUnsatLater || cause == Cause::SysInitVsSafety ||
+                          cause == Cause::SysLivenessUnsat;
+    EXPECT_EQ(report.assumptions_cannot_help, conflict) << cause_id(cause);
+    beyond += report.assumptions_cannot_help;
+    for (const Repair& r : report.repairs) {
+      EXPECT_TRUE(r.checked.ok());
+      EXPECT_EQ(r.kind == Repair::Kind::Weakening, report.assumptions_cannot_help || report.repairs.front().kind == Repair::Kind::Weakening);
+      expect_checks_hold(repaired_text(text, r), p, r.kind == Repair::Kind::Assumption ? r.lines : std::vector<int>{});
+    }
+  }
+  std::cout << unrealizable << " unrealizable cases, " << repaired << " repaired, " << beyond
+            << " beyond any assumption\n";
+  EXPECT_GT(unrealizable, 4);
+  EXPECT_GT(repaired, 4);
+  EXPECT_GT(beyond, 1);
 }
 
 // The specification without the requirements written on `line`.

@@ -17,6 +17,9 @@ struct ControllerState {
   std::vector<bool> valuation;  // indexed like Controller::variables
   std::string rank;             // slugs: the goal index ("0"); JTLV counterstrategies: "(i,j)"
   std::vector<int> successors;  // indices into Controller::states
+  // The environment liveness (index) this state's moves wait for on some input (c-steps of
+  // strategy_step.hpp), -1 when none does or it is not known (a controller read from a file).
+  int waits_for = -1;
 };
 
 struct Controller {

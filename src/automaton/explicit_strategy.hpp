@@ -17,6 +17,7 @@ class ExplicitStrategy : public Strategy {
   std::size_t num_inputs() const override { return controller_.num_inputs; }
   const std::vector<bool>& valuation(int state) const override;
   std::string rank(int state) const override;
+  int waits_for(int state) const override { return controller_.states.at(static_cast<std::size_t>(state)).waits_for; }
   std::optional<int> start(const std::vector<std::pair<int, bool>>& fixed,
                            const std::vector<int>& prefer_false) override;
   std::vector<int> moves(int state, const std::vector<bool>& inputs) override;

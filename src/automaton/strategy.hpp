@@ -67,6 +67,10 @@ class Strategy {
     return {};
   }
 
+  // The environment liveness (its index) the state waits for: its move on some input waited for
+  // it (strategy_step.hpp's c-step), -1 when none did or the controller does not say.
+  virtual int waits_for(int /*state*/) const { return -1; }
+
   // "explicit" or "symbolic", for messages and traces.
   virtual const char* kind() const = 0;
 };

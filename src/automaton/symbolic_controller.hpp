@@ -22,6 +22,7 @@ struct SymbolicNode {
 struct SymbolicGoal {
   std::vector<std::uint32_t> y;               // y[r] = Y_j^r, y[0] = false
   std::vector<std::vector<std::uint32_t>> x;  // x[r][i] = X_{j,r,i}, r < y.size() - 1
+  std::vector<char> forced;                   // eager: layer r is an attractor step (never waits)
 };
 
 // An environment safety requirement, where it came from, and its BDD (over current and primed).
@@ -36,6 +37,7 @@ struct SymbolicController {
   std::vector<std::string> variables;  // inputs first, then outputs
   std::size_t num_inputs = 0;
   bool robotics = false;               // the initial-state semantics: robotics, else standard
+  bool eager = false;                  // the eager strategy (synth/eager_layers.hpp), else standard
   std::vector<int> order;              // propositions from the top level of the diagrams down
   std::vector<SymbolicNode> nodes;
   std::uint32_t z = 0, env_init = 1, sys_init = 1;

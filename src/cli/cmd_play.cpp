@@ -26,6 +26,7 @@ struct PlayArgs {
   std::uint64_t seed = 1;
   std::size_t max_steps = 200;
   bool symbolic = false;
+  StrategyKind strategy = StrategyKind::Eager;
 };
 
 int run_play(const PlayArgs& args) {
@@ -44,6 +45,7 @@ int run_play(const PlayArgs& args) {
   RunnableOptions options;
   options.semantics = problem.semantics;
   options.symbolic = args.symbolic;
+  options.strategy = args.strategy;
   RunnableController controller = runnable_controller(problem.spec, options);
   if (!controller.note.empty()) std::cerr << "mnemo: " << controller.note << "\n";
   if (controller.strategy) {
@@ -68,6 +70,7 @@ Command add_play_command(CLI::App& parent) {
   app->add_option("--script", args->script, "read the moves from this file instead of standard input");
   app->add_option("--seed", args->seed, "seed of the 'random' move; default 1");
   app->add_option("--max-steps", args->max_steps, "stop after this many moves; default 200")->check(CLI::PositiveNumber);
+  add_strategy_option(app, args->strategy);
   app->add_flag("--symbolic", args->symbolic, "play against the symbolic controller even when the explicit one fits");
   add_semantics_option(app, args->semantics);
   return {app, [args] { return run_play(*args); }};

@@ -39,6 +39,7 @@ struct RunArgs {
   std::string spec, robot, out = "out/run";
   std::optional<double> duration, time_scale;
   bool no_stay_there = false, symbolic = false;
+  StrategyKind strategy = StrategyKind::Eager;
   std::string on_violation = "stop";
 };
 
@@ -100,6 +101,7 @@ int run_run(const RunArgs& args) {
 
   RunnableOptions controller_options;
   controller_options.symbolic = args.symbolic;
+  controller_options.strategy = args.strategy;
   RunnableController controller = runnable_controller(task.spec, controller_options);
   if (!controller.strategy) {
     std::cout << "RESULT: unrealizable\n";
@@ -165,6 +167,7 @@ Command add_run_command(CLI::App& parent) {
   app->add_flag("--no-stay-there", args->no_stay_there,
                 "leave out the stay-there conditions, to show how memory is forgotten during motion");
   app->add_flag("--symbolic", args->symbolic, "run a symbolic controller (each move computed when needed)");
+  add_strategy_option(app, args->strategy);
   app->add_option("--time-scale", args->time_scale, "run time per wall second (for a simulator or a stand-in robot)")
       ->check(CLI::PositiveNumber);
   app->add_option("--on-violation", args->on_violation,

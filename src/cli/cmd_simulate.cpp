@@ -35,6 +35,7 @@ struct SimulateArgs {
   bool no_stay_there = false;
   bool realtime = false;
   bool symbolic = false;
+  StrategyKind strategy = StrategyKind::Eager;
   std::size_t max_controller_size = SynthesisOptions{}.max_controller_size;
 };
 
@@ -67,6 +68,7 @@ int run_simulate(const SimulateArgs& args) {
   RunnableOptions runnable;
   runnable.semantics = InitSemantics::Robotics;
   runnable.symbolic = args.symbolic;
+  runnable.strategy = args.strategy;
   runnable.max_controller_size = args.max_controller_size;
   RunnableController controller = runnable_controller(task.spec, runnable);
   if (!controller.strategy) {
@@ -109,6 +111,7 @@ Command add_simulate_command(CLI::App& parent) {
   app->add_flag("--realtime", args->realtime, "run at the speed of the wall clock, for watching");
   app->add_flag("--symbolic", args->symbolic,
                 "run the symbolic controller (moves computed as they are needed) instead of the explicit one");
+  add_strategy_option(app, args->strategy);
   app->add_option("--max-controller-size", args->max_controller_size,
                   "past this many explicit states and transitions, run the symbolic controller instead; default " +
                       std::to_string(args->max_controller_size))

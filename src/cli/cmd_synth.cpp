@@ -34,6 +34,7 @@ struct SynthArgs {
   bool realizability_only = false;
   bool stats = false;
   int jobs = 1;
+  StrategyKind strategy = StrategyKind::Eager;
   std::size_t max_controller_size = SynthesisOptions{}.max_controller_size;
 };
 
@@ -61,6 +62,7 @@ int run_synth(const SynthArgs& args) {
   options.extract_controller = want_controller;
   options.symbolic_controller = want_symbolic;
   options.max_controller_size = args.max_controller_size;
+  options.strategy = args.strategy;
   PortfolioOptions portfolio;
   portfolio.configurations = portfolio_configurations(options, args.jobs);
   start = Clock::now();
@@ -176,6 +178,7 @@ Command add_synth_command(CLI::App& parent) {
                   "stop extraction past this many states and transitions together (exit 4); default " +
                       std::to_string(args->max_controller_size))
       ->check(CLI::PositiveNumber);
+  add_strategy_option(app, args->strategy);
   app->add_flag("--stats", args->stats, "print times per phase and the engine's figures on stderr, one 'stat NAME VALUE' a line");
   return {app, [args] { return run_synth(*args); }};
 }

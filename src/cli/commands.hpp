@@ -7,10 +7,12 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 
 #include "gr1/spec.hpp"
+#include "synth/strategy_kind.hpp"
 
 namespace mnemo::cli {
 
@@ -43,6 +45,17 @@ inline InitSemantics chosen_semantics(const std::string& value, InitSemantics fo
   if (value == "standard") return InitSemantics::Standard;
   if (value == "robotics") return InitSemantics::Robotics;
   return format_default;
+}
+
+// `--strategy eager|standard` (synth/strategy_kind.hpp), for every command that extracts a controller.
+inline CLI::Option* add_strategy_option(CLI::App* app, StrategyKind& value) {
+  return app
+      ->add_option("--strategy", value,
+                   "how the controller moves, same verdict either way: 'eager' (default: forced progress first, "
+                   "waits for the environment only where it must, and then where its help suffices) or "
+                   "'standard' (the textbook GR(1) strategy, slugs' default; docs/strategies.md)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, StrategyKind>{{"eager", StrategyKind::Eager},
+                                                                              {"standard", StrategyKind::Standard}}));
 }
 
 }  // namespace mnemo::cli

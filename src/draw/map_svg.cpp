@@ -133,26 +133,32 @@ void draw_pieces(Svg& svg, const View& v, const decompose::Decomposition& d) {
   }
 }
 
-std::string render(const ltlmop::RegionMap& map, const decompose::Decomposition* dec, const sim::SimulationResult& result) {
+// The view of a map and of the runs' poses: map units to picture, the map's box with margins.
+struct Frame {
+  View v;
+  double map_w = 0, map_h = 0;
+};
+
+Frame frame_of(const ltlmop::RegionMap& map, const std::vector<const sim::SimulationResult*>& runs) {
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (const auto& r : map.regions)
     for (const auto& p : r.outline) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-  for (const auto& row : result.trace)
-    x0 = std::min(x0, row.pose.x), y0 = std::min(y0, row.pose.y), x1 = std::max(x1, row.pose.x), y1 = std::max(y1, row.pose.y);
+  for (const sim::SimulationResult* result : runs)
+    for (const auto& row : result->trace)
+      x0 = std::min(x0, row.pose.x), y0 = std::min(y0, row.pose.y), x1 = std::max(x1, row.pose.x), y1 = std::max(y1, row.pose.y);
   if (!(x1 > x0)) x0 = 0, x1 = 1;
   if (!(y1 > y0)) y0 = 0, y1 = 1;
-  View v{x0, y0, kSize / std::max(x1 - x0, y1 - y0)};
-  const double map_w = (x1 - x0) * v.s + 2 * kMargin, map_h = (y1 - y0) * v.s + 2 * kMargin;
-  const auto events = memory_events(result);
-  const std::size_t listed = std::min(events.size(), kLettered);
-  const double legend_lines = static_cast<double>(listed) + 3 + (dec ? 1 : 0);
-  const double height = map_h + kLegendLine * legend_lines;
-  Svg svg(std::max(map_w, 520.0), height);
+  Frame f{View{x0, y0, kSize / std::max(x1 - x0, y1 - y0)}};
+  f.map_w = (x1 - x0) * f.v.s + 2 * kMargin, f.map_h = (y1 - y0) * f.v.s + 2 * kMargin;
+  return f;
+}
+
+// The regions in the file's colours, obstacles hatched, the pieces of a decomposition, the names.
+void draw_regions(Svg& svg, const View& v, const ltlmop::RegionMap& map, const decompose::Decomposition* dec) {
   svg.raw(
       "<defs><pattern id=\"hatch\" width=\"8\" height=\"8\" patternUnits=\"userSpaceOnUse\" "
       "patternTransform=\"rotate(45)\"><rect width=\"8\" height=\"8\" fill=\"#777\"/>"
       "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"8\" stroke=\"#333\" stroke-width=\"3\"/></pattern></defs>");
-
   sim::MapGeometry geo(map);
   for (std::size_t i = 0; i < map.regions.size(); ++i) {
     const auto& r = map.regions[i];
@@ -172,6 +178,25 @@ std::string render(const ltlmop::RegionMap& map, const decompose::Decomposition*
     svg.text(v.X(c.x), v.Y(c.y) - 12, map.regions[static_cast<std::size_t>(r)].name,
              "font-size=\"13\" text-anchor=\"middle\" fill=\"#222\" fill-opacity=\"0.8\"");
   }
+}
+
+std::string polyline(const View& v, const std::vector<Pose>& pts, double dx = 0, double dy = 0) {
+  std::string d;
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    d += fmt::format("{}{} {} ", k == 0 ? "M" : "L", num(v.X(pts[k].x) + dx), num(v.Y(pts[k].y) + dy));
+  return d;
+}
+
+std::string render(const ltlmop::RegionMap& map, const decompose::Decomposition* dec, const sim::SimulationResult& result) {
+  const Frame frame = frame_of(map, {&result});
+  const View& v = frame.v;
+  const double map_w = frame.map_w, map_h = frame.map_h;
+  const auto events = memory_events(result);
+  const std::size_t listed = std::min(events.size(), kLettered);
+  const double legend_lines = static_cast<double>(listed) + 3 + (dec ? 1 : 0);
+  const double height = map_h + kLegendLine * legend_lines;
+  Svg svg(std::max(map_w, 520.0), height);
+  draw_regions(svg, v, map, dec);
 
   // The trajectory, one piece per interval between memory events.
   std::vector<std::vector<Pose>> pieces(1);
@@ -188,9 +213,7 @@ std::string render(const ltlmop::RegionMap& map, const decompose::Decomposition*
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     auto pts = simplify(pieces[i]);
     if (pts.size() < 2) continue;
-    std::string d;
-    for (std::size_t k = 0; k < pts.size(); ++k) d += fmt::format("{}{} {} ", k == 0 ? "M" : "L", num(v.X(pts[k].x)), num(v.Y(pts[k].y)));
-    svg.raw(fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2.4\" stroke-linejoin=\"round\"{}/>", d,
+    svg.raw(fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2.4\" stroke-linejoin=\"round\"{}/>", polyline(v, pts),
                         kPalette[i % std::size(kPalette)], i % 2 == 1 ? " stroke-dasharray=\"7 5\"" : ""));
   }
   if (!result.trace.empty()) {
@@ -253,6 +276,33 @@ std::string map_svg(const ltlmop::RegionMap& map, const sim::SimulationResult& r
 
 std::string map_svg(const decompose::Decomposition& d, const sim::SimulationResult& result) {
   return render(d.original, &d, result);
+}
+
+std::string paths_svg(const ltlmop::RegionMap& map, const std::vector<LabelledRun>& runs) {
+  std::vector<const sim::SimulationResult*> results;
+  for (const LabelledRun& r : runs) results.push_back(r.result);
+  const Frame frame = frame_of(map, results);
+  Svg svg(std::max(frame.map_w, 520.0), frame.map_h + kLegendLine * (static_cast<double>(runs.size()) + 1));
+  draw_regions(svg, frame.v, map, nullptr);
+  const char* const colours[] = {"#c0392b", "#1f5fbf", "#1e8449", "#8e44ad"};
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    std::vector<Pose> poses;
+    for (const auto& row : runs[i].result->trace) poses.push_back(row.pose);
+    const auto pts = simplify(poses);
+    // Side by side where the paths share a corridor: each a few pixels off the centre line.
+    const double off = (static_cast<double>(i) - static_cast<double>(runs.size() - 1) / 2) * 5;
+    const char* colour = colours[i % std::size(colours)];
+    if (pts.size() >= 2)
+      svg.raw(fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2.4\" stroke-linejoin=\"round\"{}/>",
+                          polyline(frame.v, pts, off, off), colour, i % 2 == 1 ? " stroke-dasharray=\"7 5\"" : ""));
+    if (!pts.empty())
+      svg.raw(fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"6\" fill=\"{}\"/>", num(frame.v.X(pts.back().x) + off),
+                          num(frame.v.Y(pts.back().y) + off), colour));
+    svg.text(kMargin, frame.map_h + kLegendLine * (static_cast<double>(i) + 0.5),
+             fmt::format("{} line, dot where it ended: {}", i % 2 == 1 ? "dashed" : "solid", runs[i].label),
+             fmt::format("font-size=\"12\" fill=\"{}\"", colour));
+  }
+  return svg.str();
 }
 
 }  // namespace mnemo::draw

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "decompose/decomposition.hpp"
 #include "ltlmop/region_map.hpp"
@@ -20,5 +21,13 @@ std::string map_svg(const ltlmop::RegionMap& map, const sim::SimulationResult& r
 // is large enough), each locative's area (near / within / between: the union of its pieces)
 // outlined in purple with its text, then the trajectory and the events as above.
 std::string map_svg(const decompose::Decomposition& d, const sim::SimulationResult& result);
+
+// Several runs over one map (no pieces), each path in its own colour, a dot where it ended, and a
+// legend line per run: the picture of docs/strategies.md (the standard and the eager strategy).
+struct LabelledRun {
+  std::string label;
+  const sim::SimulationResult* result = nullptr;
+};
+std::string paths_svg(const ltlmop::RegionMap& map, const std::vector<LabelledRun>& runs);
 
 }  // namespace mnemo::draw

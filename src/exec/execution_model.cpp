@@ -73,7 +73,8 @@ ResolvedModel::ResolvedModel(const ExecutionModel& model, const std::vector<std:
       region_bits(columns_of(model.region_bits, columns, "region bit")),
       region_props(columns_of(model.region_props, columns, "region proposition")),
       region_of_code(model.region_of_code), region_names(model.region_names), fast_slow(model.fast_slow.enabled),
-      region_done(columns_of(model.fast_slow.region_done, columns, "region completion")) {
+      region_done(columns_of(model.fast_slow.region_done, columns, "region completion")),
+      keep_started_moves(model.keep_started_moves) {
   for (const auto& [name, value] : model.initial_actions) {
     auto col = column_of(columns, name);
     if (!col) throw std::invalid_argument("the controller has no column for the initial action '" + name + "'");

@@ -46,6 +46,9 @@ struct ExecutionModel {
   std::map<std::string, bool> initial_actions;
   std::vector<std::string> region_names;  // by RegionMap index, for messages
   FastSlowModel fast_slow;
+  // A started move is kept when new readings still allow a move with the same outputs (the
+  // executor's re-choice during motion, exec/executor.hpp); false: LTLMoP's rule, always choose again.
+  bool keep_started_moves = true;
 };
 
 // The proposition regions of a map (not the boundary, not obstacles), in file order: region code i
@@ -69,6 +72,7 @@ struct ResolvedModel {
   std::vector<std::string> region_names;
   bool fast_slow = false;
   std::vector<int> region_done;  // fast-slow: the completion columns beside region_bits / region_props
+  bool keep_started_moves = true;
 
   // Throws std::invalid_argument when a named column is missing or an input is not a sensor.
   ResolvedModel(const ExecutionModel& model, const std::vector<std::string>& columns, std::size_t num_inputs);

@@ -61,8 +61,9 @@ TickReport Executor::tick() {
     const int pending = next_ >= 0 && next_ != current_ && !arrived_ ? next_ : -1;
     last_candidates_ = cands;
     if (cands.size() > 1) std::erase(cands, current_);
-    next_ = cands.front();
-    report.rechose = pending >= 0 && next_ != pending;
+    const int kept = pending >= 0 && model_.keep_started_moves ? same_outputs(cands, pending) : -1;
+    next_ = kept >= 0 ? kept : cands.front();
+    report.rechose = pending >= 0 && kept < 0 && next_ != pending;
     next_region_ = model_.region(valuation(next_));
     arrived_ = false;
     report.chose = true;
@@ -75,6 +76,16 @@ TickReport Executor::tick() {
     commit();
   }
   return report;
+}
+
+int Executor::same_outputs(const std::vector<int>& cands, int pending) const {
+  const auto& want = valuation(pending);
+  const auto from = static_cast<std::ptrdiff_t>(strategy_.num_inputs());
+  for (int c : cands) {
+    const auto& v = valuation(c);
+    if (std::equal(v.begin() + from, v.end(), want.begin() + from, want.end())) return c;
+  }
+  return -1;
 }
 
 void Executor::halt() {

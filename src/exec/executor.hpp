@@ -19,6 +19,12 @@
 // executor choose again from the old state: the memory the first choice would have set is lost.
 // This is Problem 2 of Raman, Xu and Kress-Gazit, "Avoiding Forgetfulness" (IROS 2012), Sec. III,
 // and the executor reproduces it on purpose: the cure belongs in the specification (stay there).
+// One refinement of step 3 (ExecutionModel::keep_started_moves, on unless `--strategy standard`):
+// when the readings change during a motion and some new candidate has exactly the outputs of the
+// choice being executed (same target region, actions and memory), that candidate is taken and the
+// motion goes on: the move did not depend on the input that changed (a short pulse that ended), so
+// the robot does not turn back. Where no candidate has them, the safety demands another move, and
+// the executor chooses again as LTLMoP does.
 //
 // A fast-slow controller (`fastslow: True`, ExecutionModel::fast_slow) is run by other rules, its
 // own tick (exec/fast_slow_tick.cpp): its commands take time and their completions are inputs, so a
@@ -76,6 +82,8 @@ class Executor {
   TickReport tick_fast_slow();  // exec/fast_slow_tick.cpp
   void read_sensors();
   std::vector<int> candidates() const;
+  // The first of `cands` whose outputs equal those of `pending`, or -1.
+  int same_outputs(const std::vector<int>& cands, int pending) const;
   void commit();
 
   const std::vector<bool>& valuation(int state) const { return strategy_.valuation(state); }

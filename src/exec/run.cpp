@@ -21,6 +21,10 @@ Run::Run(Strategy& strategy, const ExecutionModel& model, RobotHandlers handlers
   actuators_.completions = completions_.get();
   if (spec) monitor_.emplace(*spec, strategy);
   goal_active_.assign(num_goals(), false);
+  if (spec)
+    for (const Requirement& r : (*spec)[Part::EnvLiveness])
+      env_liveness_.push_back(to_infix(r.formula, spec->names()) +
+                              (r.where.line > 0 ? " (line " + std::to_string(r.where.line) + ")" : std::string()));
 }
 
 void Run::note_changes(int from, int to, double time, RunEvents& events) {
@@ -85,6 +89,12 @@ RunStep Run::tick(double time) {
   row.target_region = exec_.target_region();
   row.values = strategy_.valuation(row.state);
   for (int s : cols.sensors) row.values[static_cast<std::size_t>(s)] = exec_.readings()[static_cast<std::size_t>(s)];
+  const int waits = strategy_.waits_for(row.state);
+  if (waits >= 0 && !step.tick.stuck && (row.target_region < 0 || row.target_region == row.region)) {
+    const auto i = static_cast<std::size_t>(waits);
+    row.waiting = "waiting for " + (i < env_liveness_.size() ? env_liveness_[i] : "environment liveness " + std::to_string(i)) +
+                  " in " + cols.region_name(row.region);
+  }
   return step;
 }
 

@@ -62,6 +62,9 @@ struct TraceRow {
   int chosen = -1;         // the successor being executed toward (-1: none)
   int target_region = -1;
   std::vector<bool> values;
+  // Where the robot stands still in a state that waits for an environment liveness (the strategy's
+  // c-step, automaton/strategy.hpp waits_for): "waiting for call (line 24) in pharmacy"; else "".
+  std::string waiting;
 };
 
 struct RunStep {
@@ -117,6 +120,7 @@ class Run {
   std::optional<RuntimeMonitor> monitor_;
   std::vector<bool> goal_active_;
   bool stuck_ = false;
+  std::vector<std::string> env_liveness_;  // "call (line 24)", by index; empty without a spec
 };
 
 // Receives a run's steps, in order.

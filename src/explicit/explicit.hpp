@@ -9,6 +9,7 @@
 
 #include <random>
 #include <string>
+#include <vector>
 
 #include "automaton/controller.hpp"
 #include "gr1/spec.hpp"
@@ -26,6 +27,16 @@ struct ExplicitVerdicts {
   bool robotics = false;
 };
 ExplicitVerdicts explicit_verdicts(const Gr1Spec& spec);
+
+// For every system liveness j, the forced distance of each state (index: bit k is variable k) to
+// its goal: the least k such that the system can force, within k steps and whatever the
+// environment does, a transition satisfying J^s_j into the winning region (staying in it), without
+// any environment liveness; -1 where it cannot. What an eager strategy must never wait at.
+struct ForcedProgress {
+  std::vector<char> winning;              // Z, by state
+  std::vector<std::vector<int>> distance;  // [j][state]
+};
+ForcedProgress explicit_forced_progress(const Gr1Spec& spec);
 
 struct VerifyResult {
   bool ok = true;

@@ -146,6 +146,31 @@ ExplicitVerdicts explicit_verdicts(const Gr1Spec& spec) {
   return r;
 }
 
+ForcedProgress explicit_forced_progress(const Gr1Spec& spec) {
+  if (spec.num_vars() > 12)
+    throw std::invalid_argument("the explicit oracle enumerates 4^n state pairs: at most 12 variables");
+  check_parts(spec);
+  const ExplicitGame g = build_game(spec);
+  ForcedProgress out;
+  out.winning = winning_states(g);
+  const StateSet& z = out.winning;
+  for (const std::vector<char>& goal : g.sys_live) {
+    // Attractor steps within Z: distance k+1 where cpre reaches the goal or distance <= k.
+    std::vector<int> distance(g.size, -1);
+    for (int k = 1;; ++k) {
+      const StateSet reach = cpre(g, [&](std::size_t v, std::size_t w) {
+        return (goal[v * g.size + w] && z[w]) || (distance[w] >= 0 && distance[w] < k);
+      });
+      bool grew = false;
+      for (std::size_t s = 0; s < g.size; ++s)
+        if (reach[s] && z[s] && distance[s] < 0) distance[s] = k, grew = true;
+      if (!grew) break;
+    }
+    out.distance.push_back(std::move(distance));
+  }
+  return out;
+}
+
 bool explicit_realizable(const Gr1Spec& spec, InitSemantics semantics) {
   const ExplicitVerdicts r = explicit_verdicts(spec);
   return semantics == InitSemantics::Standard ? r.standard : r.robotics;

@@ -29,13 +29,18 @@ std::uint64_t checksum(std::string_view bytes) {
 
 nlohmann::ordered_json header_of(const SymbolicController& c) {
   nlohmann::ordered_json goals = nlohmann::ordered_json::array();
-  for (const SymbolicGoal& g : c.goals) goals.push_back({{"y", g.y}, {"x", g.x}});
+  for (const SymbolicGoal& g : c.goals) {
+    nlohmann::ordered_json goal = {{"y", g.y}, {"x", g.x}};
+    if (!g.forced.empty()) goal["forced"] = std::vector<int>(g.forced.begin(), g.forced.end());
+    goals.push_back(goal);
+  }
   nlohmann::ordered_json assumptions = nlohmann::ordered_json::array();
   for (const SymbolicAssumption& a : c.assumptions)
     assumptions.push_back({{"root", a.root}, {"file", a.file}, {"line", a.line}, {"column", a.column}, {"text", a.text}});
   return {{"variables", c.variables},
           {"inputs", c.num_inputs},
           {"semantics", c.robotics ? "robotics" : "standard"},
+          {"strategy", c.eager ? "eager" : "standard"},
           {"order", c.order},
           {"nodes", c.nodes.size()},
           {"z", c.z},
@@ -121,6 +126,11 @@ class Parser {
     if (semantics != "robotics" && semantics != "standard")
       fail(2, 1, "unknown semantics '" + semantics + "'", {"expected 'standard' or 'robotics'"});
     c.robotics = semantics == "robotics";
+    // Files written before the eager strategy have no "strategy": theirs is the standard one.
+    const std::string strategy = h.value("strategy", std::string("standard"));
+    if (strategy != "eager" && strategy != "standard")
+      fail(2, 1, "unknown strategy '" + strategy + "'", {"expected 'eager' or 'standard'"});
+    c.eager = strategy == "eager";
     c.order = h.at("order").get<std::vector<int>>();
     declared_nodes_ = h.at("nodes").get<std::size_t>();
     c.z = h.at("z").get<std::uint32_t>();
@@ -134,6 +144,8 @@ class Parser {
       SymbolicGoal goal;
       goal.y = ids(g.at("y"));
       goal.x = g.at("x").get<std::vector<std::vector<std::uint32_t>>>();
+      if (g.contains("forced"))
+        for (int f : g.at("forced").get<std::vector<int>>()) goal.forced.push_back(f != 0 ? 1 : 0);
       c.goals.push_back(std::move(goal));
     }
     for (const auto& a : h.at("assumptions"))
@@ -154,6 +166,7 @@ class Parser {
     for (const SymbolicGoal& g : c.goals) {
       if (g.y.empty() || g.x.size() != g.y.size() - 1)
         fail(2, 1, "a goal strategy's layers do not fit (x needs one layer fewer than y, y at least one)");
+      if (!g.forced.empty() && g.forced.size() != g.x.size()) fail(2, 1, "a goal strategy's 'forced' has not one entry per layer");
       for (const auto& layer : g.x)
         if (layer.size() != c.env_liveness.size()) fail(2, 1, "a goal strategy's layer has not one set per environment liveness");
     }

@@ -78,6 +78,7 @@ std::string trace_line(const TraceRow& row, const std::vector<std::string>& colu
                {"chosen", row.chosen},
                {"target", region_json(map, row.target_region)},
                {"props", props}};
+  if (!row.waiting.empty()) line["waiting"] = row.waiting;
   return line.dump() + '\n';
 }
 

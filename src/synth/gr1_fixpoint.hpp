@@ -25,6 +25,9 @@ namespace mnemo {
 struct GoalStrategy {
   std::vector<bdd> y;               // y[r] = Y_j^r, y[0] = false; the last is the goal's whole Y_j
   std::vector<std::vector<bdd>> x;  // x[r][i] = X_{j,r,i}, for r < y.size() - 1
+  // Eager layers (eager_layers.hpp): forced[r] when layer r is an attractor step, whose states
+  // never wait; empty for the standard layers.
+  std::vector<char> forced;
 };
 
 struct WinningRegion {

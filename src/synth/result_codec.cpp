@@ -81,6 +81,7 @@ void put_controller(Writer& w, const Controller& c) {
       w.put(byte);
     }
     w.put_string(s.rank);
+    w.put<std::int32_t>(s.waits_for);
     w.put<std::uint64_t>(s.successors.size());
     for (int t : s.successors) w.put<std::int32_t>(t);
   }
@@ -104,6 +105,7 @@ Controller get_controller(Reader& r) {
       for (std::size_t b = 0; b < 8 && k + b < bits; ++b) s.valuation[k + b] = (byte >> b) & 1u;
     }
     s.rank = r.get_string();
+    s.waits_for = r.get<std::int32_t>();
     s.successors.resize(r.count(sizeof(std::int32_t)));
     for (int& t : s.successors) t = r.get<std::int32_t>();
   }
@@ -126,6 +128,7 @@ void put_symbolic(Writer& w, const SymbolicController& c) {
   for (const std::string& v : c.variables) w.put_string(v);
   w.put<std::uint64_t>(c.num_inputs);
   w.put<std::uint8_t>(c.robotics ? 1 : 0);
+  w.put<std::uint8_t>(c.eager ? 1 : 0);
   w.put<std::uint64_t>(c.order.size());
   for (int p : c.order) w.put<std::int32_t>(p);
   w.put<std::uint64_t>(c.nodes.size());
@@ -143,6 +146,8 @@ void put_symbolic(Writer& w, const SymbolicController& c) {
     put_ids(w, g.y);
     w.put<std::uint64_t>(g.x.size());
     for (const auto& layer : g.x) put_ids(w, layer);
+    w.put<std::uint64_t>(g.forced.size());
+    for (char f : g.forced) w.put<std::uint8_t>(static_cast<std::uint8_t>(f));
   }
   w.put<std::uint64_t>(c.assumptions.size());
   for (const SymbolicAssumption& a : c.assumptions) {
@@ -160,6 +165,7 @@ SymbolicController get_symbolic(Reader& r) {
   for (std::string& v : c.variables) v = r.get_string();
   c.num_inputs = static_cast<std::size_t>(r.get<std::uint64_t>());
   c.robotics = r.get<std::uint8_t>() == 1;
+  c.eager = r.get<std::uint8_t>() == 1;
   c.order.resize(r.count(sizeof(std::int32_t)));
   for (int& p : c.order) p = r.get<std::int32_t>();
   c.nodes.resize(r.count(3 * sizeof(std::uint32_t)));
@@ -172,11 +178,13 @@ SymbolicController get_symbolic(Reader& r) {
   c.env_init = r.get<std::uint32_t>();
   c.sys_init = r.get<std::uint32_t>();
   for (auto* ids : {&c.env_trans, &c.sys_trans, &c.env_liveness, &c.sys_liveness}) *ids = get_ids(r);
-  c.goals.resize(r.count(2 * sizeof(std::uint64_t)));
+  c.goals.resize(r.count(3 * sizeof(std::uint64_t)));
   for (SymbolicGoal& g : c.goals) {
     g.y = get_ids(r);
     g.x.resize(r.count(sizeof(std::uint64_t)));
     for (auto& layer : g.x) layer = get_ids(r);
+    g.forced.resize(r.count(sizeof(std::uint8_t)));
+    for (char& f : g.forced) f = static_cast<char>(r.get<std::uint8_t>());
   }
   c.assumptions.resize(r.count(sizeof(std::uint32_t) + 2 * sizeof(std::uint64_t) + 2 * sizeof(std::int32_t)));
   for (SymbolicAssumption& a : c.assumptions) {

@@ -8,6 +8,7 @@ RunSynthesis synthesize_for_run(const Gr1Spec& spec, const RunSynthesisOptions& 
   synthesis.max_controller_size = options.max_controller_size;
   synthesis.extract_controller = !options.symbolic;
   synthesis.symbolic_controller = options.symbolic;
+  synthesis.strategy = options.strategy;
   RunSynthesis out;
   try {
     out.result = synthesize(spec, synthesis);

@@ -16,6 +16,7 @@ struct RunSynthesisOptions {
   InitSemantics semantics = InitSemantics::Robotics;
   bool symbolic = false;  // a symbolic controller even when the explicit one would fit
   std::size_t max_controller_size = 100'000'000;
+  StrategyKind strategy = StrategyKind::Eager;
 };
 
 struct RunSynthesis {

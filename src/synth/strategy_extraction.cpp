@@ -104,8 +104,8 @@ class Extractor {
   using Key = typename Keys::Key;
 
  public:
-  Extractor(const SymbolicGame& game, const WinningRegion& region, std::size_t max_size)
-      : game_(game), region_(region), max_size_(max_size) {
+  Extractor(const SymbolicGame& game, const WinningRegion& region, std::size_t max_size, bool stay)
+      : game_(game), region_(region), stay_(stay), max_size_(max_size) {
     const Gr1Spec& spec = game.spec;
     for (int k : spec.inputs()) inputs_.push_back(BddManager::unprimed(k));
     for (int k : spec.outputs()) {
@@ -144,6 +144,7 @@ class Extractor {
       const Valuation v = unpack(valuations_[s]);
       st.valuation.assign(v.begin(), v.end());
       st.rank = std::to_string(goal_of_[s]);
+      st.waits_for = waits_for_[s];
       st.successors = std::move(successors_[s]);
     }
     return c;
@@ -183,6 +184,7 @@ class Extractor {
       check_size(1, 0);
       valuations_.push_back(v);
       goal_of_.push_back(goal);
+      waits_for_.push_back(-1);
       successors_.emplace_back();
     }
     return it->second;
@@ -197,30 +199,42 @@ class Extractor {
 
     // What the state's options read of it; states that agree on these have the same successors.
     const bdd here = cube_of(all_, v);
-    const std::array<bdd, 4> local{game_.sys_trans_at(here), bdd_restrict(game_.sys_liveness[j], here),
-                                   bdd_restrict(not_env_liveness_[i], here), game_.env_trans_at(here)};
-    const OptionsKey key{j, r, i, local[0].id(), local[1].id(), local[2].id(), local[3].id()};
+    const std::array<bdd, 5> local{game_.sys_trans_at(here), bdd_restrict(game_.sys_liveness[j], here),
+                                   bdd_restrict(not_env_liveness_[i], here), game_.env_trans_at(here),
+                                   stay_ ? next_outputs_cube(v) : bddtrue};
+    const OptionsKey key{j, r, i, local[0].id(), local[1].id(), local[2].id(), local[3].id(), local[4].id()};
     auto known = successors_by_options_.find(key);
     if (known != successors_by_options_.end()) {
       ++classes_reused_;
-      check_size(0, known->second.size());
-      successors_[id] = known->second;
+      check_size(0, known->second.successors.size());
+      successors_[id] = known->second.successors;
+      waits_for_[id] = known->second.waits_for;
       return;
     }
     // The successors' state numbers are the same for every state with these options (j is in the
     // key): found once, copied after, so that most edges cost no lookup.
     const std::size_t next_goal = (j + 1) % region_.goals.size();
-    std::vector<int> successors;
-    const std::vector<Step> steps = steps_of(local, next_y_[j][r], next_x_[j][r][i]);
+    Successors successors;
+    bool waits = false;
+    const std::vector<Step> steps = steps_of(local, next_y_[j][r], next_x_[j][r][i], waits);
     check_size(0, steps.size());
-    for (const Step& step : steps) successors.push_back(state_of(step.next, step.reaches_goal ? next_goal : j));
+    for (const Step& step : steps) successors.successors.push_back(state_of(step.next, step.reaches_goal ? next_goal : j));
+    successors.waits_for = waits && waiting_layer(region_.goals[j], r) ? static_cast<int>(i) : -1;
+    waits_for_[id] = successors.waits_for;
     // Where states rarely share their options (every variable matters, as on grids), the pinned
     // BDDs would only fill the node table, and with it cause collections and reorderings.
     if (successors_by_options_.size() < kClassesOnTrial || classes_reused_ >= successors_by_options_.size()) {
       pinned_.insert(pinned_.end(), local.begin(), local.end());
       successors_by_options_.emplace(key, successors);
     }
-    successors_[id] = std::move(successors);
+    successors_[id] = std::move(successors.successors);
+  }
+
+  // The primed outputs of valuation v, as a cube: the c-step that keeps them (strategy_step.hpp).
+  bdd next_outputs_cube(const Valuation& v) const {
+    bdd c = bddtrue;
+    for (std::size_t k = 0; k < outputs_.size(); ++k) c &= literal(next_outputs_[k], v[inputs_.size() + k]);
+    return c;
   }
 
   static constexpr std::size_t kClassesOnTrial = 1000;
@@ -240,11 +254,12 @@ class Extractor {
   // J^s_j, !J^e_i and rho_e restricted to it. All next inputs at once: the relation over (x', y') of
   // the first possible option, made a function of x' by taking each output 0 where some completion
   // allows it, in declared order.
-  std::vector<Step> steps_of(const std::array<bdd, 4>& local, const bdd& next_lower,
-                             const bdd& next_same) const {
-    const auto& [moves, goal_here, unfair_here, env_here] = local;
-    const CanonicalChoice c = canonical_choice({moves, goal_here, unfair_here, env_here}, {next_z_, next_lower, next_same},
-                                               game_.next_outputs, next_outputs_);
+  std::vector<Step> steps_of(const std::array<bdd, 5>& local, const bdd& next_lower, const bdd& next_same,
+                             bool& waits) const {
+    const auto& [moves, goal_here, unfair_here, env_here, stay] = local;
+    const CanonicalChoice c = canonical_choice({moves, goal_here, unfair_here, env_here},
+                                               {next_z_, next_lower, next_same, stay}, game_.next_outputs, next_outputs_);
+    waits = c.waits != bddfalse;
     const bdd& choice = c.choice;
     const bdd& goal_possible = c.goal_possible;
     std::vector<Key> next = next_states(choice);
@@ -294,6 +309,7 @@ class Extractor {
 
   const SymbolicGame& game_;
   const WinningRegion& region_;
+  const bool stay_;
   std::vector<int> inputs_, outputs_, next_outputs_, all_;  // BuDDy variables, in declared order
   bdd next_z_;
   std::vector<bdd> not_env_liveness_;
@@ -302,13 +318,18 @@ class Extractor {
   // The states found so far, in BFS order, and the index from (valuation, goal) to state.
   std::vector<Key> valuations_;
   std::vector<std::size_t> goal_of_;
+  std::vector<int> waits_for_;
   std::vector<std::vector<int>> successors_;
   std::vector<int> initial_;
   std::vector<std::unordered_map<Key, int>> by_goal_;
   // Successors by (j, r, i) and the node numbers of the restricted relations, which stay
   // referenced in pinned_: node numbers are canonical and survive reordering.
-  using OptionsKey = std::tuple<std::size_t, std::size_t, std::size_t, BDD, BDD, BDD, BDD>;
-  std::map<OptionsKey, std::vector<int>> successors_by_options_;
+  using OptionsKey = std::tuple<std::size_t, std::size_t, std::size_t, BDD, BDD, BDD, BDD, BDD>;
+  struct Successors {
+    std::vector<int> successors;
+    int waits_for = -1;
+  };
+  std::map<OptionsKey, Successors> successors_by_options_;
   std::vector<bdd> pinned_;
   std::size_t classes_reused_ = 0;
   const std::size_t max_size_;
@@ -326,10 +347,11 @@ ControllerTooLarge::ControllerTooLarge(std::size_t bound_, std::size_t states_, 
       transitions(transitions_) {}
 
 Controller extract_controller(const SymbolicGame& game, const WinningRegion& region, InitSemantics semantics,
-                              std::size_t max_size) {
+                              std::size_t max_size, StrategyKind strategy) {
+  const bool stay = strategy == StrategyKind::Eager;
   if (static_cast<std::size_t>(game.spec.num_vars()) <= WordKeys::max_props)
-    return Extractor<WordKeys>(game, region, max_size).run(semantics);
-  return Extractor<ByteKeys>(game, region, max_size).run(semantics);
+    return Extractor<WordKeys>(game, region, max_size, stay).run(semantics);
+  return Extractor<ByteKeys>(game, region, max_size, stay).run(semantics);
 }
 
 }  // namespace mnemo

@@ -10,6 +10,8 @@
 //   c. rho_s & !J^e_i & X_{j,r,i}'  -> goal j, same rank
 // and among its outputs the least (each output 0 where possible, in declared order). Every part of
 // the choice is pointwise in x': restricting the options to one x' first gives that x''s move.
+// The eager strategy (eager_layers.hpp) waits in place: a c-step keeps the state's own outputs
+// (the robot stays where it is, its actions as they are) where that is one of its moves.
 #pragma once
 
 #include <cstddef>
@@ -25,6 +27,10 @@ namespace mnemo {
 struct StrategyCell {
   std::size_t r = 0, i = 0;
 };
+
+// Whether the states of rank r of goal strategy g may wait for an environment liveness (a standard
+// layer, or an eager waiting round); an eager forced layer never does.
+inline bool waiting_layer(const GoalStrategy& g, std::size_t r) { return g.forced.empty() || !g.forced[r]; }
 
 // The cell of a state of goal strategy `g`; holds(b) says whether the state is in the set b.
 // Throws std::logic_error when the state is outside Y_j (not a state of this goal's strategy).
@@ -57,11 +63,14 @@ struct OptionTargets {
   const bdd& next_z;      // Z'
   const bdd& next_lower;  // Y_j^r'
   const bdd& next_same;   // X_{j,r,i}'
+  // The state's own outputs, primed (a cube): the c-step to prefer; bddtrue prefers none.
+  const bdd& stay;
 };
 
 struct CanonicalChoice {
   bdd choice;         // over (x', y'): rho_e(x') and the canonical y' of each such x'
   bdd goal_possible;  // over x': the inputs whose move is an a-step (reaches the goal)
+  bdd waits;          // over x': the inputs whose move is a c-step (waits for J^e_i)
 };
 
 // `next_outputs`: the cube of the primed outputs; `next_output_vars`: them, in declared order.

@@ -48,7 +48,8 @@ class NodeTable {
 
 }  // namespace
 
-SymbolicController export_symbolic(const SymbolicGame& game, const WinningRegion& region, InitSemantics semantics) {
+SymbolicController export_symbolic(const SymbolicGame& game, const WinningRegion& region, InitSemantics semantics,
+                                   StrategyKind strategy) {
   const Gr1Spec& spec = game.spec;
   if (region.goals.size() != game.sys_liveness.size())
     throw std::logic_error("export_symbolic: the region keeps no strategy");
@@ -56,6 +57,7 @@ SymbolicController export_symbolic(const SymbolicGame& game, const WinningRegion
   c.variables = spec.names();
   c.num_inputs = spec.inputs().size();
   c.robotics = semantics == InitSemantics::Robotics;
+  c.eager = strategy == StrategyKind::Eager;
   // Encoding the requirements may reorder; nothing may move while node numbers are collected.
   SymbolicGame::EncodeMemo memo;
   std::vector<bdd> assumptions;
@@ -77,6 +79,7 @@ SymbolicController export_symbolic(const SymbolicGame& game, const WinningRegion
   for (const GoalStrategy& g : region.goals) {
     SymbolicGoal goal;
     goal.y = table.add(g.y);
+    goal.forced = g.forced;
     for (const auto& layer : g.x) goal.x.push_back(table.add(layer));
     c.goals.push_back(std::move(goal));
   }

@@ -10,12 +10,14 @@
 
 #include "automaton/symbolic_controller.hpp"
 #include "synth/gr1_fixpoint.hpp"
+#include "synth/strategy_kind.hpp"
 #include "synth/symbolic_game.hpp"
 
 namespace mnemo {
 
 // Needs the region of a realizable game computed with keep_strategy (its goals filled).
-SymbolicController export_symbolic(const SymbolicGame& game, const WinningRegion& region, InitSemantics semantics);
+SymbolicController export_symbolic(const SymbolicGame& game, const WinningRegion& region, InitSemantics semantics,
+                                   StrategyKind strategy = StrategyKind::Standard);
 
 // The table's BDDs, index by index (0 false, 1 true), built in the live manager, children first.
 // Reordering is off while they are built and on again after.

@@ -26,7 +26,8 @@ SymbolicStrategy::SymbolicStrategy(const SymbolicController& c)
                                             static_cast<int>(std::min<std::size_t>(c.nodes.size() * 4 + 20'000, 50'000'000)))),
       variables_(c.variables),
       num_inputs_(c.num_inputs),
-      robotics_(c.robotics) {
+      robotics_(c.robotics),
+      eager_(c.eager) {
   const int n = static_cast<int>(variables_.size());
   to_next_ = bdd_newpair();
   next_inputs_ = bddtrue;
@@ -65,6 +66,7 @@ SymbolicStrategy::SymbolicStrategy(const SymbolicController& c)
   for (const SymbolicGoal& g : c.goals) {
     GoalStrategy goal;
     goal.y = all(g.y);
+    goal.forced.assign(g.forced.begin(), g.forced.end());
     std::vector<bdd> ys;
     for (const bdd& y : goal.y) ys.push_back(bdd_replace(y, to_next_));
     next_y_.push_back(std::move(ys));
@@ -139,8 +141,17 @@ SymbolicStrategy::State& SymbolicStrategy::expanded(int state) {
   const bdd here = current_cube(s.valuation);
   s.local = {conjoin_restricted(sys_trans_, here), bdd_restrict(sys_liveness_[s.goal], here),
              bdd_restrict(not_env_liveness_[s.cell.i], here), conjoin_restricted(env_trans_, here)};
+  s.stay = bddtrue;
+  if (eager_)
+    for (std::size_t k = num_inputs_; k < s.valuation.size(); ++k) s.stay &= literal(next_output_vars_[k - num_inputs_], s.valuation[k]);
   s.expanded = true;
   return s;
+}
+
+bool SymbolicStrategy::forced_progress(const std::vector<bool>& valuation, std::size_t goal) const {
+  const GoalStrategy& g = goals_.at(goal);
+  if (g.forced.empty() || !holds(g.y.back(), valuation)) return false;
+  return g.forced[locate_cell(g, [&](const bdd& set) { return holds(set, valuation); }).r] != 0;
 }
 
 std::optional<int> SymbolicStrategy::start(const std::vector<std::pair<int, bool>>& fixed,
@@ -175,7 +186,8 @@ std::vector<int> SymbolicStrategy::moves(int state, const std::vector<bool>& inp
   const bdd next_z = bdd_restrict(next_z_, x);
   const bdd next_lower = bdd_restrict(next_y_[j][s.cell.r], x);
   const bdd next_same = bdd_restrict(next_x_[j][s.cell.r][s.cell.i], x);
-  const CanonicalChoice choice = canonical_choice(local, {next_z, next_lower, next_same}, next_outputs_, next_output_vars_);
+  const CanonicalChoice choice =
+      canonical_choice(local, {next_z, next_lower, next_same, s.stay}, next_outputs_, next_output_vars_);
   if (choice.choice == bddfalse) throw std::logic_error("symbolic strategy: an admissible input has no move");
   // One input: the choice is a single cube over the primed outputs.
   std::vector<bool> next(inputs.begin(), inputs.begin() + static_cast<std::ptrdiff_t>(num_inputs_));
@@ -187,6 +199,7 @@ std::vector<int> SymbolicStrategy::moves(int state, const std::vector<bool>& inp
     node = high ? bdd_high(node) : bdd_low(node);
   }
   const std::size_t goal = choice.goal_possible != bddfalse ? (j + 1) % goals_.size() : j;
+  if (choice.waits != bddfalse && waiting_layer(goals_[j], s.cell.r)) s.waits_for = static_cast<int>(s.cell.i);
   return {state_of(std::move(next), goal)};
 }
 

@@ -48,12 +48,16 @@ class SymbolicStrategy : public Strategy {
   std::optional<std::vector<bool>> random_inputs(int state, std::mt19937_64& rng) override;
   std::vector<BrokenAssumption> broken_assumptions(int state, const std::vector<bool>& inputs) const override;
   const char* kind() const override { return "symbolic"; }
+  int waits_for(int state) const override { return states_.at(static_cast<std::size_t>(state)).waits_for; }
 
   std::size_t goal(int state) const { return states_.at(static_cast<std::size_t>(state)).goal; }
   // The state's cell (r, i) in its goal's layers (strategy_step.hpp): between two goals it never
   // grows lexicographically, and stays only on steps violating J^e_i.
   StrategyCell cell(int state) { return expanded(state).cell; }
   std::size_t num_goals() const { return goals_.size(); }
+  // Whether `valuation` lies in a forced layer of goal `goal` (eager_layers.hpp): the system can
+  // force that goal from it without the environment's help. False outside Z, or for standard layers.
+  bool forced_progress(const std::vector<bool>& valuation, std::size_t goal) const;
   std::size_t states_met() const { return states_.size(); }
 
  private:
@@ -63,6 +67,8 @@ class SymbolicStrategy : public Strategy {
     bool expanded = false;
     StrategyCell cell;
     LocalOptions local;  // rho_s, J^s_j, !J^e_i and rho_e restricted to the state
+    bdd stay;            // eager: the state's own outputs, primed; else true
+    int waits_for = -1;  // the liveness a move from it waited for (c-step), once one did
   };
   bool holds(const bdd& f, const std::vector<bool>& current) const;
   bdd current_cube(const std::vector<bool>& v) const;
@@ -74,6 +80,7 @@ class SymbolicStrategy : public Strategy {
   std::vector<std::string> variables_;
   std::size_t num_inputs_ = 0;
   bool robotics_ = false;
+  bool eager_ = false;
   std::vector<int> current_vars_, next_input_vars_, next_output_vars_;  // BuDDy variables, declared order
   bdd next_inputs_, next_outputs_;
   bdd z_, next_z_, initial_;

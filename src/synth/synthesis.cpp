@@ -1,6 +1,8 @@
 // The synthesis pipeline: encode the game, solve the fixpoint, decide realizability, extract.
 #include "synth/synthesis.hpp"
 
+#include "synth/eager_layers.hpp"
+
 #include <chrono>
 
 #include "synth/bdd_manager.hpp"
@@ -60,10 +62,15 @@ SynthesisResult synthesize(const Gr1Spec& spec, const SynthesisOptions& options)
     stat("iterations.z", static_cast<double>(region.z_iterations));
     stat("iterations.y", static_cast<double>(region.y_iterations));
     stat("iterations.x", static_cast<double>(region.x_iterations));
+    if (result.realizable && fixpoint.keep_strategy && options.strategy == StrategyKind::Eager) {
+      start = Clock::now();
+      make_eager(game, region);
+      stat("time.eager_layers", seconds_since(start));
+    }
 
     if (result.realizable && options.symbolic_controller) {
       start = Clock::now();
-      result.symbolic = export_symbolic(game, region, options.semantics);
+      result.symbolic = export_symbolic(game, region, options.semantics, options.strategy);
       stat("time.symbolic_export", seconds_since(start));
       const SymbolicSizes sizes = symbolic_sizes(region);
       stat("symbolic.nodes", static_cast<double>(result.symbolic->nodes.size()));
@@ -72,7 +79,7 @@ SynthesisResult synthesize(const Gr1Spec& spec, const SynthesisOptions& options)
     }
     if (result.realizable && options.extract_controller) {
       start = Clock::now();
-      result.controller = extract_controller(game, region, options.semantics, options.max_controller_size);
+      result.controller = extract_controller(game, region, options.semantics, options.max_controller_size, options.strategy);
       stat("time.extraction", seconds_since(start));
       stat("controller.states", static_cast<double>(result.controller->states.size()));
       double edges = 0;

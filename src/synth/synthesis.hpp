@@ -21,6 +21,7 @@
 #include "automaton/controller.hpp"
 #include "automaton/symbolic_controller.hpp"
 #include "gr1/spec.hpp"
+#include "synth/strategy_kind.hpp"
 
 namespace mnemo {
 
@@ -50,6 +51,8 @@ struct SynthesisOptions {
   // Also keep the strategy symbolically (symbolic_export.hpp), for a controller whose moves are
   // computed when a run needs them: every realizable specification has one, of the fixpoint's size.
   bool symbolic_controller = false;
+  // The layers the controllers are extracted from (strategy_kind.hpp); the verdict never depends on it.
+  StrategyKind strategy = StrategyKind::Eager;
 };
 
 // Figures for `mnemo synth --stats`: one line each, in the order measured.

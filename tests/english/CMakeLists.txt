@@ -32,3 +32,6 @@ mnemo_test(test_english_mission_tasks SOURCES test_mission_tasks.cpp DEPS mnemo_
 # Issue #21: mission-pattern tasks simulated on examples/missions/wards.regions (order, counts, wait, stays).
 mnemo_test(test_english_mission_behaviour SOURCES test_mission_behaviour.cpp
   DEPS mnemo_english mnemo_exec_task mnemo_ltlmop mnemo_sim mnemo_synth)
+# Issue #27: the eager strategy's two tasks on tests/english/six_rooms/ (and the ablation).
+mnemo_test(test_english_eager_behaviour SOURCES test_eager_behaviour.cpp
+  DEPS mnemo_english mnemo_exec_task mnemo_ltlmop mnemo_sim mnemo_synth)

@@ -181,7 +181,10 @@ export class LiveRun {
     const box = $('live-state');
     box.dataset.region = s.region ?? '';
     box.dataset.target = s.target ?? '';
-    box.textContent = `t ${s.t.toFixed(2)} s · in ${s.region} · going to ${s.target ?? '-'} · state ${s.state} · goal ${s.goal}`;
+    box.dataset.waiting = s.waiting ?? '';
+    // The controller stands still for the environment (an eager controller only where it must).
+    const doing = s.waiting ? s.waiting : `in ${s.region} · going to ${s.target ?? '-'}`;
+    box.textContent = `t ${s.t.toFixed(2)} s · ${doing} · state ${s.state} · goal ${s.goal}`;
   }
 
   // With a robot the sensors are its topics: the buttons only show them.

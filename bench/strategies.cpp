@@ -1,0 +1,101 @@
+// mnemo-strategy-bench (issue #27): what the robot does under the standard and the eager strategy.
+// Each task with an environment liveness is simulated for one hour under rare, short events (every
+// sensor pulses for 0.2 s, the gaps exponential with a mean of 120 s, three seeds), and the run's
+// figures are printed side by side, one markdown table row per task:
+//   goals/h      system livenesses reached per simulated hour
+//   idle-forced  seconds a run stands still (the pose unchanged over a tick) although the system can
+//                force its current goal without the environment's help (the state lies in a forced
+//                layer of the eager strategy's layers: synth/eager_layers.hpp)
+// Not a test: figures for the README's benchmark section. Usage: mnemo-strategy-bench [SHARED_DIR].
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "automaton/explicit_strategy.hpp"
+#include "english/compile.hpp"
+#include "exec/task_model.hpp"
+#include "ltlmop/region_map.hpp"
+#include "sim/simulate.hpp"
+#include "synth/run_synthesis.hpp"
+#include "synth/symbolic_strategy.hpp"
+
+using namespace mnemo;
+
+namespace {
+
+struct Task {
+  std::string name, spec_path, start;
+};
+
+struct Figures {
+  double goals = 0, idle_forced = 0, rechoices = 0;
+};
+
+std::string scenario_text(const english::CompiledTask& task, const std::string& start, std::uint64_t seed) {
+  std::string events;
+  for (const auto& s : task_execution_model(task).sensors)
+    events += std::string(events.empty() ? "" : ", ") + R"({"sensor": ")" + s + R"(", "random": {"mean_gap": 120, "length": 0.2}})";
+  return R"({"duration": 3600, "speed": 40, "seed": )" + std::to_string(seed) + R"(, "start": {"region": ")" + start +
+         R"("}, "events": [)" + events + "]}";
+}
+
+Figures run(const english::CompiledTask& task, const Controller& controller, const SymbolicStrategy& eager_layers,
+            StrategyKind kind, const std::string& start) {
+  Figures f;
+  const ltlmop::RegionMap map(task.decomposition.pieces);
+  ExecutionModel model = task_execution_model(task);
+  model.keep_started_moves = kind == StrategyKind::Eager;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    ExplicitStrategy strategy(controller);
+    sim::SimulationOptions options;
+    options.spec = &task.spec;
+    const sim::SimulationResult r =
+        sim::simulate(strategy, model, map, sim::parse_scenario(scenario_text(task, start, seed), "bench.json"), options);
+    f.goals += static_cast<double>(r.goals.size()) / 3;
+    f.rechoices += static_cast<double>(r.rechoices_during_motion) / 3;
+    for (std::size_t k = 1; k < r.trace.size(); ++k) {
+      const TraceRow& a = r.trace[k - 1];
+      const TraceRow& b = r.trace[k];
+      if (a.pose.x != b.pose.x || a.pose.y != b.pose.y) continue;
+      const ControllerState& s = controller.states[static_cast<std::size_t>(b.state)];
+      if (eager_layers.forced_progress(s.valuation, std::stoul(s.rank))) f.idle_forced += (b.time - a.time) / 3;
+    }
+  }
+  return f;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string source = MNEMO_SOURCE_DIR;
+  const std::string shared = argc > 1 ? argv[1] : source + "/../shared";
+  std::vector<Task> tasks = {
+      {"issue 27: patrol, infinitely often call", source + "/tests/english/six_rooms/patrol.spec", "lobby"},
+      {"issue 27: stay until call, visit ward2", source + "/tests/english/six_rooms/after_call.spec", "lobby"},
+      {"missions: stay in hall until go, patrol", source + "/bench/strategy_tasks/wait_go.spec", "hall"},
+      {"missions: call -> office eventually, patrol", source + "/bench/strategy_tasks/call_office.spec", "hall"}};
+  const std::string waiter = shared + "/corpus/ltlmop/robotWaiter/robotWaiter.spec";
+  if (std::filesystem::exists(waiter)) tasks.push_back({"corpus: robotWaiter (infinitely often food_ready)", waiter, "kitchen"});
+  std::printf("| task | goals/h standard | goals/h eager | idle-forced s/h standard | idle-forced s/h eager | "
+              "re-choices/h standard | eager |\n|---|---|---|---|---|---|---|\n");
+  for (const Task& t : tasks) {
+    const english::CompiledTask task = english::compile_task(t.spec_path);
+    RunSynthesisOptions options;
+    options.strategy = StrategyKind::Standard;
+    const RunSynthesis standard = synthesize_for_run(task.spec, options);
+    options.strategy = StrategyKind::Eager;
+    const RunSynthesis eager = synthesize_for_run(task.spec, options);
+    options.symbolic = true;
+    RunSynthesis layers = synthesize_for_run(task.spec, options);
+    if (!standard.result.controller || !eager.result.controller || !layers.result.symbolic) {
+      std::printf("| %s | unrealizable or too large | | | | | |\n", t.name.c_str());
+      continue;
+    }
+    const SymbolicStrategy forced(*layers.result.symbolic);
+    const Figures s = run(task, *standard.result.controller, forced, StrategyKind::Standard, t.start);
+    const Figures e = run(task, *eager.result.controller, forced, StrategyKind::Eager, t.start);
+    std::printf("| %s | %.0f | %.0f | %.0f | %.0f | %.1f | %.1f |\n", t.name.c_str(), s.goals, e.goals, s.idle_forced,
+                e.idle_forced, s.rechoices, e.rechoices);
+  }
+}

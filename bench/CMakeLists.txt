@@ -16,6 +16,6 @@ target_include_directories(mnemo-repair-bench PRIVATE ${CMAKE_SOURCE_DIR}/src ${
 target_compile_definitions(mnemo-repair-bench PRIVATE MNEMO_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MNEMO_SHARED_DIR="${MNEMO_SHARED_DIR}")
 # Issue #27: goals an hour and standing still while a goal could be forced, standard against eager.
 add_executable(mnemo-strategy-bench strategies.cpp)
-target_link_libraries(mnemo-strategy-bench PRIVATE mnemo_english mnemo_exec_task mnemo_ltlmop mnemo_sim mnemo_synth)
+target_link_libraries(mnemo-strategy-bench PRIVATE mnemo_english mnemo_exec_task mnemo_ltlmop mnemo_sim mnemo_synth mnemo_draw)
 target_include_directories(mnemo-strategy-bench PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(mnemo-strategy-bench PRIVATE MNEMO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

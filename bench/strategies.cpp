@@ -6,13 +6,17 @@
 //   idle-forced  seconds a run stands still (the pose unchanged over a tick) although the system can
 //                force its current goal without the environment's help (the state lies in a forced
 //                layer of the eager strategy's layers: synth/eager_layers.hpp)
-// Not a test: figures for the README's benchmark section. Usage: mnemo-strategy-bench [SHARED_DIR].
+// Not a test: figures for the README's benchmark section. Usage: mnemo-strategy-bench [SHARED_DIR];
+// `mnemo-strategy-bench --picture FILE` writes docs/strategies-map.svg instead: the issue's patrol
+// for 30 s with no call, both strategies' paths on the six-room map.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "automaton/explicit_strategy.hpp"
+#include "draw/map_svg.hpp"
 #include "english/compile.hpp"
 #include "exec/task_model.hpp"
 #include "ltlmop/region_map.hpp"
@@ -65,9 +69,36 @@ Figures run(const english::CompiledTask& task, const Controller& controller, con
   return f;
 }
 
+int picture(const std::string& path) {
+  const english::CompiledTask task = english::compile_task(std::string(MNEMO_SOURCE_DIR) + "/tests/english/six_rooms/patrol.spec");
+  const ltlmop::RegionMap map(task.decomposition.pieces);
+  std::vector<sim::SimulationResult> runs;
+  for (StrategyKind kind : {StrategyKind::Standard, StrategyKind::Eager}) {
+    RunSynthesisOptions options;
+    options.strategy = kind;
+    const RunSynthesis s = synthesize_for_run(task.spec, options);
+    ExplicitStrategy strategy(*s.result.controller);
+    ExecutionModel model = task_execution_model(task);
+    model.keep_started_moves = kind == StrategyKind::Eager;
+    sim::SimulationOptions sim_options;
+    sim_options.spec = &task.spec;
+    runs.push_back(sim::simulate(strategy, model, map,
+                                 sim::parse_scenario(R"({"duration": 30, "speed": 40, "start": {"region": "lobby"}})", "none.json"),
+                                 sim_options));
+  }
+  std::ofstream(path) << draw::paths_svg(
+      map, {{"--strategy standard: to the lab, then waits there for the call (goals reached: " +
+                 std::to_string(runs[0].goals.size()) + ")", &runs[0]},
+            {"--strategy eager (the default): patrols lab and ward1 (goals reached: " + std::to_string(runs[1].goals.size()) +
+                 ")", &runs[1]}});
+  std::printf("wrote %s\n", path.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 2 && std::string(argv[1]) == "--picture") return picture(argv[2]);
   const std::string source = MNEMO_SOURCE_DIR;
   const std::string shared = argc > 1 ? argv[1] : source + "/../shared";
   std::vector<Task> tasks = {

@@ -86,6 +86,7 @@ int run_run(const RunArgs& args) {
   // Everything about the robot is checked before the (longer) synthesis and before anything moves.
   const robot::RobotConfig config = robot::read_robot_config(args.robot);
   ExecutionModel model = task_execution_model(task);
+  model.keep_started_moves = args.strategy == StrategyKind::Eager;  // standard: LTLMoP's re-choice too
   robot::check_robot_config(config, model);
   const decompose::Decomposition& d = task.decomposition;
   const std::vector<sim::Place> places = sim::places_of(d);

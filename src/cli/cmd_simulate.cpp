@@ -58,7 +58,8 @@ int run_simulate(const SimulateArgs& args) {
   // space `others` are pieces of their own); the scenario names the user's places over them.
   const decompose::Decomposition& d = task.decomposition;
   const std::vector<sim::Place> places = sim::places_of(d);
-  const ExecutionModel model = task_execution_model(task);
+  ExecutionModel model = task_execution_model(task);
+  model.keep_started_moves = args.strategy == StrategyKind::Eager;  // standard: LTLMoP's re-choice too
   {  // the scenario's names and start, checked before the synthesis too
     sim::Scenario probe = scenario;
     const sim::MapGeometry geometry(d.pieces);

@@ -273,6 +273,7 @@ Decomposition decompose_map(const ltlmop::RegionMap& map, const std::vector<Loca
 
   // The connected parts of the cells are the pieces; free-space slivers are left out.
   const double sliver = options.min_free_fraction * bg::area(outer);
+  const double thin_width = options.min_free_fraction * bg::distance(extent.min_corner(), extent.max_corner());
   Decomposition d;
   d.original = map;
   std::vector<Piece> pieces;
@@ -290,7 +291,11 @@ Decomposition decompose_map(const ltlmop::RegionMap& map, const std::vector<Loca
     std::vector<BPolygon> slivers;
     for (Cell& cell : *cells) {
       const double a = bg::area(cell.area);
-      if (dust(cell.area) || (cell.covered.empty() && a < sliver)) {
+      // A small free cell is a sliver only when it is thin too (a gap between polygons drawn by
+      // hand); a small but wide one is a passage (hideandseek's 13-unit corridor between Closet and
+      // Classroom1, 0.48 % of the map, is the Closet's only way out).
+      const bool thin = 2 * a < thin_width * bg::perimeter(cell.area);
+      if (dust(cell.area) || (cell.covered.empty() && a < sliver && thin)) {
         d.dropped_area += a;
         slivers.push_back(std::move(cell.area));
         continue;

@@ -61,8 +61,9 @@ struct Decomposition {
 };
 
 struct Options {
-  // Free-space pieces smaller than this fraction of the boundary's area are slivers between
-  // hand-drawn polygons, not places: left out (counted in dropped_area).
+  // Free-space pieces smaller than this fraction of the boundary's area, and thinner (mean width,
+  // 2 area / perimeter) than this fraction of the map's diagonal, are slivers between hand-drawn
+  // polygons, not places: left out (counted in dropped_area).
   double min_free_fraction = 0.005;
   // false (the .spec says `decompose: False`): regions are taken as drawn, no `others`, and a
   // locative or two overlapping regions are an error.

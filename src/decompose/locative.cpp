@@ -16,22 +16,24 @@ std::string number(double d) {
   return ec == std::errc{} ? std::string(buf, end) : std::to_string(d);
 }
 
-// The proposition region a locative names, or a located error saying why it cannot be used.
+// The region a locative refers to, or a located error saying why it cannot be used. An obstacle is
+// a fine reference (LTLMoP's hideandseek goes "between Tree and Wall", two obstacles): the area
+// is cut from the free space like any other, so the robot is never placed inside the obstacle.
+// The boundary is not: near it or between it and a region is the whole map or nothing.
 const ltlmop::Region& named_region(const ltlmop::RegionMap& map, const Locative& locative, const std::string& name) {
   int i = map.find(name);
-  std::vector<std::string> known;
-  for (int r : map.proposition_regions()) known.push_back(map.regions[static_cast<std::size_t>(r)].name);
   if (i < 0) {
+    std::vector<std::string> known;
+    for (std::size_t r = 0; r < map.regions.size(); ++r)
+      if (static_cast<int>(r) != map.boundary) known.push_back(map.regions[r].name);
     std::vector<std::string> notes;
     std::string close = closest_name(name, known);
     if (!close.empty()) notes.push_back("did you mean '" + close + "'?");
     throw InputError(locative.where, "unknown region '" + name + "' in '" + locative.text() + "'", notes);
   }
-  if (i == map.boundary || map.regions[static_cast<std::size_t>(i)].obstacle) {
-    throw InputError(locative.where,
-                     std::string(i == map.boundary ? "the boundary" : "the obstacle '" + name + "'") +
-                         " cannot be named in '" + locative.text() + "'",
-                     {"a locative names a region the robot can be in"});
+  if (i == map.boundary) {
+    throw InputError(locative.where, "the boundary cannot be named in '" + locative.text() + "'",
+                     {"a locative names a region or an obstacle of the map"});
   }
   return map.regions[static_cast<std::size_t>(i)];
 }

@@ -7,8 +7,8 @@
 //                            are exact. Holes of R shrink by D.
 //   between A and B          convex hull of A ∪ B, minus A, minus B (LTLMoP's definition).
 //
-// Both are clipped to the boundary when the map has one. The regions named must be proposition
-// regions (not the boundary, not an obstacle).
+// Both are clipped to the boundary when the map has one. The regions named are proposition regions
+// or obstacles (not the boundary); the decomposition cuts the obstacles out of every area.
 #pragma once
 
 #include "decompose/geometry.hpp"
@@ -17,8 +17,8 @@
 
 namespace mnemo::decompose {
 
-// Throws InputError at locative.where when it names an unknown region (with the closest name), the
-// boundary or an obstacle, when the distance is not positive, or when a `between` is empty (the
+// Throws InputError at locative.where when it names an unknown region (with the closest name) or the
+// boundary, when the distance is not positive, or when a `between` is empty (the
 // hull adds less than a billionth of A ∪ B).
 BMulti locative_area(const ltlmop::RegionMap& map, const Locative& locative);
 

@@ -1,7 +1,10 @@
 // Small hand-made maps: labels, codes and the RegionMapping, and every error located.
 #include <gtest/gtest.h>
 
+#include <boost/geometry/algorithms/area.hpp>
+
 #include "decompose/decomposition.hpp"
+#include "decompose/geometry.hpp"
 #include "oracle.hpp"
 
 namespace mnemo::decompose {
@@ -121,14 +124,45 @@ TEST(DecomposeErrors, UnknownRegionInALocative) {
   EXPECT_NE(e.diagnostic().notes[0].find("did you mean 'b'"), std::string::npos);
 }
 
-TEST(DecomposeErrors, TheBoundaryAndObstaclesCannotBeNamed) {
+TEST(DecomposeErrors, TheBoundaryCannotBeNamed) {
   auto map = map_of(kTwoRooms + rect("pillar", 800, 100, 50, 50), "pillar\n");
   InputError e = error_of(map, {at_line({Locative::Kind::Near, "boundary", "", kNearDistance, {}}, 4)});
   EXPECT_EQ(e.diagnostic().where.line, 4);
-  EXPECT_NE(e.diagnostic().message.find("boundary"), std::string::npos);
-  InputError f = error_of(map, {at_line({Locative::Kind::Between, "a", "pillar", 0, {}}, 5)});
+  EXPECT_EQ(e.diagnostic().message, "the boundary cannot be named in 'near boundary'");
+  InputError f = error_of(map, {at_line({Locative::Kind::Near, "pilar", "", kNearDistance, {}}, 5)});
   EXPECT_EQ(f.diagnostic().where.line, 5);
-  EXPECT_NE(f.diagnostic().message.find("obstacle 'pillar'"), std::string::npos);
+  ASSERT_FALSE(f.diagnostic().notes.empty());
+  EXPECT_NE(f.diagnostic().notes[0].find("did you mean 'pillar'"), std::string::npos);  // obstacles are names
+}
+
+// Issue #31: a landmark the robot cannot enter is a fine reference (LTLMoP's hideandseek goes
+// "between Tree and Wall", two obstacles). The area is free space only: the obstacles are cut out,
+// and the points oracle confirms each piece.
+TEST(Decompose, ObstaclesAreReferencesOfLocatives) {
+  // Two pillars with a gap between them, a room a beside one of them.
+  auto map = map_of(kTwoRooms + rect("tree", 700, 100, 50, 50) + rect("wall", 850, 100, 100, 30), "tree\nwall\n");
+  std::vector<Locative> locatives = {at_line({Locative::Kind::Between, "tree", "wall", 0, {}}, 3),
+                                     at_line({Locative::Kind::Near, "tree", "", kNearDistance, {}}, 4),
+                                     at_line({Locative::Kind::Between, "b", "tree", 0, {}}, 5)};
+  Decomposition d = decompose(map, locatives);
+  test::check_decomposition(map, locatives, d);
+  const int between = d.find("between$tree$and$wall$"), near = d.find("near$tree$50$");
+  ASSERT_GE(between, 0);
+  ASSERT_GE(near, 0);
+  // The hull of the pillars (700..750 x 100..150 and 850..950 x 100..130) less the pillars: below
+  // the hull's top edge from (750, 150) to (950, 130), a trapezoid over 750..850 (heights 50 and 40)
+  // and a triangle over the wall (100 by 10), all of it free space.
+  double area = 0;
+  for (int k : d.names[static_cast<std::size_t>(between)].pieces) {
+    const auto& piece = d.pieces.regions[static_cast<std::size_t>(d.piece_region[static_cast<std::size_t>(k)])];
+    EXPECT_FALSE(piece.obstacle);
+    for (const auto& p : piece.outline) EXPECT_GE(p.x, 750 - 1e-6);
+    area += bg::area(region_area(piece));
+  }
+  EXPECT_NEAR(area, 100 * 45 + 100 * 10 / 2.0, 1e-6);
+  // `near tree` is the ring around it: the tree itself is no piece of it.
+  for (int k : d.names[static_cast<std::size_t>(near)].pieces)
+    EXPECT_NE(d.pieces.regions[static_cast<std::size_t>(d.piece_region[static_cast<std::size_t>(k)])].name, "tree");
 }
 
 TEST(DecomposeErrors, EmptyBetween) {

@@ -14,10 +14,9 @@ using test::RandomMap;
 
 // Decomposes the random map of `seed`, with and without its locatives, checks every decomposition
 // by the oracle, and returns how many there were (the others are the user's errors).
-int check_random_map(unsigned seed) {
+int check_random_map(const RandomMap& m, unsigned seed) {
   int decomposed = 0;
   SCOPED_TRACE(std::string("seed ").append(std::to_string(seed)));
-  RandomMap m = random_map(seed);
   for (bool with_locatives : {false, true}) {
     std::vector<Locative> locatives = with_locatives ? m.locatives : std::vector<Locative>{};
     Decomposition d;
@@ -49,10 +48,25 @@ int check_random_map(unsigned seed) {
   return decomposed;
 }
 
+int check_random_map(unsigned seed) { return check_random_map(random_map(seed), seed); }
+
 TEST(DecomposeRandom, PiecesAreTheArrangementOfTheNames) {
   int decomposed = 0;
   for (unsigned seed = 1; seed <= 24; ++seed) decomposed += check_random_map(seed);
   EXPECT_GE(decomposed, 40);
+}
+
+// Issue #31: locatives whose references are the obstacle (near it, between it and a region), cut
+// from the free space and right by the oracle's points.
+TEST(DecomposeRandom, LocativesAroundTheObstacle) {
+  int decomposed = 0;
+  for (unsigned seed = 1; seed <= 24; ++seed) {
+    RandomMap m = random_map(seed);
+    m.locatives = {{Locative::Kind::Near, "pillar", "", kNearDistance, {"task.spec", 1, 1, 11, "near pillar"}},
+                   {Locative::Kind::Between, "pillar", "r1", 0, {"task.spec", 2, 1, 18, "between pillar and r1"}}};
+    decomposed += check_random_map(m, seed);
+  }
+  EXPECT_GE(decomposed, 36);
 }
 
 // Maps on which Boost's overlay went wrong without throwing: 116 and 245 got a piece whose outline

@@ -138,7 +138,9 @@ class Pattern {
       const Expr& first = *s_.places.front();
       const Expr& last = *s_.places.back();
       t_.fail(s_, first.column, last.column + last.length - first.column, why,
-              {at_least == 1 ? "name one place" : "for one place write 'repeatedly visit <region>' or 'visit <region>'"});
+              {at_least == 1 ? "name one place"
+                             : "for one place write 'patrol <region>' or 'repeatedly visit <region>' (the same), or "
+                               "'visit <region>' (at least once)"});
     }
     // Each place is read one step ahead somewhere: `start of` has no place here.
     for (std::size_t i = 0; i < at_.size(); ++i) t_.next(s_, *s_.places.front(), at_[i]);
@@ -192,9 +194,10 @@ class Pattern {
            f_implies(f_and({f_atom(p[i]), f_not(at_[i]), X(at_[i])}), f_atom(p[i + 1], true)));
   }
 
-  // Patrolling: G F Ai for each place.
+  // Patrolling: G F Ai for each place. One place is LTLMoP's `Patrol A`: GF A, exactly what
+  // `Repeatedly visit A` says.
   void patrol() {
-    read_places(2, "a patrol needs two places or more");
+    read_places(1, "a patrol needs a place");
     for (const auto& a : at_) push(t_.liveness_part(a), a);
   }
 
@@ -205,7 +208,7 @@ class Pattern {
   // was visited since the last entry into A_{i+1};
   // strict ordered patrolling adds, cyclically, that A_i is not entered again before A_{i+1}.
   void patrol_in_order() {
-    read_places(2, "a patrol needs two places or more");
+    read_places(2, "a patrol in an order needs two places or more");
     const std::size_t n = at_.size();
     std::vector<int> q;
     for (std::size_t i = 0; i + 1 < n; ++i) {
@@ -244,7 +247,7 @@ class Pattern {
   // differ by more than one (fair_rounds). Fair visit: the same fairness, each place visited at
   // least once (F Ai: Table I's type 2 memory m_<Ai>, shared with "visit Ai").
   void visit_fairly() {
-    read_places(2, s_.form == Form::FairVisit ? "a fair visit needs two places or more" : "a patrol needs two places or more");
+    read_places(2, s_.form == Form::FairVisit ? "a fair visit needs two places or more" : "a fair patrol needs two places or more");
     fair_rounds();
     for (std::size_t i = 0; i < at_.size(); ++i) {
       if (s_.form == Form::FairPatrolling) {

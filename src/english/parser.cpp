@@ -297,7 +297,14 @@ class Parser final : public ParseCursor {
   ExprPtr cond_unary() {
     Nest nest(*this);
     std::size_t start = pos_;
-    if (accept("not")) return node(Expr::Not, start, cond_unary());
+    if (accept("not")) {
+      // `not seeker and Parking` is (not seeker) and Parking, as in LTLMoP's LTL: before a bare
+      // proposition `not` binds to it alone, not to the formula that follows.
+      const bool edge = (is(0, "start") || is(0, "end")) && is(1, "of");
+      if (!is_subject(0) && !is_kind(0, TokenKind::LParen) && !is(0, "not") && !edge)
+        return node(Expr::Not, start, unary());
+      return node(Expr::Not, start, cond_unary());
+    }
     if (is_kind(0, TokenKind::LParen)) {
       int open = tok(pos_).column;
       ++pos_;

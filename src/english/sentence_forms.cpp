@@ -39,6 +39,7 @@ const FormHint kForms[] = {
     {"visit", "visit <a>, then <b>, then <c>", true},
     {"visit", "visit <a>, <b> and <c> in this order|in strict order|fairly", true},
     {"visit", "visit <region> at most|at least|exactly <N> times", true},
+    {"patrol", "patrol <region>", true},
     {"patrol", "patrol <a>, <b> and <c> [in sequence|in this order|in strict order|fairly]", true},
     {"never", "never <formula> before <condition>", true},
     {"stay", "stay in <region> until <condition>", true},

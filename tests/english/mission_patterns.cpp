@@ -102,7 +102,7 @@ std::vector<MissionPattern> mission_patterns() {
                    return first_move(l_and(parts));
                  },
                  [](const Lasso& l, const PatternInstance& p) { return entry_counts_within_one(l, p.places, 1); }});
-  out.push_back({"patrolling", 2, 4, false,
+  out.push_back({"patrolling", 1, 4, false,
                  [](const PatternInstance& p) { return "Patrol " + listed(p.names, " and ") + "."; },
                  [](const PatternInstance& p) {
                    std::vector<Ltl> parts;

@@ -107,12 +107,14 @@ TEST(MissionTasks, BadFormsAreLocatedErrorsSayingWhatWasExpected) {
   EXPECT_EQ(e.where.column, 20);
   EXPECT_NE(e.message.find("at most 7 times"), std::string::npos) << e.message;
 
-  e = error_of(write(d, "e.spec", {"Patrol lab."}));
-  EXPECT_EQ(e.where.line, line);
-  EXPECT_EQ(e.where.column, 8);
-  EXPECT_EQ(e.where.length, 3);
-  EXPECT_NE(e.message.find("two places or more"), std::string::npos) << e.message;
-  EXPECT_TRUE(has_note(e, "repeatedly visit <region>"));
+  for (const char* order : {"in sequence", "in this order", "in strict order", "fairly"}) {
+    e = error_of(write(d, "e.spec", {std::string("Patrol lab ") + order + "."}));
+    EXPECT_EQ(e.where.line, line);
+    EXPECT_EQ(e.where.column, 8);
+    EXPECT_EQ(e.where.length, 3);
+    EXPECT_NE(e.message.find("two places or more"), std::string::npos) << e.message;
+    EXPECT_TRUE(has_note(e, "'patrol <region>' or 'repeatedly visit <region>'")) << order;
+  }
 
   e = error_of(write(d, "e.spec", {"Patrol lab and pharmcy in sequence."}));
   EXPECT_EQ(e.where.column, 16);
@@ -157,6 +159,31 @@ TEST(MissionTasks, BadFormsAreLocatedErrorsSayingWhatWasExpected) {
   EXPECT_NE(e.message.find("grammar with implicit memory"), std::string::npos) << e.message;
   e = error_of(write(d, "e.spec", {"Visit lab, then ward."}, "structured"));
   EXPECT_NE(e.message.find("grammar with implicit memory"), std::string::npos) << e.message;
+}
+
+// Issue #31: LTLMoP's one-place `Patrol A.` is accepted and means exactly `Repeatedly visit A.`: the
+// same GR(1) specification, requirement for requirement (a place, a locative, a group's member).
+TEST(MissionTasks, OnePlacePatrolIsRepeatedlyVisit) {
+  TaskDir d;
+  auto text = [](const CompiledTask& t) {
+    std::string out;
+    const std::vector<std::string> names = t.spec.names();
+    for (std::size_t part = 0; part < t.spec.parts.size(); ++part)
+      for (const mnemo::Requirement& r : t.spec.parts[part]) out += std::to_string(part) + ": " + to_infix(r.formula, names) + "\n";
+    return out;
+  };
+  for (const char* place : {"lab", "ward", "near lab"}) {
+    CompiledTask patrol = compile_task(write(d, "p.spec", {"Visit hall.", std::string("Patrol ") + place + "."}));
+    CompiledTask repeatedly =
+        compile_task(write(d, "r.spec", {"Visit hall.", std::string("Repeatedly visit ") + place + "."}));
+    EXPECT_EQ(text(patrol), text(repeatedly)) << place;
+    EXPECT_NE(text(patrol).find("5: "), std::string::npos) << "a liveness for " << place;
+    EXPECT_EQ(patrol.memories.size(), repeatedly.memories.size());
+    EXPECT_TRUE(realizable(patrol));
+  }
+  // `patrol` belongs to the memory grammar, as every mission pattern does
+  Diagnostic e = error_of(write(d, "e.spec", {"Patrol lab."}, "structured"));
+  EXPECT_NE(e.message.find("memory"), std::string::npos) << e.message;
 }
 
 TEST(MissionTasks, OlderFormsKeepTheirMeaning) {

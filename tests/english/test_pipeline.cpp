@@ -173,6 +173,12 @@ TEST(Corpus, EverySpecCompilesOrSaysWhyNot) {
     EXPECT_FALSE(t.sentences.empty());
     EXPECT_EQ(t.grammar, Grammar::Structured);
   }
+  // hideandseek hides "between Tree and Wall", two obstacles of its map (issue #31); older copies of
+  // the corpus lack it.
+  if (std::filesystem::exists(corpus("hideandseek/hideandseek.spec"))) {
+    CompiledTask t = compile_task(corpus("hideandseek/hideandseek.spec"));
+    EXPECT_GE(t.decomposition.find("between$Tree$and$Wall$"), 0);
+  }
   // CleanRooms names its map iRobotCreate.regions, which older copies of the corpus lack: with it
   // the task compiles; without it the error names the file at the line that names it.
   if (std::filesystem::exists(corpus("CleanRooms/iRobotCreate.regions"))) {

@@ -27,3 +27,7 @@ mnemo_test(test_analysis_check_cli SOURCES test_check_cli.cpp ${CMAKE_SOURCE_DIR
 # `mnemo explain --fix` (issue 31): the restaurant's assumption found again, every language's
 # sentences, the checks recomputed on the repaired text, and an explicit-state oracle.
 mnemo_test(test_analysis_repair SOURCES test_repair.cpp DEPS mnemo_repair mnemo_explicit)
+# Issue #31: pulse-lost-in-motion on Listing 3, its claim checked by runs, no false alarm on the
+# examples and the corpus.
+mnemo_test(test_analysis_pulse_lost SOURCES test_pulse_lost.cpp
+  DEPS mnemo_checks mnemo_exec_task mnemo_sim mnemo_synth mnemo_io)

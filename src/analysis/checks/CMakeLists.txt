@@ -4,5 +4,5 @@ mnemo_library(mnemo_checks
   SOURCES checks.cpp
     game_support.cpp well_separation.cpp vacuity.cpp stay_blocks_goal.cpp
     support.cpp unreachable_region.cpp unused_proposition.cpp memory_never_set.cpp trivial_controller.cpp
-    losing_initial_states.cpp finding_json.cpp
+    losing_initial_states.cpp pulse_lost_in_motion.cpp finding_json.cpp
   DEPS mnemo_analysis fmt::fmt)

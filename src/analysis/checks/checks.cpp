@@ -7,6 +7,7 @@
 #include "analysis/checks/well_separation.hpp"
 #include "analysis/checks/losing_initial_states.hpp"
 #include "analysis/checks/memory_never_set.hpp"
+#include "analysis/checks/pulse_lost_in_motion.hpp"
 #include "analysis/checks/trivial_controller.hpp"
 #include "analysis/checks/unreachable_region.hpp"
 #include "analysis/checks/unused_proposition.hpp"
@@ -23,6 +24,8 @@ const std::vector<CheckInfo>& all_checks() {
       {kUnreachableRegion, "a region of the map that no run the safety allows enters", check_unreachable_region},
       {kUnusedProposition, "a sensor no sentence reads, an action no sentence requires or forbids", check_unused_proposition},
       {kMemoryNeverSet, "a memory proposition that no run the safety allows ever sets", check_memory_never_set},
+      {kPulseLostInMotion, "a hand-written memory of a sensor without a stay-there: a pulse during a motion is lost",
+       check_pulse_lost_in_motion},
       {kLosingInitialStates, "allowed initial states from which the robot loses (with an example)", check_losing_initial_states},
   };
   return checks;

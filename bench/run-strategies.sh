@@ -10,10 +10,10 @@ MAX=${2:-5000000}
 SHARED=${MNEMO_SHARED_DIR:-$(dirname "$0")/../../shared}
 REF=$SHARED/bench/slugs-reference.tsv
 specs=$(awk -F'\t' 'NR > 1 && $2 == "realizable" && $3 !~ />/ && $3 + 0 <= 3 { print $1 }' "$REF")
-specs="$specs amba/amba_04.slugsin gr1c/lift50.slugsin"
+specs="amba/amba_04.slugsin gr1c/lift50.slugsin $specs"
 stat() { grep -m1 "^stat $1 " "$2" | awk '{ print $3 }'; }
 printf 'spec\tstrategy\tseconds\tstates\tsymbolic_nodes\n'
-for s in $specs RESTAURANT; do
+for s in RESTAURANT $specs; do
   path=$SHARED/bench/slugsin/$s
   [ "$s" = RESTAURANT ] && path=$(dirname "$0")/../examples/restaurant/restaurant.spec
   for strategy in standard eager; do

@@ -15,3 +15,4 @@ Robot starts in hall.
 Infinitely often call.
 Patrol lab and ward.
 After each time you have sensed call, go to office eventually.
+If you were in office then do not call.

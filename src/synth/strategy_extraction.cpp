@@ -104,8 +104,8 @@ class Extractor {
   using Key = typename Keys::Key;
 
  public:
-  Extractor(const SymbolicGame& game, const WinningRegion& region, std::size_t max_size, bool stay)
-      : game_(game), region_(region), stay_(stay), max_size_(max_size) {
+  Extractor(const SymbolicGame& game, const WinningRegion& region, std::size_t max_size)
+      : game_(game), region_(region), max_size_(max_size) {
     const Gr1Spec& spec = game.spec;
     for (int k : spec.inputs()) inputs_.push_back(BddManager::unprimed(k));
     for (int k : spec.outputs()) {
@@ -199,10 +199,9 @@ class Extractor {
 
     // What the state's options read of it; states that agree on these have the same successors.
     const bdd here = cube_of(all_, v);
-    const std::array<bdd, 5> local{game_.sys_trans_at(here), bdd_restrict(game_.sys_liveness[j], here),
-                                   bdd_restrict(not_env_liveness_[i], here), game_.env_trans_at(here),
-                                   stay_ ? next_outputs_cube(v) : bddtrue};
-    const OptionsKey key{j, r, i, local[0].id(), local[1].id(), local[2].id(), local[3].id(), local[4].id()};
+    const std::array<bdd, 4> local{game_.sys_trans_at(here), bdd_restrict(game_.sys_liveness[j], here),
+                                   bdd_restrict(not_env_liveness_[i], here), game_.env_trans_at(here)};
+    const OptionsKey key{j, r, i, local[0].id(), local[1].id(), local[2].id(), local[3].id()};
     auto known = successors_by_options_.find(key);
     if (known != successors_by_options_.end()) {
       ++classes_reused_;
@@ -230,13 +229,6 @@ class Extractor {
     successors_[id] = std::move(successors.successors);
   }
 
-  // The primed outputs of valuation v, as a cube: the c-step that keeps them (strategy_step.hpp).
-  bdd next_outputs_cube(const Valuation& v) const {
-    bdd c = bddtrue;
-    for (std::size_t k = 0; k < outputs_.size(); ++k) c &= literal(next_outputs_[k], v[inputs_.size() + k]);
-    return c;
-  }
-
   static constexpr std::size_t kClassesOnTrial = 1000;
 
   void check_size(std::size_t more_states, std::size_t more_transitions) {
@@ -254,11 +246,11 @@ class Extractor {
   // J^s_j, !J^e_i and rho_e restricted to it. All next inputs at once: the relation over (x', y') of
   // the first possible option, made a function of x' by taking each output 0 where some completion
   // allows it, in declared order.
-  std::vector<Step> steps_of(const std::array<bdd, 5>& local, const bdd& next_lower, const bdd& next_same,
+  std::vector<Step> steps_of(const std::array<bdd, 4>& local, const bdd& next_lower, const bdd& next_same,
                              bool& waits) const {
-    const auto& [moves, goal_here, unfair_here, env_here, stay] = local;
-    const CanonicalChoice c = canonical_choice({moves, goal_here, unfair_here, env_here},
-                                               {next_z_, next_lower, next_same, stay}, game_.next_outputs, next_outputs_);
+    const auto& [moves, goal_here, unfair_here, env_here] = local;
+    const CanonicalChoice c = canonical_choice({moves, goal_here, unfair_here, env_here}, {next_z_, next_lower, next_same},
+                                               game_.next_outputs, next_outputs_);
     waits = c.waits != bddfalse;
     const bdd& choice = c.choice;
     const bdd& goal_possible = c.goal_possible;
@@ -309,7 +301,6 @@ class Extractor {
 
   const SymbolicGame& game_;
   const WinningRegion& region_;
-  const bool stay_;
   std::vector<int> inputs_, outputs_, next_outputs_, all_;  // BuDDy variables, in declared order
   bdd next_z_;
   std::vector<bdd> not_env_liveness_;
@@ -324,7 +315,7 @@ class Extractor {
   std::vector<std::unordered_map<Key, int>> by_goal_;
   // Successors by (j, r, i) and the node numbers of the restricted relations, which stay
   // referenced in pinned_: node numbers are canonical and survive reordering.
-  using OptionsKey = std::tuple<std::size_t, std::size_t, std::size_t, BDD, BDD, BDD, BDD, BDD>;
+  using OptionsKey = std::tuple<std::size_t, std::size_t, std::size_t, BDD, BDD, BDD, BDD>;
   struct Successors {
     std::vector<int> successors;
     int waits_for = -1;
@@ -347,11 +338,10 @@ ControllerTooLarge::ControllerTooLarge(std::size_t bound_, std::size_t states_, 
       transitions(transitions_) {}
 
 Controller extract_controller(const SymbolicGame& game, const WinningRegion& region, InitSemantics semantics,
-                              std::size_t max_size, StrategyKind strategy) {
-  const bool stay = strategy == StrategyKind::Eager;
+                              std::size_t max_size) {
   if (static_cast<std::size_t>(game.spec.num_vars()) <= WordKeys::max_props)
-    return Extractor<WordKeys>(game, region, max_size, stay).run(semantics);
-  return Extractor<ByteKeys>(game, region, max_size, stay).run(semantics);
+    return Extractor<WordKeys>(game, region, max_size).run(semantics);
+  return Extractor<ByteKeys>(game, region, max_size).run(semantics);
 }
 
 }  // namespace mnemo

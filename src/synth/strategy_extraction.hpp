@@ -35,15 +35,13 @@
 
 #include "automaton/controller.hpp"
 #include "synth/gr1_fixpoint.hpp"
-#include "synth/strategy_kind.hpp"
 #include "synth/symbolic_game.hpp"
 #include "synth/synthesis.hpp"  // ControllerTooLarge
 
 namespace mnemo {
 
-// `strategy` Eager: c-steps keep the state's own outputs where they can (strategy_step.hpp); the
-// layers themselves are the region's (eager_layers.hpp made them so).
+// The layers are the region's: standard, or eager when eager_layers.hpp made them so.
 Controller extract_controller(const SymbolicGame& game, const WinningRegion& region, InitSemantics semantics,
-                              std::size_t max_size, StrategyKind strategy = StrategyKind::Standard);
+                              std::size_t max_size);
 
 }  // namespace mnemo

@@ -18,11 +18,7 @@ CanonicalChoice canonical_choice(const LocalOptions& local, const OptionTargets&
   CanonicalChoice out;
   out.goal_possible = bdd_exist(to_goal, next_outputs);
   const bdd lower_possible = bdd_exist(to_lower, next_outputs);
-  bdd otherwise_same = bdd_apply(to_same, lower_possible, bddop_diff);
-  if (targets.stay != bddtrue) {
-    const bdd staying = otherwise_same & targets.stay;
-    otherwise_same = staying | bdd_apply(otherwise_same, bdd_exist(staying, next_outputs), bddop_diff);
-  }
+  const bdd otherwise_same = bdd_apply(to_same, lower_possible, bddop_diff);
   const bdd otherwise_lower = bdd_apply(to_lower | otherwise_same, out.goal_possible, bddop_diff);
   out.waits = bdd_apply(bdd_exist(otherwise_same, next_outputs), out.goal_possible, bddop_diff);
   out.choice = least_outputs(local.env_here & (to_goal | otherwise_lower), next_output_vars, next_outputs);

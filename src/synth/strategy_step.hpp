@@ -10,8 +10,6 @@
 //   c. rho_s & !J^e_i & X_{j,r,i}'  -> goal j, same rank
 // and among its outputs the least (each output 0 where possible, in declared order). Every part of
 // the choice is pointwise in x': restricting the options to one x' first gives that x''s move.
-// The eager strategy (eager_layers.hpp) waits in place: a c-step keeps the state's own outputs
-// (the robot stays where it is, its actions as they are) where that is one of its moves.
 #pragma once
 
 #include <cstddef>
@@ -63,8 +61,6 @@ struct OptionTargets {
   const bdd& next_z;      // Z'
   const bdd& next_lower;  // Y_j^r'
   const bdd& next_same;   // X_{j,r,i}'
-  // The state's own outputs, primed (a cube): the c-step to prefer; bddtrue prefers none.
-  const bdd& stay;
 };
 
 struct CanonicalChoice {

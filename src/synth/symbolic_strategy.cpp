@@ -26,8 +26,7 @@ SymbolicStrategy::SymbolicStrategy(const SymbolicController& c)
                                             static_cast<int>(std::min<std::size_t>(c.nodes.size() * 4 + 20'000, 50'000'000)))),
       variables_(c.variables),
       num_inputs_(c.num_inputs),
-      robotics_(c.robotics),
-      eager_(c.eager) {
+      robotics_(c.robotics) {
   const int n = static_cast<int>(variables_.size());
   to_next_ = bdd_newpair();
   next_inputs_ = bddtrue;
@@ -141,9 +140,6 @@ SymbolicStrategy::State& SymbolicStrategy::expanded(int state) {
   const bdd here = current_cube(s.valuation);
   s.local = {conjoin_restricted(sys_trans_, here), bdd_restrict(sys_liveness_[s.goal], here),
              bdd_restrict(not_env_liveness_[s.cell.i], here), conjoin_restricted(env_trans_, here)};
-  s.stay = bddtrue;
-  if (eager_)
-    for (std::size_t k = num_inputs_; k < s.valuation.size(); ++k) s.stay &= literal(next_output_vars_[k - num_inputs_], s.valuation[k]);
   s.expanded = true;
   return s;
 }
@@ -187,7 +183,7 @@ std::vector<int> SymbolicStrategy::moves(int state, const std::vector<bool>& inp
   const bdd next_lower = bdd_restrict(next_y_[j][s.cell.r], x);
   const bdd next_same = bdd_restrict(next_x_[j][s.cell.r][s.cell.i], x);
   const CanonicalChoice choice =
-      canonical_choice(local, {next_z, next_lower, next_same, s.stay}, next_outputs_, next_output_vars_);
+      canonical_choice(local, {next_z, next_lower, next_same}, next_outputs_, next_output_vars_);
   if (choice.choice == bddfalse) throw std::logic_error("symbolic strategy: an admissible input has no move");
   // One input: the choice is a single cube over the primed outputs.
   std::vector<bool> next(inputs.begin(), inputs.begin() + static_cast<std::ptrdiff_t>(num_inputs_));

@@ -67,7 +67,6 @@ class SymbolicStrategy : public Strategy {
     bool expanded = false;
     StrategyCell cell;
     LocalOptions local;  // rho_s, J^s_j, !J^e_i and rho_e restricted to the state
-    bdd stay;            // eager: the state's own outputs, primed; else true
     int waits_for = -1;  // the liveness a move from it waited for (c-step), once one did
   };
   bool holds(const bdd& f, const std::vector<bool>& current) const;
@@ -80,7 +79,6 @@ class SymbolicStrategy : public Strategy {
   std::vector<std::string> variables_;
   std::size_t num_inputs_ = 0;
   bool robotics_ = false;
-  bool eager_ = false;
   std::vector<int> current_vars_, next_input_vars_, next_output_vars_;  // BuDDy variables, declared order
   bdd next_inputs_, next_outputs_;
   bdd z_, next_z_, initial_;

@@ -79,7 +79,7 @@ SynthesisResult synthesize(const Gr1Spec& spec, const SynthesisOptions& options)
     }
     if (result.realizable && options.extract_controller) {
       start = Clock::now();
-      result.controller = extract_controller(game, region, options.semantics, options.max_controller_size, options.strategy);
+      result.controller = extract_controller(game, region, options.semantics, options.max_controller_size);
       stat("time.extraction", seconds_since(start));
       stat("controller.states", static_cast<double>(result.controller->states.size()));
       double edges = 0;

@@ -7,7 +7,7 @@ target_compile_definitions(mnemo PRIVATE MNEMO_VERSION="${PROJECT_VERSION}")
 # The executable lands at the top of the build directory: `make run` calls build/mnemo.
 set_target_properties(mnemo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # `mnemo studio` (src/studio/): the page's built files are looked for in <build>/studio-web unless --web.
-target_sources(mnemo PRIVATE cmd_studio.cpp)
+target_sources(mnemo PRIVATE cmd_studio.cpp cmd_studio_child.cpp)
 target_link_libraries(mnemo PRIVATE mnemo_studio)
 target_compile_definitions(mnemo PRIVATE MNEMO_STUDIO_WEB_DIR="${CMAKE_BINARY_DIR}/studio-web")
 # `mnemo run` (cmd_run.cpp): a task on a robot through the robot bridge (src/robot/).

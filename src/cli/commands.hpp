@@ -28,6 +28,7 @@ Command add_explain_command(CLI::App& parent);
 Command add_simulate_command(CLI::App& parent);
 Command add_execute_command(CLI::App& parent);
 Command add_studio_command(CLI::App& parent);
+Command add_studio_child_command(CLI::App& parent);  // hidden: the studio's own processes
 Command add_run_command(CLI::App& parent);
 Command add_check_command(CLI::App& parent);
 Command add_play_command(CLI::App& parent);

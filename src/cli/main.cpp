@@ -76,15 +76,17 @@ int main(int argc, char** argv) {
                                                mnemo::cli::add_simulate_command(app),
                                                mnemo::cli::add_execute_command(app),
                                                mnemo::cli::add_studio_command(app),
+                                               mnemo::cli::add_studio_child_command(app),
                                                mnemo::cli::add_run_command(app),
                                                mnemo::cli::add_check_command(app),
                                                mnemo::cli::add_play_command(app)};
   // CLI11 would call an unknown command a missing one; say what was meant instead.
   if (argc > 1 && argv[1][0] != '-') {
     std::vector<std::string> names;
-    for (const auto& command : commands) names.push_back(command.app->get_name());
+    for (const auto& command : commands)
+      if (!command.app->get_group().empty()) names.push_back(command.app->get_name());  // not the hidden ones
     std::string given = argv[1];
-    if (std::find(names.begin(), names.end(), given) == names.end()) {
+    if (std::find(names.begin(), names.end(), given) == names.end() && given != "studio-child") {
       std::string near = mnemo::closest_name(given, names);
       std::string known;
       for (const std::string& n : names) known += (known.empty() ? "'" : ", '") + n + "'";

@@ -26,6 +26,12 @@ nlohmann::json diagnostic_json(const Diagnostic& d) {
           {"rendered", render(d, "mnemo")}};
 }
 
+nlohmann::json ApiError::body() const {
+  nlohmann::json out = error_json(what(), diagnostics_);
+  out["error"].update(detail_);
+  return out;
+}
+
 nlohmann::json error_json(const std::string& message, const std::vector<Diagnostic>& diagnostics) {
   nlohmann::json list = nlohmann::json::array();
   for (const Diagnostic& d : diagnostics) list.push_back(diagnostic_json(d));

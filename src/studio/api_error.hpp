@@ -17,14 +17,18 @@ namespace mnemo::studio {
 
 class ApiError : public std::runtime_error {
  public:
-  ApiError(int status, std::string message, std::vector<Diagnostic> diagnostics = {})
-      : std::runtime_error(std::move(message)), status_(status), diagnostics_(std::move(diagnostics)) {}
+  // `detail`: more fields of the error object (a robot's run: what the user must confirm).
+  ApiError(int status, std::string message, std::vector<Diagnostic> diagnostics = {}, nlohmann::json detail = nlohmann::json::object())
+      : std::runtime_error(std::move(message)), status_(status), diagnostics_(std::move(diagnostics)), detail_(std::move(detail)) {}
   int status() const { return status_; }
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+  // The error body: error_json's, with the detail.
+  nlohmann::json body() const;
 
  private:
   int status_;
   std::vector<Diagnostic> diagnostics_;
+  nlohmann::json detail_;
 };
 
 // {"severity", "file", "line", "column", "length", "message", "notes", "rendered"}.

@@ -1,56 +1,16 @@
 #include "studio/child_job.hpp"
 
-#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
-#include <stdexcept>
-#include <system_error>
 
-#include "studio/child_memory.hpp"
+#include "studio/child_process.hpp"
 
 namespace mnemo::studio {
-
-namespace {
-
-void write_fully(int fd, const std::string& data) {
-  std::size_t done = 0;
-  while (done < data.size()) {
-    ssize_t n = ::write(fd, data.data() + done, data.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return;  // the server is gone or stopped listening
-    done += static_cast<std::size_t>(n);
-  }
-}
-
-[[noreturn]] void run_child(const std::function<std::string()>& work, const ChildLimits& limits, pid_t parent, int fd) {
-  prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (getppid() != parent) _exit(1);
-  // The server's sockets are not the child's business: holding them would keep the port bound and
-  // connections open after the server closed them.
-  if (fd > 3) close_range(3, static_cast<unsigned>(fd) - 1, 0);
-  close_range(static_cast<unsigned>(fd) + 1, ~0U, 0);
-  limit_child_memory(limits.memory_bytes);
-  std::string answer;
-  try {
-    answer = "R" + work();
-  } catch (const std::bad_alloc&) {
-    answer = "Eout of memory (the limit is " + std::to_string(limits.memory_bytes >> 20) + " MiB)";
-  } catch (const std::exception& e) {
-    answer = std::string("E") + e.what();
-  } catch (...) {
-    answer = "Ean unknown error";
-  }
-  write_fully(fd, answer);
-  _exit(0);  // not exit(): atexit handlers and buffers are the server's
-}
-
-}  // namespace
 
 const char* state_name(ChildJob::State s) {
   switch (s) {
@@ -62,23 +22,12 @@ const char* state_name(ChildJob::State s) {
   return "failed";
 }
 
-ChildJob::ChildJob(std::function<std::string()> work, ChildLimits limits) {
-  int ends[2];
-  if (pipe2(ends, O_CLOEXEC) != 0) throw std::system_error(errno, std::generic_category(), "studio: pipe");
-  pid_t parent = getpid();
-  pid_ = fork();
-  if (pid_ < 0) {
-    int error = errno;
-    close(ends[0]);
-    close(ends[1]);
-    throw std::system_error(error, std::generic_category(), "studio: fork");
-  }
-  if (pid_ == 0) {
-    close(ends[0]);
-    run_child(work, limits, parent, ends[1]);
-  }
-  close(ends[1]);
-  watcher_ = std::thread([this, fd = ends[0], seconds = limits.seconds] { watch(fd, seconds); });
+ChildJob::ChildJob(const std::string& kind, const std::string& input, ChildLimits limits) {
+  SpawnedChild child = spawn_child(kind, limits.memory_bytes);
+  pid_ = child.pid;
+  // A child that is gone already is seen by the watcher: no answer.
+  send_fully(child.socket, frame(input));
+  watcher_ = std::thread([this, fd = child.socket, seconds = limits.seconds] { watch(fd, seconds); });
 }
 
 ChildJob::~ChildJob() {

@@ -1,18 +1,18 @@
-// One piece of work run in a child process (fork), bounded in time and memory, cancellable.
+// One piece of work run in a child process, bounded in time and memory, cancellable.
 //
 // BuDDy keeps one node table in globals and is not thread-safe, so the studio never synthesizes in
-// its own process: each synthesis (and explanation) forks, works, and sends its answer back through
-// a pipe, as synth/portfolio.hpp runs its configurations. The child dies with the server
-// (PR_SET_PDEATHSIG), has RLIMIT_AS (not under AddressSanitizer, whose shadow memory needs the
-// address space), closes the server's descriptors, and is killed at its deadline or on cancel(). A
-// watcher thread reads the pipe and reaps the child; the pid is never signalled once reaped (waitid
-// with WNOWAIT first), so a cancel cannot hit a recycled pid.
+// its own process: each synthesis (and explanation) is a child, `mnemo studio-child KIND`
+// (studio/child_process.hpp: spawned, never forked from the threaded server; studio/child_main.hpp
+// says what each KIND does with its input), that sends its answer back over its socket. The child
+// ends with the server, has RLIMIT_AS (not under AddressSanitizer, whose shadow memory needs the
+// address space), holds none of the server's descriptors, and is killed at its deadline or on
+// cancel(). A watcher thread reads the answer and reaps the child; the pid is never signalled once
+// reaped (waitid with WNOWAIT first), so a cancel cannot hit a recycled pid.
 #pragma once
 
 #include <sys/types.h>
 
 #include <condition_variable>
-#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -29,9 +29,10 @@ class ChildJob {
  public:
   enum class State { Running, Done, Failed, Cancelled };
 
-  // Forks and runs `work` in the child; its returned bytes are the answer. An exception in the
-  // child, a crash, the memory limit or the deadline make the job Failed with a message.
-  ChildJob(std::function<std::string()> work, ChildLimits limits);
+  // Starts the child of `kind` on `input`; its answer's bytes are answer(). An error in the child,
+  // a crash, the memory limit or the deadline make the job Failed with a message. Throws
+  // std::system_error when no child can be started.
+  ChildJob(const std::string& kind, const std::string& input, ChildLimits limits);
   ~ChildJob();  // kills a child still running and joins the watcher
   ChildJob(const ChildJob&) = delete;
   ChildJob& operator=(const ChildJob&) = delete;
@@ -42,6 +43,7 @@ class ChildJob {
   bool wait(double seconds) const;
   const std::string& answer() const;   // valid once Done
   std::string failure() const;         // why it Failed
+  pid_t pid() const { return pid_; }   // for the tests that kill it
 
  private:
   void watch(int fd, double seconds);

@@ -1,7 +1,7 @@
 #include "studio/job_table.hpp"
 
 #include "studio/api_error.hpp"
-#include "studio/synthesis_job.hpp"
+#include "studio/child_main.hpp"
 
 namespace mnemo::studio {
 
@@ -19,9 +19,8 @@ long job_number(const std::string& id) {
 
 }  // namespace
 
-std::string JobTable::start(english::CompiledTask task, std::optional<RepairRequest> repair) {
-  auto job = std::make_shared<ChildJob>(synthesis_work(std::move(task), false, false, kMaxLiveController, std::move(repair)),
-                                        limits_);
+std::string JobTable::start(const TaskFolder& folder, const TaskRequest& request) {
+  auto job = std::make_shared<ChildJob>("synthesize", synthesis_input(folder, request, false, false, kMaxLiveController, true), limits_);
   std::lock_guard lock(mutex_);
   long n = next_++;
   jobs_[n] = job;

@@ -11,9 +11,9 @@
 #include <optional>
 #include <string>
 
-#include "english/compile.hpp"
 #include "studio/child_job.hpp"
-#include "studio/synthesis_job.hpp"
+#include "studio/compile_view.hpp"
+#include "studio/task_folder.hpp"
 
 namespace mnemo::studio {
 
@@ -22,8 +22,9 @@ class JobTable {
   static constexpr std::size_t kKept = 64;
 
   explicit JobTable(ChildLimits limits) : limits_(limits) {}
-  // With the text as edited, an unrealizable result lists its repairs.
-  std::string start(english::CompiledTask task, std::optional<RepairRequest> repair = std::nullopt);
+  // The request must compile (the child compiles it again from the same texts and files); an
+  // unrealizable answer lists the repairs of its text as edited.
+  std::string start(const TaskFolder& folder, const TaskRequest& request);
   // {"job", "state", "result"?, "error"?}; ApiError 404 for an unknown id.
   nlohmann::json status(const std::string& id) const;
   nlohmann::json cancel(const std::string& id);

@@ -6,6 +6,7 @@
 #include "sim/scenario.hpp"
 #include "studio/api_error.hpp"
 #include "studio/compile_view.hpp"
+#include "studio/child_main.hpp"
 #include "studio/synthesis_job.hpp"
 
 namespace mnemo::studio {
@@ -17,7 +18,7 @@ namespace {
 // Compiles and synthesizes in a child, waiting for it: a run needs its controller before it starts.
 std::shared_ptr<const RunPlan> make_plan(const TaskFolder& folder, TaskRequest request, const ChildLimits& limits, bool symbolic) {
   english::CompiledTask task = compile_request(folder, request);
-  ChildJob job(synthesis_work(task, true, symbolic), limits);
+  ChildJob job("synthesize", synthesis_input(folder, request, true, symbolic), limits);
   job.wait(limits.seconds + 5);
   if (job.state() != ChildJob::State::Done) throw ApiError(500, "the synthesis failed: " + job.failure());
   SynthesisAnswer answer = read_synthesis_answer(job.answer());
@@ -27,6 +28,32 @@ std::shared_ptr<const RunPlan> make_plan(const TaskFolder& folder, TaskRequest r
   if (!answer.controller && !answer.symbolic) throw ApiError(500, "the synthesis gave no controller");
   return std::make_shared<const RunPlan>(
       RunPlan{std::move(task), std::move(answer.controller), std::move(answer.symbolic), answer.result.value("note", std::string())});
+}
+
+const char* transport_name(robot::Transport t) {
+  switch (t) {
+    case robot::Transport::Rosbridge: return "rosbridge";
+    case robot::Transport::Jsonl: return "jsonl";
+    case robot::Transport::Sim: return "sim";
+  }
+  return "sim";
+}
+
+// A robot moves only on a request that names it in "confirm_robot" (the page asks the user first,
+// the robot's name and transport shown): without it, 428 with what to show.
+void require_confirmation(const json& body, const robot::RobotConfig& config, const std::string& path) {
+  auto it = body.find("confirm_robot");
+  if (it != body.end() && it->is_string() && *it == path) return;
+  std::string address = config.transport == robot::Transport::Rosbridge ? config.url
+                        : config.transport == robot::Transport::Jsonl    ? (config.address.empty() ? "a program of its own" : config.address)
+                                                                          : "the built-in simulator";
+  json robot = {{"file", path}, {"name", std::filesystem::path(path).stem().string()},
+                {"transport", transport_name(config.transport)}, {"address", address}};
+  throw ApiError(428,
+                 fmt::format("starting the robot {} ({}, {}) needs its confirmation: send \"confirm_robot\": \"{}\" "
+                             "(the page asks the user first)",
+                             robot["name"].get<std::string>(), robot["transport"].get<std::string>(), address, path),
+                 {}, {{"confirm", robot}});
 }
 
 LiveRunOptions run_options(const TaskFolder& folder, const json& body, bool stay_there) {
@@ -52,6 +79,7 @@ LiveRunOptions run_options(const TaskFolder& folder, const json& body, bool stay
     const std::string path = *it;
     // Located errors (file:line:column) come out as InputError: a 400 as compile errors are.
     robot::RobotConfig config = robot::parse_robot_config(folder.read(path), path);
+    require_confirmation(body, config, path);
     // The scenario a sim robot's file names is the task folder's too, relative to the file.
     if (config.transport == robot::Transport::Sim)
       config.scenario =

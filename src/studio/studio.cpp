@@ -145,7 +145,7 @@ HttpAnswer Studio::handle(const HttpCall& call) {
     }
     return route(call.method, path, query, call.body);
   } catch (const ApiError& e) {
-    return json_answer(error_json(e.what(), e.diagnostics()), e.status());
+    return json_answer(e.body(), e.status());
   } catch (const InputError& e) {
     return json_answer(error_json(e.diagnostic().message, {e.diagnostic()}), 400);
   } catch (const std::bad_alloc&) {
@@ -203,8 +203,8 @@ HttpAnswer Studio::route(const std::string& method, const std::string& path,
   }
   if (is("POST", "/api/synthesize")) {
     TaskRequest request = task_request(parse_body(body));
-    english::CompiledTask task = compile_request(folder_, request);
-    return json_answer({{"job", jobs_.start(std::move(task), RepairRequest{std::move(request.text), request.stay_there})}});
+    compile_request(folder_, request);  // a task that does not compile is a located 400 at once
+    return json_answer({{"job", jobs_.start(folder_, request)}});
   }
   if (path.starts_with("/api/jobs/")) {
     std::string id = path.substr(10);

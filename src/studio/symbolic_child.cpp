@@ -2,7 +2,6 @@
 
 #include <poll.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,9 +9,9 @@
 #include <cerrno>
 #include <chrono>
 #include <stdexcept>
-#include <system_error>
 
-#include "studio/child_memory.hpp"
+#include "studio/child_process.hpp"
+#include "synth/result_codec.hpp"
 #include "synth/symbolic_strategy.hpp"
 
 namespace mnemo::studio {
@@ -31,18 +30,6 @@ std::vector<bool> from_bits(const std::string& s) {
   std::vector<bool> v;
   for (char c : s) v.push_back(c == '1');
   return v;
-}
-
-// MSG_NOSIGNAL: a peer that is gone gives an error, not SIGPIPE (the tests do not ignore it).
-bool send_fully(int fd, const std::string& data) {
-  std::size_t done = 0;
-  while (done < data.size()) {
-    ssize_t n = ::send(fd, data.data() + done, data.size() - done, MSG_NOSIGNAL);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    done += static_cast<std::size_t>(n);
-  }
-  return true;
 }
 
 // The next line from `fd` into `line`; false at end of file. Waits at most `timeout_ms` for more
@@ -99,13 +86,12 @@ json answer(SymbolicStrategy& strategy, const json& request) {
   throw std::invalid_argument("unknown request '" + op + "'");
 }
 
-// The child's whole life: load the controller, then answer one line per request until the server
-// closes its end.
-[[noreturn]] void serve(const SymbolicController& controller, int fd) {
+}  // namespace
+
+void serve_symbolic(const SymbolicController& controller, int fd) {
   try {
     SymbolicStrategy strategy(controller);
-    if (!send_fully(fd, json{{"variables", strategy.variables()}, {"num_inputs", strategy.num_inputs()}}.dump() + "\n"))
-      _exit(0);
+    if (!send_fully(fd, json{{"variables", strategy.variables()}, {"num_inputs", strategy.num_inputs()}}.dump() + "\n")) return;
     std::string buffer, line;
     while (read_line(fd, buffer, line, -1))
       if (!send_fully(fd, answer(strategy, json::parse(line)).dump() + "\n")) break;
@@ -114,37 +100,19 @@ json answer(SymbolicStrategy& strategy, const json& request) {
   } catch (const std::exception& e) {
     send_fully(fd, json{{"error", e.what()}}.dump() + "\n");
   }
-  _exit(0);  // not exit(): atexit handlers and buffers are the server's
 }
-
-}  // namespace
 
 SymbolicChild::SymbolicChild(const SymbolicController& controller, std::size_t memory_bytes, double seconds)
     : seconds_(seconds) {
-  int ends[2];
-  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0)
-    throw std::system_error(errno, std::generic_category(), "studio: socketpair");
-  const pid_t parent = ::getpid();
-  pid_ = ::fork();
-  if (pid_ < 0) {
-    const int error = errno;
-    ::close(ends[0]);
-    ::close(ends[1]);
-    throw std::system_error(error, std::generic_category(), "studio: fork");
-  }
-  if (pid_ == 0) {
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) _exit(1);
-    // The server's sockets are not the child's business (see child_job.cpp).
-    const int fd = ends[1];
-    if (fd > 3) ::close_range(3, static_cast<unsigned>(fd) - 1, 0);
-    ::close_range(static_cast<unsigned>(fd) + 1, ~0U, 0);
-    limit_child_memory(memory_bytes);
-    serve(controller, fd);
-  }
-  ::close(ends[1]);
-  socket_ = ends[0];
+  SpawnedChild child = spawn_child("symbolic", memory_bytes);
+  pid_ = child.pid;
+  socket_ = child.socket;
   try {
+    SynthesisResult input;
+    input.realizable = true;
+    input.symbolic = controller;
+    if (!send_fully(socket_, frame(encode_result(input))))
+      throw std::runtime_error("the symbolic controller's process ended before it started");
     std::string line;
     if (!read_line(socket_, buffer_, line, static_cast<int>(seconds_ * 1000)))
       throw std::runtime_error("the symbolic controller's process ended before it started");

@@ -2,15 +2,16 @@
 //
 // BuDDy has one node table per process, and the studio serves several runs at once: a symbolic
 // controller (synth/symbolic_strategy.hpp) cannot live in the server. A live run whose explicit
-// controller would be too large (or that asks for a symbolic one) forks a child that loads the
+// controller would be too large (or that asks for a symbolic one) starts a child that loads the
 // SymbolicController and answers the Strategy calls over a socket pair, one JSON line each way. The
 // answers that name a state carry its valuation and goal, so valuation() and rank() never wait on
 // the child, and the moves are the symbolic controller's own (canonical: the explicit controller's,
 // where it has one).
 //
-// The child dies with the server (PR_SET_PDEATHSIG) and when its run is destroyed; it has the
-// studio's memory limit (RLIMIT_AS, not under AddressSanitizer). A child that dies, or that takes
-// longer than `seconds` to answer, makes the call throw std::runtime_error.
+// The child is `mnemo studio-child symbolic` (studio/child_process.hpp: spawned, not forked); it
+// ends with the server and when its run is destroyed, and has the studio's memory limit (RLIMIT_AS,
+// not under AddressSanitizer). A child that dies, or that takes longer than `seconds` to answer,
+// makes the call throw std::runtime_error.
 #pragma once
 
 #include <sys/types.h>
@@ -29,7 +30,7 @@ namespace mnemo::studio {
 
 class SymbolicChild : public Strategy {
  public:
-  // Forks the child and waits for it to load `controller` (std::runtime_error when it cannot).
+  // Starts the child and waits for it to load `controller` (std::runtime_error when it cannot).
   SymbolicChild(const SymbolicController& controller, std::size_t memory_bytes, double seconds = 30);
   ~SymbolicChild() override;
   SymbolicChild(const SymbolicChild&) = delete;
@@ -59,5 +60,9 @@ class SymbolicChild : public Strategy {
   mutable std::string buffer_;  // bytes read past the last answer's newline
   mutable std::map<int, std::pair<std::vector<bool>, std::string>> states_;
 };
+
+// The child's side: loads the controller, then answers one line per request on `fd` until the
+// server closes its end.
+void serve_symbolic(const SymbolicController& controller, int fd);
 
 }  // namespace mnemo::studio

@@ -11,7 +11,8 @@ mnemo_test(test_studio_guard SOURCES test_studio_guard.cpp DEPS ${studio_test_de
 mnemo_test(test_studio_robot SOURCES test_studio_robot.cpp DEPS ${studio_test_deps} mnemo_stand_in)
 mnemo_test(test_manual_sensors SOURCES test_manual_sensors.cpp DEPS mnemo_sim)
 mnemo_test(test_symbolic_child SOURCES test_symbolic_child.cpp DEPS mnemo_studio)
-# They compare with, or run, the built command.
-add_dependencies(test_studio_compile mnemo)
-add_dependencies(test_studio_jobs mnemo)
-add_dependencies(test_studio_cli mnemo)
+# They compare with, or run, the built command; the studio's children are `mnemo studio-child`.
+foreach(t test_studio_files test_studio_compile test_studio_jobs test_studio_live test_studio_cli test_studio_guard
+          test_studio_robot test_symbolic_child)
+  add_dependencies(${t} mnemo)
+endforeach()

@@ -26,6 +26,7 @@
 #include <string>
 #include <thread>
 
+#include "studio/child_process.hpp"
 #include "studio/server.hpp"
 #include "studio/studio.hpp"
 #include "support/shell.hpp"
@@ -93,6 +94,7 @@ struct Reply {
 class StudioFixture : public ::testing::Test {
  public:
   void SetUp() override {
+    studio::set_child_binary(MNEMO_BINARY);  // this program is not mnemo
     studio::StudioOptions options;
     options.folder = folder_.tasks();
     options.web_dir = folder_.outside() / "no-web";

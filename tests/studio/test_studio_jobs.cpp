@@ -6,6 +6,7 @@
 
 #include "english/compile.hpp"
 #include "studio/child_job.hpp"
+#include "studio/child_process.hpp"
 #include "studio/synthesis_job.hpp"
 #include "studio_client.hpp"
 
@@ -104,31 +105,41 @@ TEST_F(Jobs, ASecondRequestIsAnsweredWhileASynthesisRunsAndCancelKillsIt) {
   EXPECT_EQ(wait_job(id, 10)["state"], "cancelled");
 }
 
-TEST(ChildJob, AnswersFailsOnExceptionsAndIsStoppedAtItsDeadline) {
-  studio::ChildJob ok([] { return std::string("answer\0bytes", 12); }, {});
+TEST(ChildJob, AnswersFailsOnErrorsAndIsStoppedAtItsDeadline) {
+  studio::set_child_binary(MNEMO_BINARY);
+  studio::ChildJob ok("echo", std::string("answer\0bytes", 12), {});
   ASSERT_TRUE(ok.wait(30));
   EXPECT_EQ(ok.state(), studio::ChildJob::State::Done);
   EXPECT_EQ(ok.answer(), std::string("answer\0bytes", 12));
 
-  studio::ChildJob thrown([]() -> std::string { throw std::runtime_error("no luck"); }, {});
-  ASSERT_TRUE(thrown.wait(30));
-  EXPECT_EQ(thrown.state(), studio::ChildJob::State::Failed);
-  EXPECT_EQ(thrown.failure(), "no luck");
+  studio::ChildJob unknown("nonsense", "", {});
+  ASSERT_TRUE(unknown.wait(30));
+  EXPECT_EQ(unknown.state(), studio::ChildJob::State::Failed);
+  EXPECT_EQ(unknown.failure(), "a studio child of an unknown kind 'nonsense'");
+
+  studio::ChildJob bad("synthesize", "{}", {});  // an exception in the child
+  ASSERT_TRUE(bad.wait(30));
+  EXPECT_EQ(bad.state(), studio::ChildJob::State::Failed);
+  EXPECT_FALSE(bad.failure().empty());
 
   studio::ChildLimits short_limit;
   short_limit.seconds = 0.3;
-  studio::ChildJob slow([] { ::pause(); return std::string(); }, short_limit);
+  studio::ChildJob slow("hold", "", short_limit);
   ASSERT_TRUE(slow.wait(30));
   EXPECT_EQ(slow.state(), studio::ChildJob::State::Failed);
   EXPECT_NE(slow.failure().find("longer than"), std::string::npos);
 
-  studio::ChildJob crashed([]() -> std::string { ::raise(SIGKILL); return {}; }, {});
-  ASSERT_TRUE(crashed.wait(30));
-  EXPECT_EQ(crashed.state(), studio::ChildJob::State::Failed);
+  studio::ChildJob killed("hold", "", {});
+  EXPECT_FALSE(killed.wait(0.2));
+  ASSERT_EQ(::kill(killed.pid(), SIGKILL), 0);
+  ASSERT_TRUE(killed.wait(30));
+  EXPECT_EQ(killed.state(), studio::ChildJob::State::Failed);
+  EXPECT_NE(killed.failure().find("ended without an answer"), std::string::npos);
 }
 
 TEST(ChildJob, CancelKillsTheChild) {
-  studio::ChildJob job([] { ::pause(); return std::string(); }, {});
+  studio::set_child_binary(MNEMO_BINARY);
+  studio::ChildJob job("hold", "", {});
   EXPECT_FALSE(job.wait(0.1));
   job.cancel();
   ASSERT_TRUE(job.wait(30));

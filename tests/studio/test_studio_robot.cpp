@@ -80,8 +80,9 @@ class StudioRobot : public StudioFixture {
   "timeout_s": 0.5}
 )");
   }
+  // Confirmed, as the page does once the user said yes (unless `extra` says otherwise).
   Reply start_run(const std::string& robot, json extra = json::object()) {
-    json body{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"robot", robot}};
+    json body{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"robot", robot}, {"confirm_robot", robot}};
     body.update(extra);
     return call("POST", "/api/runs", body);
   }
@@ -89,6 +90,25 @@ class StudioRobot : public StudioFixture {
   Story story;
   std::unique_ptr<StandInRobot> stand_in;
 };
+
+TEST_F(StudioRobot, ARobotMovesOnlyOnARequestThatConfirmsIt) {
+  start_robot();
+  const std::string file = stand_in_file();
+  for (const json& confirm : {json(nullptr), json("robots/other.json"), json(true)}) {
+    Reply r = start_run(file, {{"confirm_robot", confirm}});
+    ASSERT_EQ(r.status, 428) << r.body;
+    json asked = r.j()["error"]["confirm"];
+    EXPECT_EQ(asked["file"], file);
+    EXPECT_EQ(asked["name"], "stand_in");
+    EXPECT_EQ(asked["transport"], "rosbridge");
+    EXPECT_EQ(asked["address"], stand_in->url());
+    EXPECT_NE(r.j()["error"]["message"].get<std::string>().find("confirm_robot"), std::string::npos);
+  }
+  EXPECT_EQ(call("GET", "/api/runs/r1").status, 404);  // no run, nothing sent to the robot
+  Reply ok = start_run(file);
+  ASSERT_EQ(ok.status, 200) << ok.body;
+  EXPECT_EQ(call("DELETE", "/api/runs/" + ok.j()["run"].get<std::string>()).status, 200);
+}
 
 TEST_F(StudioRobot, TheRobotRunsTheTaskPausesAndEndsSafe) {
   start_robot();

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "english/compile.hpp"
+#include "studio/child_process.hpp"
 #include "studio/symbolic_child.hpp"
 #include "synth/run_synthesis.hpp"
 #include "synth/symbolic_strategy.hpp"
@@ -23,8 +24,9 @@ SymbolicController restaurant_controller() {
 }
 
 TEST(SymbolicChild, AnswersAsTheControllerInProcess) {
+  set_child_binary(MNEMO_BINARY);
   SymbolicController controller = restaurant_controller();
-  SymbolicChild child(controller, std::size_t{4} << 30);  // forked before this process has a BDD table
+  SymbolicChild child(controller, std::size_t{4} << 30);
   SymbolicStrategy local(controller);
   ASSERT_EQ(child.variables(), local.variables());
   ASSERT_EQ(child.num_inputs(), local.num_inputs());
@@ -49,6 +51,7 @@ TEST(SymbolicChild, AnswersAsTheControllerInProcess) {
 }
 
 TEST(SymbolicChild, ADeadChildMakesTheCallThrow) {
+  set_child_binary(MNEMO_BINARY);
   SymbolicChild child(restaurant_controller(), std::size_t{4} << 30);
   std::optional<int> s = child.start({}, {});
   ASSERT_TRUE(s);

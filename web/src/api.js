@@ -2,10 +2,11 @@
 // server's message and located diagnostics.
 
 export class ApiError extends Error {
-  constructor(status, message, diagnostics = []) {
+  constructor(status, message, diagnostics = [], error = {}) {
     super(message);
     this.status = status;
     this.diagnostics = diagnostics;
+    this.error = error;  // the whole error object (a robot's run: `confirm`, what to ask the user)
   }
 }
 
@@ -20,7 +21,7 @@ async function call(method, url, body) {
   try { data = await res.json(); } catch { /* an empty or non-JSON body */ }
   if (!res.ok) {
     const e = data?.error ?? {};
-    throw new ApiError(res.status, e.message ?? `${method} ${url}: HTTP ${res.status}`, e.diagnostics ?? []);
+    throw new ApiError(res.status, e.message ?? `${method} ${url}: HTTP ${res.status}`, e.diagnostics ?? [], e);
   }
   return data;
 }

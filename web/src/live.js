@@ -4,6 +4,7 @@
 // toggles it. Memory events are lettered A, B, ... on the map and the timeline. With a robot picked
 // (a ROBOT.json of the folder) the run is the robot's: its sensors (the buttons are disabled), real
 // time (no speed, no single step), and the status line says what the robot is waited for or held by.
+// A robot moves only once the user has confirmed it, its name and transport shown.
 import { api } from './api.js';
 import { Timeline } from './timeline.js';
 
@@ -72,13 +73,16 @@ export class LiveRun {
     const robot = $('robot').value;
     let res;
     try {
-      res = await api.startRun({ ...this.request(), pulse_seconds: this.pulseSeconds(),
-                                 ...(robot ? { robot, speed: 1 } : { speed: this.speed(), ...(scenario ? { scenario } : {}) }) });
+      res = await this.launch({ ...this.request(), pulse_seconds: this.pulseSeconds(),
+                                ...(robot ? { robot, speed: 1 } : { speed: this.speed(), ...(scenario ? { scenario } : {}) }) });
     } catch (e) {
+      this.id = null;
+      this.setRunning(false);
       this.status(`run: ${e.message}`, 'error');
+      $('run-state').textContent = 'not started';
       return;
     }
-    this.id = res.run;
+    if (!res) return;  // not confirmed
     this.robot = res.robot ?? null;
     $('speed').disabled = !!this.robot;
     this.restarting = false;
@@ -98,6 +102,26 @@ export class LiveRun {
     this.status(res.controller === 'symbolic' ? `run ${this.id} started${on} on the symbolic controller${res.note ? ` (${res.note})` : ''}`
                                               : `run ${this.id} started${on}`);
     this.frame();
+  }
+
+  // POST /api/runs, asking the user first for a robot (the server wants `confirm_robot`). null: the
+  // user said no.
+  async launch(body) {
+    let res;
+    try {
+      res = await api.startRun(body);
+    } catch (e) {
+      const robot = e.error?.confirm;
+      if (e.status !== 428 || !robot) throw e;
+      const where = robot.address ? `, ${robot.address}` : '';
+      if (!window.confirm(`Start the robot ${robot.name} (${robot.transport}${where})? It will move as the controller says.`)) {
+        this.status('run: not started (the robot was not confirmed)');
+        return null;
+      }
+      res = await api.startRun({ ...body, confirm_robot: robot.file });
+    }
+    this.id = res.run;
+    return res;
   }
 
   async stop() {

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Installs, with apt-get, the Debian packages mnemo needs to build and test; does nothing when all are
-# present. Runs as root on a fresh Debian 12 machine (sudo is used when not root and available).
+# Installs, with apt-get, the Debian packages mnemo needs; does nothing when all are present. Runs as
+# root on a fresh Debian 12 machine (sudo is used when not root and available).
+#   install-deps.sh run    what building `mnemo` and its page and running the main job need (make run)
+#   install-deps.sh test   that, and what the tests, the benchmarks and CI need (make test, the default)
 set -euo pipefail
+mode="${1:-test}"
 
 packages=(
   build-essential cmake pkg-config
@@ -9,14 +12,20 @@ packages=(
   libcli11-dev         # command line
   nlohmann-json3-dev   # JSON controllers, regions, traces
   libfmt-dev           # formatting
-  libgtest-dev libgmock-dev  # GoogleTest / CTest
-  libbenchmark-dev     # Google Benchmark (bench/)
-  libboost-dev         # Boost.Geometry (maps)
-  time                 # /usr/bin/time for peak memory in bench/
-  ccache               # compiler cache: .ci/run builds twice (Release and sanitizers)
-  chromium             # the browser the studio's page is tested in (tests/studio-web/)
-  python3              # examples/robots/point_robot.py, the jsonl robot of tests/robot/
+  libboost-dev         # Boost.Geometry (maps), Beast (the studio's HTTP and WebSocket)
 )
+if [ "$mode" = test ]; then
+  packages+=(
+    libgtest-dev libgmock-dev  # GoogleTest / CTest
+    libbenchmark-dev     # Google Benchmark (bench/)
+    time                 # /usr/bin/time for peak memory in bench/
+    ccache               # compiler cache: .ci/run builds twice (Release and sanitizers)
+    chromium             # the browser the studio's page is tested in (tests/studio-web/)
+    python3              # examples/robots/point_robot.py, the jsonl robot of tests/robot/
+  )
+elif [ "$mode" != run ]; then
+  echo "install-deps: unknown mode '$mode' (run or test)" >&2; exit 2
+fi
 
 missing=()
 for p in "${packages[@]}"; do

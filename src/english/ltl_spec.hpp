@@ -3,7 +3,8 @@
 // As LTLMoP's specCompiler._writeLTLFile does for the "ltl" parser: `#` comments are removed, the
 // text is split at the first line of dashes (`----`) into the environment's part (above) and the
 // robot's part (below), and every non-empty line is one subformula, the subformulas of a part being
-// conjoined. Formulas use JTLV's syntax as LTLMoP writes it:
+// conjoined. Formulas use JTLV's syntax as LTLMoP writes it (the grammar ltlmop/ltl_syntax.hpp,
+// which the .ltl reader of ltlmop/jtlv.hpp shares):
 //   []  <>  next(...)  !  &  |  ->  <->  TRUE  FALSE  ( )
 // with propositions written `e.sensor`, `s.action`, `s.custom`, `s.region` (or bare, without the
 // prefix) and the region bits by name (`s.bit0`). A region name means its pieces on the decomposed

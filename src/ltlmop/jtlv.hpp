@@ -7,8 +7,9 @@
 //   LTLSPEC -- Guarantees  ( TRUE & [](TRUE) & []<>(TRUE) & sys_init & [](sys_trans) & []<>(...) );
 // with propositions written `e.x` / `s.x`, next-state atoms `next(e.x)`, and `! & | -> <->`
 // (xor is written as !(a <-> b): JTLV's grammar has no xor). Every binary operation is
-// parenthesized, so no precedence is relied on. The reader accepts what the writer writes and what
-// LTLMoP writes, and sorts each top-level conjunct into the part its temporal prefix says.
+// parenthesized, so no precedence is relied on. The reader (over the grammar of ltlmop/ltl_syntax.hpp)
+// accepts what the writer writes and what LTLMoP writes, and sorts each top-level conjunct into the
+// part its temporal prefix says.
 #pragma once
 
 #include <string>

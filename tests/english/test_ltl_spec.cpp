@@ -1,5 +1,6 @@
-// `parser: ltl` (english/ltl_spec.hpp): LTLMoP's raw LTL in the Spec section. Checked against an
-// independent reader of the same syntax (ltlmop/jtlv_reader, JTLV's .ltl) on random formulas, against
+// `parser: ltl` (english/ltl_spec.hpp): LTLMoP's raw LTL in the Spec section. Checked against the
+// other reader of the same syntax (ltlmop/jtlv_reader, JTLV's .ltl: one grammar, ltlmop/ltl_syntax,
+// but its own sorting into GR(1)'s parts and its own names) on random formulas, against
 // the structured English for the sentences LTLMoP's manual pairs with their LTL, on the example task
 // under synthesis, and on each mistake a user makes (located, with what was expected).
 #include <gtest/gtest.h>

@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 
 #include "io/text_file.hpp"
-#include "sim/json_fields.hpp"
 #include "sim/located_json.hpp"
 
 namespace mnemo::robot {

@@ -1,5 +1,5 @@
 mnemo_library(mnemo_sim
-  SOURCES geometry.cpp motion_planner.cpp robot.cpp located_json.cpp json_fields.cpp places.cpp scenario.cpp simulate.cpp report.cpp
+  SOURCES geometry.cpp motion_planner.cpp robot.cpp located_json.cpp places.cpp scenario.cpp simulate.cpp report.cpp
           manual_sensors.cpp
   DEPS mnemo_exec mnemo_io mnemo_ltlmop Boost::headers nlohmann_json::nlohmann_json fmt::fmt)
 # Boost 1.74's Geometry includes a deprecated header of its own; its pragma message is noise.

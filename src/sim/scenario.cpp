@@ -8,7 +8,6 @@
 
 #include "io/text_file.hpp"
 #include "sim/geometry.hpp"
-#include "sim/json_fields.hpp"
 #include "sim/located_json.hpp"
 
 namespace mnemo::sim {

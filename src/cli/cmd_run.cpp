@@ -20,6 +20,7 @@
 #include "draw/outputs.hpp"
 #include "english/compile.hpp"
 #include "exec/run.hpp"
+#include "exec/run_recorder.hpp"
 #include "exec/task_model.hpp"
 #include "robot/make_robot.hpp"
 #include "robot/robot_run.hpp"
@@ -125,7 +126,7 @@ int run_run(const RunArgs& args) {
   std::signal(SIGTERM, on_stop_signal);
 
   Run run(*controller.strategy, model, robot->handlers(), &task.spec);
-  sim::RunRecorder recorder;
+  RunRecorder recorder;
   sim::TraceStream trace((std::filesystem::path(args.out) / "trace.jsonl").string(), d.pieces, places);
   Narrator narrator(args.on_violation == "stop");
   DriveOptions options;
@@ -142,8 +143,7 @@ int run_run(const RunArgs& args) {
   std::signal(SIGTERM, SIG_DFL);
   std::cerr << "mnemo: the robot is stopped and every action is at its safe value\n";
 
-  sim::SimulationResult result = std::move(recorder.result);
-  result.places = places;
+  sim::SimulationResult result{std::move(recorder.result), places};
   result.duration = result.trace.empty() ? 0 : result.trace.back().time;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   std::cout << sim::summary_text(result, d.pieces);

@@ -6,7 +6,8 @@
 // wall clock for `mnemo simulate` and `mnemo run`; the studio steps it by hand (pause, single step,
 // speed). Each tick yields a RunStep: the trace row and what changed (memory propositions, actions,
 // goals reached, violations, the assumptions the readings break). Sinks turn steps into records and
-// files (sim::RunRecorder for the summary and pictures, sim::TraceStream for trace.jsonl as it goes).
+// files (RunRecorder, exec/run_recorder.hpp, for the summary and pictures; sim::TraceStream for
+// trace.jsonl as it goes).
 //
 // What the robot is (simulated point, rosbridge, a JSON-lines child process) is the handlers'
 // business; nothing here knows about faces, transports or files.

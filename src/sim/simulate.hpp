@@ -1,8 +1,8 @@
 // One run of a controller on the simulated robot: the run loop (exec/run.hpp) ticking at the
 // scenario's rate over simulated time, the robot (sim/robot.hpp) moving over the map, the sensors
 // from the scenario (sim/scenario.hpp), the runtime monitor (exec/monitor.hpp) on every committed
-// step when a specification is given. Runs as fast as it can unless `realtime`. RunRecorder is the
-// sink that keeps a run's records for the summary and the pictures, whatever drove the run.
+// step when a specification is given. Runs as fast as it can unless `realtime`; the run's records
+// are kept by exec/run_recorder.hpp, as for every other run.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +15,7 @@
 #include "exec/execution_model.hpp"
 #include "exec/monitor.hpp"
 #include "exec/run.hpp"
+#include "exec/run_recorder.hpp"
 #include "gr1/spec.hpp"
 #include "ltlmop/region_map.hpp"
 #include "sim/places.hpp"
@@ -37,49 +38,11 @@ using mnemo::GoalReached;
 using mnemo::PropositionChange;
 using mnemo::TraceRow;
 
-struct Commit {
-  double time = 0;
-  int from = -1, to = -1;
-  // The two states have the same valuation: only the goal being pursued moved on. A controller whose
-  // goals all hold where the robot stands commits one such step a tick, as LTLMoP's executor does.
-  bool goal_only = false;
-};
+using mnemo::Commit;
 
-struct SimulationResult {
-  std::vector<std::string> columns;     // the controller's variables
-  ExecutionModel model;
-  std::vector<Place> places;            // the user's names over the map's regions (pieces)
-  std::vector<TraceRow> trace;
-  std::vector<Commit> commits;
-  std::vector<PropositionChange> memory_changes;  // in time order
-  std::vector<PropositionChange> action_changes;
-  std::vector<GoalReached> goals;                 // each time a system liveness becomes true
-  std::size_t num_goals = 0;
-  std::vector<Violation> violations;
-  std::vector<std::string> warnings;              // e.g. readings no successor accepts
-  int rechoices_during_motion = 0;  // choices replaced before their motion arrived
-  std::uint64_t seed = 0;
-  double duration = 0;              // simulated seconds
-  // Travelled, map units: the length of the path through the poses the run loop saw (at the start,
-  // then each tick's row), so that every robot has it and `simulate` and `run` agree. The simulated
-  // robot's own odometer is a little longer: it counts the corners turned within a tick (0.19% on
-  // the restaurant's story), which no sampled pose of a real robot shows either.
-  double distance = 0;
-  double wall_seconds = 0;
-};
-
-// Keeps what a run did, step by step, as a SimulationResult, the distance travelled included. The
-// caller fills in what the run loop does not know: places, seed, duration, wall time.
-class RunRecorder : public RunSink {
- public:
-  void on_start(const Run& run, double time, const RunEvents& events) override;
-  void on_step(const Run& run, const RunStep& step) override;
-  void on_hold(const Run& run, double time, const std::string& reason) override;
-  SimulationResult result;
-
- private:
-  void keep(const RunEvents& events);
-  Pose last_pose_;  // where the distance's next segment starts
+// A simulated run's records (exec/run_recorder.hpp), with the user's names over the map's regions.
+struct SimulationResult : RunRecord {
+  std::vector<Place> places;
 };
 
 // Throws InputError for a scenario that does not fit the controller or the map (unknown names, no

@@ -79,7 +79,6 @@ LiveRun::World::World(std::shared_ptr<const RunPlan> p, const LiveRunOptions& op
       sensors(manual) {
   if (model.region_names.empty())
     for (const auto& r : plan->task.decomposition.pieces.regions) model.region_names.push_back(r.name);
-  recorder.result.places = places;
   if (options.robot) {  // started by the robot loop once the robot is ready, where the robot is
     config = options.robot;
     robot::check_robot_config(*config, model);
@@ -108,7 +107,7 @@ LiveRun::World::World(std::shared_ptr<const RunPlan> p, const LiveRunOptions& op
 }
 
 sim::SimulationResult LiveRun::World::result_so_far() const {
-  sim::SimulationResult r = recorder.result;
+  sim::SimulationResult r{recorder.result, places};
   r.duration = time;  // the distance is the recorder's, along the poses the run saw, on any robot
   return r;
 }

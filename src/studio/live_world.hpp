@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "exec/run.hpp"
+#include "exec/run_recorder.hpp"
 #include "robot/robot.hpp"
 #include "robot/robot_config.hpp"
 #include "robot/robot_run.hpp"
@@ -60,7 +61,7 @@ struct LiveRun::World {
   PageSensors sensors;
   NoActuators actuators;
   std::optional<Run> run;
-  sim::RunRecorder recorder;
+  RunRecorder recorder;
   double time = 0;
   long ticks = 0;
   double duration = 0;  // a scenario's; 0: until kMaxTicks

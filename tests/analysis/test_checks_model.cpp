@@ -14,6 +14,7 @@
 #include "analysis/checks/unreachable_region.hpp"
 #include "analysis/checks/unused_proposition.hpp"
 #include "io/slugsin.hpp"
+#include "support/temp_folder.hpp"
 
 namespace mnemo::analysis {
 namespace {
@@ -55,18 +56,16 @@ std::string wing_task(const std::string& spec, const std::string& sensors = "", 
 class ModelChecks : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("mnemo-checks-model-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
     std::filesystem::copy_file(kData + "wing.regions", dir_ / "wing.regions",
                                std::filesystem::copy_options::overwrite_existing);
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
   Problem load(const std::string& name, const std::string& text) {
     const std::string p = (dir_ / name).string();
     std::ofstream(p) << text;
     return load_problem(p);
   }
-  std::filesystem::path dir_;
+  test_support::TempDir temp_{"mnemo-checks-model"};
+  const std::filesystem::path& dir_ = temp_.dir();
 };
 
 std::string describe(const std::vector<Finding>& found) {

@@ -20,6 +20,7 @@
 
 #include "analysis/explain.hpp"
 #include "synth/synthesis.hpp"
+#include "support/temp_folder.hpp"
 #include "unsynth_cases.hpp"
 
 namespace mnemo::analysis {
@@ -59,14 +60,10 @@ class UnsynthCases : public ::testing::Test {
   void SetUp() override {
     original_ = std::string(MNEMO_SHARED_DIR) + "/corpus/ltlmop/unsynth/unsynth_simple.spec";
     if (!std::filesystem::exists(original_)) GTEST_SKIP() << "no shared corpus at " << MNEMO_SHARED_DIR;
-    folder_ = std::filesystem::temp_directory_path() / ("mnemo-unsynth-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(folder_);
-  }
-  void TearDown() override {
-    if (!folder_.empty()) std::filesystem::remove_all(folder_);
   }
   std::string original_;
-  std::filesystem::path folder_;
+  test_support::TempDir temp_{"mnemo-unsynth"};
+  const std::filesystem::path& folder_ = temp_.dir();
 };
 
 bool engine_realizable(const Problem& p, const std::vector<bool>& keep) {

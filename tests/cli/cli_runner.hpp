@@ -3,14 +3,15 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
-#include <sys/wait.h>
 #include <unistd.h>
+
+#include "support/child.hpp"
+#include "support/temp_folder.hpp"
 
 namespace mnemo::testing {
 
@@ -19,25 +20,11 @@ struct CliRun {
   std::string out, err;
 };
 
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+inline std::string slurp(const std::filesystem::path& p) { return test_support::Child::slurp(p.string()); }
 
-// A folder of its own for each test, removed afterwards; commands run inside it.
-class CliTest : public ::testing::Test {
+// A folder of its own for each test (tests/support/temp_folder.hpp); commands run inside it.
+class CliTest : public test_support::TempFolder {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::temp_directory_path() /
-           ("mnemo-cli-" + std::to_string(::getpid()) + "-" + info->test_suite_name() + "-" + info->name());
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
   std::filesystem::path path(const std::string& name) const { return dir_ / name; }
   void write(const std::string& name, const std::string& content) const {
     std::ofstream(path(name), std::ios::binary) << content;
@@ -52,11 +39,12 @@ class CliTest : public ::testing::Test {
   }
 
   // `args` is a shell word list (the tests quote what needs quoting).
+  // A command still running after 10 minutes is killed (exit code 999).
   CliRun mnemo(const std::string& args) const {
-    std::string cmd = "cd '" + dir_.string() + "' && '" MNEMO_BINARY "' " + args + " > .stdout 2> .stderr";
-    int status = std::system(cmd.c_str());
+    auto child = test_support::Child::shell(std::string("'" MNEMO_BINARY "' ").append(args), dir_.string(), (dir_ / ".stdout").string(),
+                                            (dir_ / ".stderr").string());
     CliRun r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.exit_code = child.wait(600);
     r.out = slurp(dir_ / ".stdout");
     r.err = slurp(dir_ / ".stderr");
     std::filesystem::remove(dir_ / ".stdout");
@@ -73,9 +61,6 @@ class CliTest : public ::testing::Test {
     quoted += "'";
     return quoted;
   }
-
- private:
-  std::filesystem::path dir_;
 };
 
 }  // namespace mnemo::testing

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "english/compile.hpp"
+#include "support/temp_folder.hpp"
 
 namespace mnemo::english::testing {
 
@@ -16,18 +17,8 @@ inline std::string restaurant_dir() { return std::string(MNEMO_SOURCE_DIR) + "/e
 
 class TaskDir {
  public:
-  TaskDir() {
-    static int counter = 0;
-    dir_ = std::filesystem::temp_directory_path() /
-           ("mnemo_english_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    std::filesystem::create_directories(dir_);
-    std::filesystem::copy_file(restaurant_dir() + "/restaurant.regions", dir_ / "restaurant.regions");
-  }
-  ~TaskDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  TaskDir() { std::filesystem::copy_file(restaurant_dir() + "/restaurant.regions", temp_ / "restaurant.regions"); }
+  std::string path(const std::string& name) const { return temp_.path(name); }
 
   // A restaurant task (sensors truck, customer, order; action wear_tux) with these Spec: lines. The
   // Spec: text starts on line `spec_line()`.
@@ -43,7 +34,7 @@ class TaskDir {
   static int spec_line() { return 26; }  // the line of the first Spec: sentence
 
  private:
-  std::filesystem::path dir_;
+  test_support::TempDir temp_{"mnemo-english"};
 };
 
 // The error compiling the task `spec` gives (a test failure when it compiles).

@@ -19,15 +19,7 @@ using testing::error_of;
 class LocativeTask {
  public:
   LocativeTask() {
-    static int counter = 0;
-    dir_ = std::filesystem::temp_directory_path() /
-           ("mnemo_group_locatives_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    std::filesystem::create_directories(dir_);
     std::filesystem::copy_file(std::string(MNEMO_SOURCE_DIR) + "/examples/locatives/locatives.regions", dir_ / "map.regions");
-  }
-  ~LocativeTask() {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
   }
   std::string write(const std::string& name, const std::vector<std::string>& spec, const std::string& parser) const {
     std::string path = (dir_ / name).string();
@@ -40,7 +32,8 @@ class LocativeTask {
   static constexpr int kSpecLine = 18;
 
  private:
-  std::filesystem::path dir_;
+  test_support::TempDir temp_{"mnemo-group-locatives"};
+  const std::filesystem::path& dir_ = temp_.dir();
 };
 
 Formula user_part(const Gr1Spec& spec, Part part) {

@@ -20,6 +20,8 @@
 #include "english/compile.hpp"
 #include "exec/task_model.hpp"
 #include "synth/synthesis.hpp"
+#include "support/child.hpp"
+#include "support/temp_folder.hpp"
 #include "task_files.hpp"
 
 namespace mnemo::english {
@@ -147,20 +149,19 @@ std::string restaurant_copy(const fs::path& dir, const std::string& value, bool 
 
 nlohmann::json simulate_summary(const fs::path& dir, const std::string& value, bool convex = false) {
   const std::string spec = restaurant_copy(dir, value, convex);
-  const std::string command = std::string("'") + MNEMO_BINARY + "' simulate '" + spec + "' --scenario '" +
-                              (dir / "story.json").string() + "' --out '" + (dir / "out").string() + "' --seed 1 > '" +
-                              (dir / "log").string() + "' 2>&1";
-  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  auto run = test_support::Child::start({MNEMO_BINARY, "simulate", spec, "--scenario", (dir / "story.json").string(), "--out",
+                                         (dir / "out").string(), "--seed", "1"},
+                                        (dir / "log").string(), (dir / "err").string());
+  EXPECT_EQ(run.wait(300), 0) << run.err();
   std::ifstream summary(dir / "out" / "summary.json");
   if (!summary) return nlohmann::json::object();
   return nlohmann::json::parse(summary);
 }
 
 TEST(RegionCoding, TheRestaurantSimulatesAlikeWithoutBits) {
-  const fs::path dir = fs::temp_directory_path() / ("mnemo_region_coding_" + std::to_string(::getpid()));
+  const test_support::TempDir dir("mnemo-region-coding");
   const nlohmann::json on_bits = simulate_summary(dir / "bits", "True");
   const nlohmann::json one_each = simulate_summary(dir / "props", "False");
-  fs::remove_all(dir);
   for (const auto* s : {&on_bits, &one_each}) {
     ASSERT_TRUE(s->contains("arrivals") && s->contains("goals"));
     EXPECT_TRUE(s->at("violations").empty());
@@ -207,7 +208,7 @@ std::string convex_locatives(const fs::path& dir, const std::string& value) {
 // its parts), the task stays realizable and `mnemo simulate` moves the robot through the convex
 // pieces to every goal of its scenario, on bits and without.
 TEST(RegionCoding, ConvexifiedTasksRunToTheirGoals) {
-  const fs::path dir = fs::temp_directory_path() / ("mnemo_convex_" + std::to_string(::getpid()));
+  const test_support::TempDir dir("mnemo-convex");
   CompiledTask restaurant = compile_task(restaurant_copy(dir / "restaurant", "True", true));
   EXPECT_EQ(restaurant.regions, compile_task(testing::restaurant_dir() + "/restaurant.spec").regions);
   CompiledTask plain = compile_task(MNEMO_SOURCE_DIR "/examples/locatives/locatives.spec");
@@ -221,10 +222,10 @@ TEST(RegionCoding, ConvexifiedTasksRunToTheirGoals) {
     SCOPED_TRACE(value);
     const fs::path run = dir / value;
     const std::string spec = convex_locatives(run, value);
-    const std::string command = std::string("'") + MNEMO_BINARY + "' simulate '" + spec + "' --scenario '" +
-                                (run / "scenario.json").string() + "' --out '" + (run / "out").string() +
-                                "' --seed 1 > '" + (run / "log").string() + "' 2>&1";
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    auto sim = test_support::Child::start({MNEMO_BINARY, "simulate", spec, "--scenario", (run / "scenario.json").string(),
+                                           "--out", (run / "out").string(), "--seed", "1"},
+                                          (run / "log").string(), (run / "err").string());
+    ASSERT_EQ(sim.wait(300), 0) << sim.err();
     std::ifstream in(run / "out" / "summary.json");
     const nlohmann::json s = nlohmann::json::parse(in);
     EXPECT_TRUE(s.at("violations").empty());
@@ -235,7 +236,6 @@ TEST(RegionCoding, ConvexifiedTasksRunToTheirGoals) {
       EXPECT_TRUE(after_start) << g.at("text");
     }
   }
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "io/slugsin.hpp"
 #include "ltlmop/jtlv.hpp"
+#include "support/temp_folder.hpp"
 
 namespace mnemo::ltlmop {
 namespace {
@@ -209,7 +210,8 @@ TEST(Jtlv, LongChainsStayShallow) {
 TEST(Jtlv, WritesAndReadsFiles) {
   Gr1Spec s = small_spec();
   s[Part::SysLiveness].push_back({f_atom(3), {}, -1});
-  auto base = std::filesystem::temp_directory_path() / ("mnemo_jtlv_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" + std::to_string(reinterpret_cast<std::uintptr_t>(&s)));
+  const test_support::TempDir dir("mnemo-jtlv");
+  const auto base = dir / "pair";
   write_jtlv_files(s, base.string());
   EXPECT_TRUE(std::filesystem::exists(base.string() + ".smv"));
   Gr1Spec back = read_jtlv_files(base.string());

@@ -16,23 +16,24 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "child.hpp"
+#include "support/child.hpp"
+#include "support/temp_folder.hpp"
 
 namespace mnemo::test {
 namespace {
+
+using test_support::Child;
 
 using nlohmann::json;
 namespace fs = std::filesystem;
 
 const std::string kSpec = std::string(MNEMO_SOURCE_DIR) + "/examples/restaurant/restaurant.spec";
 
+// A folder of its own (tests/support/temp_folder.hpp) under the name the tests use.
 struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / (name + "-" + std::to_string(getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
+  test_support::TempDir temp;
+  const fs::path& path = temp.dir();
+  explicit TempDir(const std::string& name) : temp(name) {}
 };
 
 json read_json(const fs::path& p) { return json::parse(Child::slurp(p.string())); }

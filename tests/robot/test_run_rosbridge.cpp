@@ -13,12 +13,15 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "child.hpp"
+#include "support/child.hpp"
+#include "support/temp_folder.hpp"
 #include "restaurant_frame.hpp"
 #include "stand_in.hpp"
 
 namespace mnemo::test {
 namespace {
+
+using test_support::Child;
 
 using nlohmann::json;
 namespace fs = std::filesystem;
@@ -66,14 +69,8 @@ struct Trace {
 
 class RunOverRosbridge : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("mnemo-run-" + std::to_string(getpid()) + "-" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
   void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir);
+    if (HasFailure()) temp.keep();
   }
 
   void start_robot(double start_x = 525, double start_y = 340) {
@@ -116,7 +113,8 @@ class RunOverRosbridge : public ::testing::Test {
     return t;
   }
 
-  fs::path dir;
+  test_support::TempDir temp{"mnemo-run"};
+  const fs::path& dir = temp.dir();
   std::unique_ptr<StandInRobot> server;
 };
 
@@ -291,9 +289,8 @@ namespace {
 // The sim transport is the simulator on the wall clock: tick for tick the run `mnemo simulate`
 // makes of the same scenario (the story of examples/restaurant), so the two traces are equal.
 TEST(RunOverSim, TheSameRunAsSimulate) {
-  const fs::path dir = fs::temp_directory_path() / ("mnemo-run-sim-" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const test_support::TempDir temp("mnemo-run-sim");
+  const fs::path& dir = temp.dir();
   const std::string examples = std::string(MNEMO_SOURCE_DIR) + "/examples/";
   Child sim = Child::start({MNEMO_BINARY, "simulate", kSpec, "--scenario", examples + "restaurant/story.json", "--out",
                             (dir / "simulate").string()},
@@ -315,7 +312,6 @@ TEST(RunOverSim, TheSameRunAsSimulate) {
   };
   EXPECT_GT(distance("simulate"), 1000);
   EXPECT_DOUBLE_EQ(distance("simulate"), distance("run"));
-  fs::remove_all(dir);
 }
 
 }  // namespace

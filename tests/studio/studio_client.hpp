@@ -30,6 +30,7 @@
 #include "studio/server.hpp"
 #include "studio/studio.hpp"
 #include "support/shell.hpp"
+#include "support/temp_folder.hpp"
 
 namespace mnemo::testing {
 
@@ -56,20 +57,14 @@ inline void spit(const fs::path& p, const std::string& text) {
 class TempFolder {
  public:
   TempFolder() {
-    std::random_device seed;
-    path_ = fs::temp_directory_path() / ("mnemo-studio-test-" + std::to_string(seed()) + std::to_string(::getpid()));
-    fs::create_directories(path_ / "tasks");
-    fs::copy(fs::path(MNEMO_SOURCE_DIR) / "examples", path_ / "tasks", fs::copy_options::recursive);
+    fs::create_directories(temp_ / "tasks");
+    fs::copy(fs::path(MNEMO_SOURCE_DIR) / "examples", temp_ / "tasks", fs::copy_options::recursive);
   }
-  ~TempFolder() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  fs::path tasks() const { return path_ / "tasks"; }
-  fs::path outside() const { return path_; }
+  fs::path tasks() const { return temp_ / "tasks"; }
+  fs::path outside() const { return temp_.dir(); }
 
  private:
-  fs::path path_;
+  test_support::TempDir temp_{"mnemo-studio-test"};
 };
 
 inline void set_timeouts(tcp::socket& socket, int seconds) {

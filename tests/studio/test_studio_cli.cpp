@@ -8,66 +8,20 @@
 #include <unistd.h>
 
 #include "studio_client.hpp"
+#include "support/child.hpp"
 
 namespace mnemo::testing {
 namespace {
 
-struct Child {
-  pid_t pid = -1;
-  int out = -1, err = -1;
-};
+using test_support::Child;
 
 Child start_studio(const std::vector<std::string>& args) {
-  int out[2], err[2];
-  EXPECT_EQ(pipe(out), 0);
-  EXPECT_EQ(pipe(err), 0);
-  Child c;
-  c.pid = fork();
-  if (c.pid == 0) {
-    dup2(out[1], 1);
-    dup2(err[1], 2);
-    close(out[0]);
-    close(err[0]);
-    std::vector<char*> argv{const_cast<char*>(MNEMO_BINARY), const_cast<char*>("studio")};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(MNEMO_BINARY, argv.data());
-    _exit(127);
-  }
-  close(out[1]);
-  close(err[1]);
-  c.out = out[0];
-  c.err = err[0];
-  return c;
+  std::vector<std::string> argv{MNEMO_BINARY, "studio"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return Child::start_piped(argv);
 }
 
-// Everything the fd gives within `seconds`, up to its end of file or the first newline when asked.
-std::string read_for(int fd, double seconds, bool line_only) {
-  std::string text;
-  auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < end) {
-    pollfd p{fd, POLLIN, 0};
-    if (poll(&p, 1, 100) <= 0) continue;
-    char c;
-    if (read(fd, &c, 1) != 1) break;
-    text += c;
-    if (line_only && c == '\n') break;
-  }
-  return text;
-}
-
-// Waits at most `seconds` for the child; kills it past that. Its exit code, or -1.
-int finish(pid_t pid, double seconds) {
-  auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  int status = 0;
-  while (std::chrono::steady_clock::now() < end) {
-    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  kill(pid, SIGKILL);
-  waitpid(pid, &status, 0);
-  return -1;
-}
+std::string read_for(int fd, double seconds, bool line_only) { return Child::read(fd, seconds, line_only); }
 
 // GET /api/files with this Authorization ("" : none); the status and body.
 std::pair<int, std::string> files(int port, const std::string& authorization) {
@@ -88,7 +42,7 @@ std::pair<int, std::string> files(int port, const std::string& authorization) {
 TEST(StudioCommand, PrintsOneLineWithItsSecretServesAndEndsCleanlyOnSigterm) {
   TempFolder t;
   Child c = start_studio({t.tasks().string(), "--port", "0"});
-  std::string line = read_for(c.out, 30, true);
+  std::string line = read_for(c.out_fd, 30, true);
   ASSERT_EQ(line.rfind("studio: http://127.0.0.1:", 0), 0u) << line;
   ASSERT_EQ(line.back(), '\n');
   int port = std::stoi(line.substr(25));
@@ -103,60 +57,60 @@ TEST(StudioCommand, PrintsOneLineWithItsSecretServesAndEndsCleanlyOnSigterm) {
   EXPECT_EQ(status, 200);
   EXPECT_NE(body.find("restaurant/restaurant.spec"), std::string::npos);
   ASSERT_EQ(kill(c.pid, SIGTERM), 0);
-  EXPECT_EQ(finish(c.pid, 30), 0);
-  EXPECT_EQ(read_for(c.out, 1, false), "");  // exactly one line
-  EXPECT_EQ(read_for(c.err, 1, false), "");
-  close(c.out);
-  close(c.err);
+  EXPECT_EQ(c.wait(30), 0);
+  EXPECT_EQ(read_for(c.out_fd, 1, false), "");  // exactly one line
+  EXPECT_EQ(read_for(c.err_fd, 1, false), "");
+  close(c.out_fd);
+  close(c.err_fd);
 
   // A new start, a new secret.
   Child again = start_studio({t.tasks().string(), "--port", "0"});
-  std::string second = read_for(again.out, 30, true);
+  std::string second = read_for(again.out_fd, 30, true);
   EXPECT_NE(second.find("/?token="), std::string::npos) << second;
   EXPECT_EQ(second.find(token), std::string::npos);
   kill(again.pid, SIGTERM);
-  EXPECT_EQ(finish(again.pid, 30), 0);
-  close(again.out);
-  close(again.err);
+  EXPECT_EQ(again.wait(30), 0);
+  close(again.out_fd);
+  close(again.err_fd);
 }
 
 TEST(StudioCommand, NoTokenServesScriptsOnLoopbackOnlyAndIsRefusedBeyond) {
   TempFolder t;
   Child c = start_studio({t.tasks().string(), "--no-token"});
-  std::string line = read_for(c.out, 30, true);
+  std::string line = read_for(c.out_fd, 30, true);
   ASSERT_EQ(line.rfind("studio: http://127.0.0.1:", 0), 0u) << line;
   EXPECT_EQ(line.find("token"), std::string::npos) << line;
   EXPECT_EQ(files(std::stoi(line.substr(25)), "").first, 200);
   kill(c.pid, SIGTERM);
-  EXPECT_EQ(finish(c.pid, 30), 0);
-  close(c.out);
-  close(c.err);
+  EXPECT_EQ(c.wait(30), 0);
+  close(c.out_fd);
+  close(c.err_fd);
 
   Child open = start_studio({t.tasks().string(), "--no-token", "--host", "0.0.0.0"});
-  EXPECT_EQ(finish(open.pid, 30), 2);
-  EXPECT_NE(read_for(open.err, 2, false).find("--no-token cannot go with --host 0.0.0.0"), std::string::npos);
-  EXPECT_EQ(read_for(open.out, 1, false), "");
-  close(open.out);
-  close(open.err);
+  EXPECT_EQ(open.wait(30), 2);
+  EXPECT_NE(read_for(open.err_fd, 2, false).find("--no-token cannot go with --host 0.0.0.0"), std::string::npos);
+  EXPECT_EQ(read_for(open.out_fd, 1, false), "");
+  close(open.out_fd);
+  close(open.err_fd);
 }
 
 TEST(StudioCommand, WarnsWhenNotOnlyOn127001AndRefusesAMissingFolder) {
   TempFolder t;
   Child c = start_studio({t.tasks().string(), "--host", "127.0.0.2"});
-  std::string line = read_for(c.out, 30, true);
+  std::string line = read_for(c.out_fd, 30, true);
   EXPECT_EQ(line.rfind("studio: http://127.0.0.2:", 0), 0u) << line;
-  std::string warning = read_for(c.err, 2, true);
+  std::string warning = read_for(c.err_fd, 2, true);
   EXPECT_NE(warning.find("warning: the studio listens on 127.0.0.2"), std::string::npos) << warning;
   kill(c.pid, SIGINT);
-  EXPECT_EQ(finish(c.pid, 30), 0);
-  close(c.out);
-  close(c.err);
+  EXPECT_EQ(c.wait(30), 0);
+  close(c.out_fd);
+  close(c.err_fd);
 
   Child bad = start_studio({(t.tasks() / "none").string()});
-  EXPECT_EQ(finish(bad.pid, 30), 2);
-  EXPECT_NE(read_for(bad.err, 2, false).find("is not a folder"), std::string::npos);
-  close(bad.out);
-  close(bad.err);
+  EXPECT_EQ(bad.wait(30), 2);
+  EXPECT_NE(read_for(bad.err_fd, 2, false).find("is not a folder"), std::string::npos);
+  close(bad.out_fd);
+  close(bad.err_fd);
 }
 
 }  // namespace

@@ -1,27 +1,22 @@
 // A shell command run for a test (the built mnemo, usually: MNEMO_BINARY), with its standard output
-// and error together as the user's terminal would show them.
+// and error together as the user's terminal would show them; through the tests' one child runner
+// (support/child.hpp), so it too is killed when it has not ended after ten minutes.
 #pragma once
 
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <string>
+
+#include "support/child.hpp"
+#include "support/temp_folder.hpp"
 
 namespace mnemo::test_support {
 
-// The command's output; its exit code in *status when asked (-1 when it did not exit normally).
+// The command's output; its exit code in *status when asked (-1 when it had to be killed).
 inline std::string shell(const std::string& command, int* status = nullptr) {
-  std::string out;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) {
-    if (status) *status = -1;
-    return out;
-  }
-  char chunk[4096];
-  while (std::size_t n = std::fread(chunk, 1, sizeof chunk, pipe)) out.append(chunk, n);
-  const int s = ::pclose(pipe);
-  if (status) *status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  return out;
+  const TempDir dir("mnemo-shell");
+  Child child = Child::start({"/bin/sh", "-c", command + " 2>&1"}, dir.path("output"), "/dev/null");
+  const int code = child.wait(600);
+  if (status) *status = code == 999 ? -1 : code;
+  return child.out();
 }
 
 }  // namespace mnemo::test_support

@@ -1,9 +1,14 @@
 #include "doc_blocks.hpp"
 
+#include "support/child.hpp"
+
+#include <fstream>
 #include <regex>
 #include <sstream>
 
 namespace mnemo::docs {
+
+std::string slurp(const std::string& path) { return test_support::Child::slurp(path); }
 
 std::vector<DocCommand> doc_commands(const std::string& markdown) {
   std::vector<DocCommand> out;

@@ -22,6 +22,9 @@ struct DocCommand {
 
 std::vector<DocCommand> doc_commands(const std::string& markdown);
 
+// The whole of a file ("" when it cannot be read).
+std::string slurp(const std::string& path);
+
 // The one normalisation: wall-clock times ("in 0.001 s (" of simulate's summary) compare as equal.
 std::string without_wall_times(const std::string& text);
 

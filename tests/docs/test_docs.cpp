@@ -17,18 +17,13 @@
 #include <unistd.h>
 
 #include "doc_blocks.hpp"
+#include "support/child.hpp"
+#include "support/temp_folder.hpp"
 
 namespace mnemo::docs {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 struct Ran {
   int exit_code = -1;
@@ -38,13 +33,10 @@ struct Ran {
 // A reader's session over one document: each example folder copied once, `mnemo` on the PATH.
 class Session {
  public:
-  explicit Session(const std::string& name)
-      : root_(fs::temp_directory_path() / ("mnemo-docs-" + std::to_string(::getpid()) + "-" + name)) {
-    fs::remove_all(root_);
+  explicit Session(const std::string& name) : temp_(std::string("mnemo-docs-").append(name)) {
     fs::create_directories(root_ / "bin");
     fs::create_symlink(fs::absolute(MNEMO_BINARY), root_ / "bin" / "mnemo");
   }
-  ~Session() { fs::remove_all(root_); }
 
   fs::path folder(const std::string& name) const { return root_ / "work" / name; }
 
@@ -56,15 +48,16 @@ class Session {
       copied_[c.folder] = true;
     }
     std::ofstream(root_ / "command.sh") << c.command << "\n";
-    const std::string shell = "cd '" + dir.string() + "' && PATH='" + (root_ / "bin").string() + "':\"$PATH\" sh '" +
-                              (root_ / "command.sh").string() + "' > '" + (root_ / "out").string() + "' 2> '" +
-                              (root_ / "err").string() + "' < /dev/null";
-    int status = std::system(shell.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(root_ / "out") + slurp(root_ / "err")};
+    auto child = test_support::Child::shell("PATH='" + (root_ / "bin").string() + "':\"$PATH\" sh '" + (root_ / "command.sh").string() +
+                                                "' < /dev/null",
+                                            dir.string(), (root_ / "out").string(), (root_ / "err").string());
+    const int code = child.wait(300);
+    return {code, slurp(root_ / "out") + slurp(root_ / "err")};
   }
 
  private:
-  fs::path root_;
+  test_support::TempDir temp_;
+  const fs::path& root_ = temp_.dir();
   std::map<std::string, bool> copied_;
 };
 
@@ -86,14 +79,18 @@ int check_document(const std::string& relative, const std::function<void(const S
   return static_cast<int>(commands.size());
 }
 
-// The tutorial's picture is the map.svg its simulate command writes.
+// The tutorial's pictures are the map.svg files its simulate commands write (the restaurant's two:
+// raw LTL forgetting the truck, the memory grammar remembering it).
 TEST(Docs, EveryCommandOfTheTutorialPrintsWhatItShows) {
   EXPECT_GE(check_document("docs/tutorial.md",
                            [](const Session& s) {
-                             EXPECT_EQ(slurp(s.folder("examples/tutorial") / "out" / "map.svg"),
-                                       slurp(fs::path(MNEMO_SOURCE_DIR) / "docs" / "tutorial-map.svg"));
+                             const fs::path docs = fs::path(MNEMO_SOURCE_DIR) / "docs";
+                             EXPECT_EQ(slurp(s.folder("examples/tutorial") / "out" / "map.svg"), slurp(docs / "tutorial-map.svg"));
+                             EXPECT_EQ(slurp(s.folder("examples/restaurant") / "ltl" / "map.svg"), slurp(docs / "restaurant-ltl-map.svg"));
+                             EXPECT_EQ(slurp(s.folder("examples/restaurant") / "memory" / "map.svg"),
+                                       slurp(docs / "restaurant-memory-map.svg"));
                            }),
-            5);
+            7);
 }
 
 TEST(Docs, EveryCommandOfTheFormatsPrintsWhatItShows) { EXPECT_GE(check_document("docs/formats.md"), 8); }

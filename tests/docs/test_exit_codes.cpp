@@ -9,17 +9,11 @@
 #include <regex>
 #include <sstream>
 
+#include "doc_blocks.hpp"
 #include "support/shell.hpp"
 
 namespace mnemo::docs {
 namespace {
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string help_text() { return test_support::shell(std::string("'") + MNEMO_BINARY + "' --help"); }
 

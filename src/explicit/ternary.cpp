@@ -1,6 +1,5 @@
 #include "explicit/ternary.hpp"
 
-#include <unordered_map>
 #include <utility>
 
 namespace mnemo {
@@ -27,64 +26,35 @@ Truth t_xor(Truth a, Truth b) {
 
 }  // namespace
 
-TernaryFormula::TernaryFormula(const Formula& f) {
-  // Iterative post-order over the DAG's distinct nodes: slugs' buffers nest deeply and share.
-  std::unordered_map<const FormulaNode*, int> index;
-  std::vector<std::pair<const FormulaNode*, bool>> stack{{f.get(), false}};
-  while (!stack.empty()) {
-    auto [n, expanded] = stack.back();
-    stack.pop_back();
-    if (index.count(n)) continue;
-    if (!expanded) {
-      stack.push_back({n, true});
-      if (n->rhs) stack.push_back({n->rhs.get(), false});
-      if (n->lhs) stack.push_back({n->lhs.get(), false});
-      continue;
-    }
-    Step s{n->op, n->var, n->primed, -1, -1};
-    if (n->lhs) s.lhs = index.at(n->lhs.get());
-    if (n->rhs) s.rhs = index.at(n->rhs.get());
-    index[n] = static_cast<int>(steps_.size());
-    steps_.push_back(s);
-  }
-  value_.resize(steps_.size());
-}
+TernaryFormula::TernaryFormula(const Formula& f) : steps_(flatten(f)), value_(steps_.size()) {}
 
 Formula fix_current(const Formula& f, const std::vector<bool>& current) {
-  std::unordered_map<const FormulaNode*, Formula> image;
-  std::vector<std::pair<const FormulaNode*, bool>> stack{{f.get(), false}};
-  auto of = [&](const Formula& child) { return image.at(child.get()); };
-  while (!stack.empty()) {
-    auto [n, expanded] = stack.back();
-    stack.pop_back();
-    if (image.count(n)) continue;
-    if (!expanded) {
-      stack.push_back({n, true});
-      if (n->rhs) stack.push_back({n->rhs.get(), false});
-      if (n->lhs) stack.push_back({n->lhs.get(), false});
-      continue;
-    }
+  const std::vector<FormulaStep> steps = flatten(f);
+  std::vector<Formula> image(steps.size());
+  auto of = [&](int k) { return image[static_cast<std::size_t>(k)]; };
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const FormulaStep& n = steps[i];
     Formula r;
-    switch (n->op) {
+    switch (n.op) {
       case Op::False: r = f_false(); break;
       case Op::True: r = f_true(); break;
-      case Op::Atom: r = n->primed ? f_atom(n->var, true) : f_const(current[static_cast<std::size_t>(n->var)]); break;
-      case Op::Not: r = f_not(of(n->lhs)); break;
-      case Op::And: r = f_and(of(n->lhs), of(n->rhs)); break;
-      case Op::Or: r = f_or(of(n->lhs), of(n->rhs)); break;
-      case Op::Xor: r = f_xor(of(n->lhs), of(n->rhs)); break;
-      case Op::Implies: r = f_implies(of(n->lhs), of(n->rhs)); break;
-      case Op::Iff: r = f_iff(of(n->lhs), of(n->rhs)); break;
+      case Op::Atom: r = n.primed ? f_atom(n.var, true) : f_const(current[static_cast<std::size_t>(n.var)]); break;
+      case Op::Not: r = f_not(of(n.lhs)); break;
+      case Op::And: r = f_and(of(n.lhs), of(n.rhs)); break;
+      case Op::Or: r = f_or(of(n.lhs), of(n.rhs)); break;
+      case Op::Xor: r = f_xor(of(n.lhs), of(n.rhs)); break;
+      case Op::Implies: r = f_implies(of(n.lhs), of(n.rhs)); break;
+      case Op::Iff: r = f_iff(of(n.lhs), of(n.rhs)); break;
     }
-    image[n] = r;
+    image[i] = std::move(r);
   }
-  return image.at(f.get());
+  return image.back();
 }
 
 Truth TernaryFormula::operator()(const PartialValuation& current, const PartialValuation& next) const {
   auto v = [&](int k) { return value_[static_cast<std::size_t>(k)]; };
   for (std::size_t i = 0; i < steps_.size(); ++i) {
-    const Step& s = steps_[i];
+    const FormulaStep& s = steps_[i];
     Truth r = Truth::Unknown;
     switch (s.op) {
       case Op::False: r = Truth::False; break;

@@ -24,13 +24,7 @@ class TernaryFormula {
   Truth operator()(const PartialValuation& current, const PartialValuation& next) const;
 
  private:
-  struct Step {
-    Op op;
-    int var;
-    bool primed;
-    int lhs, rhs;  // indices of earlier steps
-  };
-  std::vector<Step> steps_;
+  std::vector<FormulaStep> steps_;
   mutable std::vector<Truth> value_;
 };
 

@@ -172,21 +172,24 @@ bool has_unprimed(const Formula& f) {
   return found;
 }
 
-CompiledFormula::CompiledFormula(const Formula& f) {
+std::vector<FormulaStep> flatten(const Formula& f) {
+  std::vector<FormulaStep> steps;
   std::unordered_map<const FormulaNode*, int> index;
   post_order(f, [&](const FormulaNode* n) {
-    Step s{n->op, n->var, n->primed, -1, -1};
+    FormulaStep s{n->op, n->var, n->primed, -1, -1};
     if (n->lhs) s.lhs = index.at(n->lhs.get());
     if (n->rhs) s.rhs = index.at(n->rhs.get());
-    index[n] = static_cast<int>(steps_.size());
-    steps_.push_back(s);
+    index[n] = static_cast<int>(steps.size());
+    steps.push_back(s);
   });
-  value_.resize(steps_.size());
+  return steps;
 }
+
+CompiledFormula::CompiledFormula(const Formula& f) : steps_(flatten(f)), value_(steps_.size()) {}
 
 bool CompiledFormula::operator()(const std::vector<bool>& current, const std::vector<bool>& next) const {
   for (std::size_t i = 0; i < steps_.size(); ++i) {
-    const Step& s = steps_[i];
+    const FormulaStep& s = steps_[i];
     auto v = [&](int k) { return value_[static_cast<std::size_t>(k)] != 0; };
     bool r = false;
     switch (s.op) {

@@ -65,21 +65,27 @@ std::string to_prefix(const Formula& f, const std::vector<std::string>& names);
 
 namespace mnemo {
 
+// One node of a formula flattened into a straight-line program: its operands are earlier steps.
+struct FormulaStep {
+  Op op;
+  int var;
+  bool primed;
+  int lhs, rhs;  // indices of earlier steps, -1 where the node has none
+};
+
+// The distinct nodes of f's DAG, each after its operands (the last step is f itself). Iterative:
+// slugs' buffers nest deeper than the call stack would allow. Linear in the DAG's size.
+std::vector<FormulaStep> flatten(const Formula& f);
+
 // A formula flattened once into a straight-line program, for evaluating it many times (the explicit
-// solver and the verifier evaluate every requirement on every state pair). Linear in the DAG's size.
+// solver and the verifier evaluate every requirement on every state pair).
 class CompiledFormula {
  public:
   explicit CompiledFormula(const Formula& f);
   bool operator()(const std::vector<bool>& current, const std::vector<bool>& next) const;
 
  private:
-  struct Step {
-    Op op;
-    int var;
-    bool primed;
-    int lhs, rhs;  // indices of earlier steps
-  };
-  std::vector<Step> steps_;
+  std::vector<FormulaStep> steps_;
   mutable std::vector<char> value_;
 };
 

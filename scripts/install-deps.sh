@@ -22,6 +22,12 @@ if [ "$mode" = test ]; then
     ccache               # compiler cache: .ci/run builds twice (Release and sanitizers)
     chromium             # the browser the studio's page is tested in (tests/studio-web/)
     python3              # examples/robots/point_robot.py, the jsonl robot of tests/robot/
+    # ROS 1 (Debian's own packages): the ros1 transport links roscpp when they are there, and
+    # tests/robot/ runs it against a real rosmaster and a rospy move_base robot. `make run` leaves
+    # them out: mnemo builds and runs without ROS.
+    libroscpp-dev libactionlib-dev libtopic-tools-dev libmove-base-msgs-dev libstd-srvs-dev librosbag-dev
+    python3-rospy python3-rosmaster python3-rostopic python3-actionlib python3-move-base-msgs
+    python3-geometry-msgs python3-std-msgs python3-rosbag python3-roslaunch
   )
 elif [ "$mode" != run ]; then
   echo "install-deps: unknown mode '$mode' (run or test)" >&2; exit 2

@@ -2,9 +2,9 @@
 // with what a real robot needs beyond them: waiting for the link, a reason to hold the run (a stale
 // pose or sensor, a lost link, a pose outside every region), stopping, and the safe shutdown.
 //
-// The transports are rosbridge_robot.hpp (ROS through rosbridge v2), jsonl_robot.hpp (JSON lines
-// over TCP or a child process) and sim_robot.hpp (the built-in simulator); make_robot() picks one
-// from ROBOT.json.
+// The transports are topic_robot.hpp (a ROS robot, through rosbridge v2 or as a native ROS 1 node),
+// jsonl_robot.hpp (JSON lines over TCP or a child process) and sim_robot.hpp (the built-in
+// simulator); make_robot() picks one from ROBOT.json.
 #pragma once
 
 #include <memory>

@@ -83,6 +83,15 @@ ActionTopic read_action(const JsonFields& rd, const std::string& ptr, const std:
     }
   }
   if (v.contains("safe")) a.safe = rd.boolean(ptr + "/safe", v["safe"]);
+  // A native ROS 1 node publishes with compiled message types: a Bool's data, a SetBool's data.
+  if (t == Transport::Ros1) {
+    if (a.service.empty() && (a.type != "std_msgs/Bool" || a.field != "data"))
+      rd.fail(ptr, "the ros1 transport publishes an action as std_msgs/Bool's \"data\"",
+              {"expected \"type\": \"std_msgs/Bool\" (or leave \"type\" and \"field\" out)"});
+    if (!a.service.empty() && (a.service_type != "std_srvs/SetBool" || a.service_field != "data"))
+      rd.fail(ptr + "/service", "the ros1 transport calls an action's service as std_srvs/SetBool's \"data\"",
+              {"expected \"type\": \"std_srvs/SetBool\" (or leave \"type\" and \"field\" out)"});
+  }
   return a;
 }
 
@@ -135,22 +144,27 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
   sim::LocatedJson doc(text, path);
   JsonFields rd(doc);
   const json& top = rd.object("", doc.value(),
-                              {"transport", "url", "sensors", "actions", "pose", "motion", "calibration", "frame_id",
+                              {"transport", "url", "master_uri", "node_name", "sensors", "actions", "pose", "motion", "calibration", "frame_id",
                                "address", "command", "scenario", "time_scale", "speed", "timeout_s", "rate", "durations"});
   RobotConfig c;
   c.path = path;
   for (auto it = top.begin(); it != top.end(); ++it) c.where[it.key()] = rd.key_at(member_pointer("", it.key()));
   if (!top.contains("transport"))
-    throw InputError(SourceLocation::whole_file(path), "no \"transport\"", {"expected \"transport\": \"rosbridge\", \"jsonl\" or \"sim\""});
-  const std::string transport = rd.one_of("/transport", top["transport"], {"rosbridge", "jsonl", "sim"});
-  c.transport = transport == "rosbridge" ? Transport::Rosbridge : transport == "jsonl" ? Transport::Jsonl : Transport::Sim;
+    throw InputError(SourceLocation::whole_file(path), "no \"transport\"", {"expected \"transport\": \"rosbridge\", \"ros1\", \"jsonl\" or \"sim\""});
+  const std::string transport = rd.one_of("/transport", top["transport"], {"rosbridge", "ros1", "jsonl", "sim"});
+  c.transport = transport == "rosbridge" ? Transport::Rosbridge
+                : transport == "ros1"    ? Transport::Ros1
+                : transport == "jsonl"   ? Transport::Jsonl
+                                         : Transport::Sim;
 
   // Keys that belong to another transport are mistakes, said as such rather than silently unused.
+  const std::vector<Transport> ros_transports = {Transport::Rosbridge, Transport::Ros1};
   const std::map<std::string, std::vector<Transport>> owner = {
-      {"url", {Transport::Rosbridge}},          {"sensors", {Transport::Rosbridge}},
-      {"actions", {Transport::Rosbridge, Transport::Jsonl}},      {"pose", {Transport::Rosbridge}},
-      {"motion", {Transport::Rosbridge}},       {"calibration", {Transport::Rosbridge, Transport::Jsonl}},
-      {"frame_id", {Transport::Rosbridge}},     {"address", {Transport::Jsonl}},
+      {"url", {Transport::Rosbridge}},          {"sensors", ros_transports},
+      {"master_uri", {Transport::Ros1}},        {"node_name", {Transport::Ros1}},
+      {"actions", {Transport::Rosbridge, Transport::Ros1, Transport::Jsonl}},      {"pose", ros_transports},
+      {"motion", ros_transports},               {"calibration", {Transport::Rosbridge, Transport::Ros1, Transport::Jsonl}},
+      {"frame_id", ros_transports},             {"address", {Transport::Jsonl}},
       {"command", {Transport::Jsonl}},          {"scenario", {Transport::Sim}},
       {"time_scale", {Transport::Sim}},         {"speed", {Transport::Sim}}};
   for (const auto& [key, transports] : owner)
@@ -160,6 +174,16 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
   if (top.contains("url")) {
     c.url = rd.string("/url", top["url"]);
     if (c.url.rfind("ws://", 0) != 0) rd.fail("/url", "'" + c.url + "' is not a WebSocket address", {"expected e.g. \"ws://127.0.0.1:9090\" (wss is not supported)"});
+  }
+  if (top.contains("master_uri")) {
+    c.master_uri = rd.string("/master_uri", top["master_uri"]);
+    if (c.master_uri.rfind("http://", 0) != 0)
+      rd.fail("/master_uri", "'" + c.master_uri + "' is not a ROS master's address", {"expected e.g. \"http://127.0.0.1:11311\""});
+  }
+  if (top.contains("node_name")) {
+    c.node_name = rd.string("/node_name", top["node_name"]);
+    if (c.node_name.empty() || c.node_name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos)
+      rd.fail("/node_name", "'" + c.node_name + "' is not a ROS node name", {"expected letters, digits and _, e.g. \"mnemo\""});
   }
   for (const char* key : {"sensors", "actions"}) {
     if (!top.contains(key)) continue;
@@ -182,17 +206,27 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
                               {"geometry_msgs/PoseWithCovarianceStamped", "geometry_msgs/PoseStamped", "nav_msgs/Odometry"});
   }
   if (top.contains("motion")) {
+    const bool ros1 = c.transport == Transport::Ros1;
     const json& m = rd.object("/motion", top["motion"],
-                              {"goal_topic", "cancel_service", "tolerance", "cmd_vel", "max_linear", "max_angular"});
-    if (m.contains("goal_topic") == m.contains("cmd_vel"))
-      rd.fail("/motion", "the motion needs a \"goal_topic\" (Nav2) or a \"cmd_vel\" (mnemo steers), one of them");
-    const bool goal = m.contains("goal_topic");
-    c.motion.kind = goal ? Motion::Kind::Goal : Motion::Kind::CmdVel;
-    c.motion.topic = topic(rd, goal ? "/motion/goal_topic" : "/motion/cmd_vel", m[goal ? "goal_topic" : "cmd_vel"]);
-    for (const char* k : goal ? std::vector<const char*>{"max_linear", "max_angular"}
-                              : std::vector<const char*>{"cancel_service", "tolerance"})
-      if (m.contains(k)) throw InputError(rd.key_at(std::string("/motion/") + k),
-                                          fmt::format("\"{}\" does not go with \"{}\"", k, goal ? "goal_topic" : "cmd_vel"));
+                              ros1 ? std::vector<std::string>{"action", "goal_topic", "cancel_topic", "tolerance", "cmd_vel", "max_linear", "max_angular"}
+                                   : std::vector<std::string>{"goal_topic", "cancel_service", "tolerance", "cmd_vel", "max_linear", "max_angular"});
+    const int kinds = int(m.contains("goal_topic")) + int(m.contains("cmd_vel")) + int(m.contains("action"));
+    if (kinds != 1)
+      rd.fail("/motion", ros1 ? "the motion needs an \"action\" (move_base), a \"goal_topic\" or a \"cmd_vel\" (mnemo steers), one of them"
+                              : "the motion needs a \"goal_topic\" (Nav2) or a \"cmd_vel\" (mnemo steers), one of them");
+    const char* kind = m.contains("goal_topic") ? "goal_topic" : m.contains("action") ? "action" : "cmd_vel";
+    const bool goal = std::string(kind) != "cmd_vel";
+    c.motion.kind = std::string(kind) == "goal_topic" ? Motion::Kind::Goal : goal ? Motion::Kind::Action : Motion::Kind::CmdVel;
+    c.motion.topic = topic(rd, std::string("/motion/") + kind, m[kind]);
+    std::vector<const char*> foreign = goal ? std::vector<const char*>{"max_linear", "max_angular"}
+                                            : std::vector<const char*>{"cancel_service", "cancel_topic", "tolerance"};
+    if (c.motion.kind == Motion::Kind::Action) foreign.push_back("cancel_topic");  // actionlib cancels its own goals
+    for (const char* k : foreign)
+      if (m.contains(k)) throw InputError(rd.key_at(std::string("/motion/") + k), fmt::format("\"{}\" does not go with \"{}\"", k, kind));
+    if (m.contains("cancel_topic"))
+      c.motion.cancel_topic = m["cancel_topic"].is_string() && m["cancel_topic"].get<std::string>().empty()
+                                  ? std::string()
+                                  : topic(rd, "/motion/cancel_topic", m["cancel_topic"]);
     if (m.contains("cancel_service"))
       c.motion.cancel_service = m["cancel_service"].is_string() && m["cancel_service"].get<std::string>().empty()
                                     ? std::string()
@@ -239,6 +273,11 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
     c.rate = rd.number("/rate", top["rate"], 0, true);
     if (c.rate > 1000) rd.fail("/rate", "a rate above 1000 ticks a second", {"expected at most 1000"});
   }
+  // A ROS 1 robot is a move_base robot unless it says otherwise.
+  if (c.transport == Transport::Ros1 && !top.contains("motion")) {
+    c.motion.kind = Motion::Kind::Action;
+    c.motion.topic = "/move_base";
+  }
   if (c.transport == Transport::Rosbridge && !top.contains("motion"))
     throw InputError(SourceLocation::whole_file(path), "a rosbridge robot needs a \"motion\"",
                      {"expected \"motion\": {\"goal_topic\": \"/goal_pose\"} (Nav2) or {\"cmd_vel\": \"/cmd_vel\"}"});
@@ -261,7 +300,7 @@ void check_robot_config(const RobotConfig& c, const ExecutionModel& model) {
                                              : std::vector<std::string>{});
   for (const auto& d : c.durations)
     if (!is(model.actions, d.action)) unknown_name(d.where, "action", d.action, model.actions, {});
-  if (c.transport != Transport::Rosbridge) return;
+  if (c.transport != Transport::Rosbridge && c.transport != Transport::Ros1) return;
   // Every sensor must be read and every action reach the robot: a task run with a proposition
   // silently unmapped would not be the task that was synthesized.
   auto missing = [&](const std::string& what, const std::string& key, const std::string& name) {

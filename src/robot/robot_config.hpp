@@ -19,7 +19,7 @@
 
 namespace mnemo::robot {
 
-enum class Transport { Rosbridge, Jsonl, Sim };
+enum class Transport { Rosbridge, Ros1, Jsonl, Sim };
 
 // A sensor proposition read from a topic: true when the message's `field` (a dotted path, "data" by
 // default) compares with `value` by `op`; with no op, when the field is true (or a nonzero number).
@@ -46,11 +46,13 @@ struct PoseTopic {
 };
 
 struct Motion {
-  enum class Kind { Goal, CmdVel } kind = Kind::Goal;
-  std::string topic;             // goal_topic (PoseStamped) or cmd_vel (Twist)
-  // Goal: how a goal is withdrawn (Nav2's NavigateToPose cancel service; empty: by a goal at the
-  // robot's own pose).
+  // Goal: PoseStamped goals on a topic; Action: ROS 1 move_base's action (actionlib); CmdVel: mnemo steers.
+  enum class Kind { Goal, Action, CmdVel } kind = Kind::Goal;
+  std::string topic;             // goal_topic (PoseStamped), the action's name ("/move_base") or cmd_vel (Twist)
+  // Goal: how a goal is withdrawn (rosbridge: Nav2's NavigateToPose cancel service; ros1: an empty
+  // actionlib_msgs/GoalID on move_base's cancel topic; empty: by a goal at the robot's own pose).
   std::string cancel_service = "/navigate_to_pose/_action/cancel_goal";
+  std::string cancel_topic = "/move_base/cancel";
   double max_linear = 0.22, max_angular = 2.84;  // CmdVel, m/s and rad/s (TurtleBot 3 Burger)
   double tolerance = 0.05;       // Goal: a waypoint counts as reached this close (robot units)
 };
@@ -60,9 +62,11 @@ struct RobotConfig {
   Transport transport = Transport::Sim;
   // rosbridge
   std::string url = "ws://127.0.0.1:9090";
+  // ros1: the master (empty: ROS_MASTER_URI, else http://127.0.0.1:11311) and mnemo's node name
+  std::string master_uri, node_name = "mnemo";
   std::vector<SensorTopic> sensors;
   std::vector<ActionTopic> actions;
-  PoseTopic pose;
+  PoseTopic pose;                // rosbridge and ros1, as are sensors, actions, motion, calibration, frame_id
   Motion motion;
   Affine2 calibration;           // map -> robot
   std::string frame_id = "map";
@@ -95,7 +99,7 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& path)
 RobotConfig read_robot_config(const std::string& path);
 
 // Checks the propositions against the task's: throws InputError at the unknown name (did you mean)
-// or, for a rosbridge robot, at the file when a sensor or action of the task is not mapped.
+// or, for a rosbridge or ros1 robot, at the file when a sensor or action of the task is not mapped.
 void check_robot_config(const RobotConfig& config, const ExecutionModel& model);
 
 }  // namespace mnemo::robot

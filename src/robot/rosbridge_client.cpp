@@ -240,7 +240,7 @@ struct RosbridgeClient::Impl {
 };
 
 RosbridgeClient::RosbridgeClient(const std::string& url, RosbridgeOptions options)
-    : impl_(std::make_shared<Impl>(parse_url(url), options)) {
+    : impl_(std::make_shared<Impl>(parse_url(url), options)), url_(url) {
   Impl* p = impl_.get();
   net::post(p->io, [p] { p->connect(); });
   p->thread = std::thread([p] {

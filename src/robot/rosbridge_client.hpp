@@ -9,57 +9,47 @@
 // says so: a robot command is never queued to arrive late.
 #pragma once
 
-#include <chrono>
-#include <cstdint>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
-#include <vector>
+
+#include "robot/topic_link.hpp"
 
 namespace mnemo::robot {
-
-using Clock = std::chrono::steady_clock;
-
-struct TopicMessage {
-  nlohmann::json msg;
-  Clock::time_point arrived;
-  std::uint64_t seq = 0;  // grows with every message of any topic
-};
 
 struct RosbridgeOptions {
   double connect_timeout_s = 2;
   double backoff_min_s = 0.05, backoff_max_s = 1;
 };
 
-class RosbridgeClient {
+class RosbridgeClient : public TopicLink {
  public:
   // Starts connecting at once (in the background). Throws std::invalid_argument on a URL that is not
   // ws://host:port[/path].
   explicit RosbridgeClient(const std::string& url, RosbridgeOptions options = {});
   // Writes what was sent (for at most a second), closes the WebSocket and joins the thread.
-  ~RosbridgeClient();
+  ~RosbridgeClient() override;
   RosbridgeClient(const RosbridgeClient&) = delete;
   RosbridgeClient& operator=(const RosbridgeClient&) = delete;
 
-  void advertise(const std::string& topic, const std::string& type);
-  void subscribe(const std::string& topic, const std::string& type);
+  void advertise(const std::string& topic, const std::string& type) override;
+  void subscribe(const std::string& topic, const std::string& type) override;
   void unsubscribe(const std::string& topic);
-  // False (and nothing sent) when the link is down.
-  bool publish(const std::string& topic, const nlohmann::json& msg);
-  bool call_service(const std::string& service, const nlohmann::json& args, const std::string& type = {});
+  bool publish(const std::string& topic, const nlohmann::json& msg) override;
+  bool call_service(const std::string& service, const nlohmann::json& args, const std::string& type = {}) override;
 
-  std::optional<TopicMessage> latest(const std::string& topic) const;
-  bool connected() const;
-  std::uint64_t connections() const;  // links made so far: a reconnection makes it grow
-  Clock::time_point connected_since() const;
-  bool wait_connected(double seconds) const;
-  // Messages to show the user (malformed input, status messages, lost links), oldest first.
-  std::vector<std::string> take_log();
+  std::optional<TopicMessage> latest(const std::string& topic) const override;
+  bool connected() const override;
+  std::uint64_t connections() const override;
+  Clock::time_point connected_since() const override;
+  bool wait_connected(double seconds) const override;
+  std::vector<std::string> take_log() override;
+  std::string describe() const override { return url_; }
+  std::string name() const override { return "rosbridge"; }
 
  private:
   struct Impl;
   std::shared_ptr<Impl> impl_;
+  std::string url_;
 };
 
 }  // namespace mnemo::robot

@@ -33,6 +33,7 @@ std::shared_ptr<const RunPlan> make_plan(const TaskFolder& folder, TaskRequest r
 const char* transport_name(robot::Transport t) {
   switch (t) {
     case robot::Transport::Rosbridge: return "rosbridge";
+    case robot::Transport::Ros1: return "ros1";
     case robot::Transport::Jsonl: return "jsonl";
     case robot::Transport::Sim: return "sim";
   }
@@ -45,6 +46,7 @@ void require_confirmation(const json& body, const robot::RobotConfig& config, co
   auto it = body.find("confirm_robot");
   if (it != body.end() && it->is_string() && *it == path) return;
   std::string address = config.transport == robot::Transport::Rosbridge ? config.url
+                        : config.transport == robot::Transport::Ros1 ? (config.master_uri.empty() ? "the ROS master of ROS_MASTER_URI" : config.master_uri)
                         : config.transport == robot::Transport::Jsonl    ? (config.address.empty() ? "a program of its own" : config.address)
                                                                           : "the built-in simulator";
   json robot = {{"file", path}, {"name", std::filesystem::path(path).stem().string()},

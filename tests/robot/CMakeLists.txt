@@ -15,3 +15,14 @@ add_dependencies(robot_run_tests mnemo)
 # The jsonl transport: the example Python robot as a child process, and a TCP robot in the test.
 mnemo_test(robot_jsonl_tests SOURCES test_run_jsonl.cpp DEPS Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 add_dependencies(robot_jsonl_tests mnemo)
+
+# The ros1 transport against a real rosmaster and a rospy move_base robot (issue #30); it skips,
+# saying so, where mnemo was built without roscpp.
+mnemo_test(robot_ros1_tests SOURCES test_run_ros1.cpp DEPS Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+add_dependencies(robot_ros1_tests mnemo)
+if(TARGET mnemo_robot_ros1)
+  target_compile_definitions(robot_ros1_tests PRIVATE MNEMO_ROS1)
+endif()
+
+# ROS 1's serialization read by a message definition, against messages written by roscpp where it is.
+mnemo_test(robot_ros1_json_tests SOURCES test_ros1_message_json.cpp DEPS mnemo_ros1_json)

@@ -56,6 +56,42 @@ TEST(RobotConfig, ReadsEveryPart) {
   EXPECT_DOUBLE_EQ(p.y, 3);
 }
 
+// The ros1 transport (issue #30): the rosbridge keys of the mapping, its own keys for the master and
+// move_base, checked and located as the other transports' are.
+TEST(RobotConfig, Ros1ReadsItsKeysAndDefaultsToMoveBase) {
+  RobotConfig c = parse_robot_config(R"({"transport": "ros1", "master_uri": "http://127.0.0.1:11411",
+    "sensors": {"truck": {"topic": "/truck"}, "customer": {"topic": "/customer"},
+                "order": {"topic": "/range", "type": "sensor_msgs/Range", "field": "range", "op": "<", "value": 0.5}},
+    "actions": {"wear_tux": {"service": "/wear_tux", "safe": true}}})", "ROBOT.json");
+  check_robot_config(c, restaurant_model());
+  EXPECT_EQ(c.transport, Transport::Ros1);
+  EXPECT_EQ(c.master_uri, "http://127.0.0.1:11411");
+  EXPECT_EQ(c.motion.kind, Motion::Kind::Action);
+  EXPECT_EQ(c.motion.topic, "/move_base");
+  EXPECT_EQ(c.action("wear_tux")->service, "/wear_tux");
+  RobotConfig g = parse_robot_config(R"({"transport": "ros1", "motion": {"goal_topic": "/move_base_simple/goal", "cancel_topic": ""}})", "R.json");
+  EXPECT_EQ(g.motion.kind, Motion::Kind::Goal);
+  EXPECT_EQ(g.motion.cancel_topic, "");
+}
+
+TEST(RobotConfig, Ros1MistakesAreLocated) {
+  auto err = [](const std::string& text) { return error_of(text); };
+  EXPECT_EQ(err(R"({"transport": "ros1", "master_url": "http://x:1"})").substr(0, 5), "1:23:");
+  EXPECT_NE(err(R"({"transport": "ros1", "master_url": "http://x:1"})").find("master_uri"), std::string::npos);
+  EXPECT_NE(err(R"({"transport": "ros1", "master_uri": "ws://127.0.0.1:9090"})").find("is not a ROS master's address"), std::string::npos);
+  EXPECT_NE(err(R"({"transport": "ros1", "url": "ws://127.0.0.1:9090"})").find("\"url\" is not used by the ros1 transport"), std::string::npos);
+  EXPECT_NE(err(R"({"transport": "rosbridge", "master_uri": "http://a:1", "motion": {"cmd_vel": "/c"}})").find("not used by the rosbridge"),
+            std::string::npos);
+  EXPECT_NE(err(R"({"transport": "ros1", "actions": {"wear_tux": {"topic": "/t", "type": "std_msgs/Int32"}}})").find("std_msgs/Bool"),
+            std::string::npos);
+  EXPECT_NE(err(R"({"transport": "ros1", "motion": {"action": "/move_base", "cancel_topic": "/c"}})").find("does not go with \"action\""),
+            std::string::npos);
+  EXPECT_NE(err(R"({"transport": "rosbridge", "motion": {"action": "/move_base"}})").find("action"), std::string::npos);
+  EXPECT_NE(err(R"({"transport": "ros1", "node_name": "my node"})").find("is not a ROS node name"), std::string::npos);
+  // Every sensor and action of the task mapped, as over rosbridge.
+  EXPECT_NE(err(R"({"transport": "ros1"})").find("the task's sensor 'truck' has no topic here"), std::string::npos);
+}
+
 TEST(RobotConfig, UnknownKeyIsLocatedWithTheClosestName) {
   std::string text = kGood;
   text.replace(text.find("\"frame_id\"") == std::string::npos ? text.find("\"url\"") : 0, 5, "\"urll\"");

@@ -1,4 +1,4 @@
-#include "robot/rosbridge_robot.hpp"
+#include "robot/topic_robot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -80,37 +80,44 @@ double wrap(double a) { return std::remainder(a, 2 * M_PI); }
 
 }  // namespace
 
-RosbridgeRobot::RosbridgeRobot(const RobotConfig& config, const sim::MapGeometry& geometry, RosbridgeOptions options)
+TopicRobot::TopicRobot(const RobotConfig& config, const sim::MapGeometry& geometry, std::unique_ptr<TopicLink> link)
     : config_(config),
       geo_(geometry),
       planner_(geometry),
       to_map_(config.calibration.inverse().value_or(Affine2{})),
-      client_(config.url, options) {
+      link_(std::move(link)) {
   for (const auto& s : config.sensors) {
     sensors_[s.name].spec = &s;
-    client_.subscribe(s.topic, s.type);
+    link_->subscribe(s.topic, s.type);
   }
   for (const auto& a : config.actions)
-    if (a.service.empty()) client_.advertise(a.topic, a.type);
-  client_.subscribe(config.pose.topic, config.pose.type);
-  client_.advertise(config.motion.topic,
-                    config.motion.kind == Motion::Kind::Goal ? "geometry_msgs/PoseStamped" : "geometry_msgs/Twist");
+    if (a.service.empty()) link_->advertise(a.topic, a.type);
+  link_->subscribe(config.pose.topic, config.pose.type);
+  if (config.motion.kind == Motion::Kind::Action) link_->use_action(config.motion.topic);
+  if (config.motion.kind != Motion::Kind::Action)
+    link_->advertise(config.motion.topic,
+                     config.motion.kind == Motion::Kind::Goal ? "geometry_msgs/PoseStamped" : "geometry_msgs/Twist");
+  if (ros1_cancel_topic()) link_->advertise(config.motion.cancel_topic, "actionlib_msgs/GoalID");
 }
 
-std::vector<std::string> RosbridgeRobot::take_log() {
-  std::vector<std::string> out = client_.take_log();
+bool TopicRobot::ros1_cancel_topic() const {
+  return config_.transport == Transport::Ros1 && config_.motion.kind == Motion::Kind::Goal && !config_.motion.cancel_topic.empty();
+}
+
+std::vector<std::string> TopicRobot::take_log() {
+  std::vector<std::string> out = link_->take_log();
   out.insert(out.end(), log_.begin(), log_.end());
   log_.clear();
   return out;
 }
 
-void RosbridgeRobot::update_pose() const {
-  auto m = client_.latest(config_.pose.topic);
+void TopicRobot::update_pose() const {
+  auto m = link_->latest(config_.pose.topic);
   if (!m || m->seq == pose_seq_) return;
   pose_seq_ = m->seq;
   auto parsed = parse_pose(config_.pose.type, m->msg);
   if (auto* why = std::get_if<std::string>(&parsed)) {
-    log_.push_back("rosbridge: ignored a pose on " + config_.pose.topic + ": " + *why + " (expected " + config_.pose.type + ")");
+    log_.push_back(link_->name() + ": ignored a pose on " + config_.pose.topic + ": " + *why + " (expected " + config_.pose.type + ")");
     return;
   }
   const ParsedPose& p = std::get<ParsedPose>(parsed);
@@ -118,14 +125,14 @@ void RosbridgeRobot::update_pose() const {
   region_ = geo_.locate(pose_->map, region_);
 }
 
-void RosbridgeRobot::update_sensor(SensorState& s) {
-  auto m = client_.latest(s.spec->topic);
+void TopicRobot::update_sensor(SensorState& s) {
+  auto m = link_->latest(s.spec->topic);
   if (!m || m->seq == s.seq) return;
   s.seq = m->seq;
   auto v = sensor_value(*s.spec, m->msg);
   if (auto* why = std::get_if<std::string>(&v)) {
     if (!s.complained)
-      log_.push_back("rosbridge: ignored a message on " + s.spec->topic + " (sensor '" + s.spec->name + "'): " + *why);
+      log_.push_back(link_->name() + ": ignored a message on " + s.spec->topic + " (sensor '" + s.spec->name + "'): " + *why);
     s.complained = true;
     return;
   }
@@ -135,13 +142,14 @@ void RosbridgeRobot::update_sensor(SensorState& s) {
   s.good = m->arrived;
 }
 
-std::optional<std::string> RosbridgeRobot::stale(Clock::time_point now) {
+std::optional<std::string> TopicRobot::stale(Clock::time_point now) {
   // Every topic is looked at, whichever reason holds, so that what was wrong in it is logged.
   update_pose();
   for (auto& [name, s] : sensors_) update_sensor(s);
-  if (!client_.connected()) return "lost the link to " + config_.url + "; reconnecting";
-  if (!pose_ || pose_->arrived < client_.connected_since())
-    return "waiting for a pose on " + config_.pose.topic + (client_.connections() > 1 ? " after reconnecting" : "");
+  if (!link_->connected()) return "lost the link to " + link_->describe() + "; reconnecting";
+  if (auto what = link_->waiting_for()) return *what;
+  if (!pose_ || pose_->arrived < link_->connected_since())
+    return "waiting for a pose on " + config_.pose.topic + (link_->connections() > 1 ? " after reconnecting" : "");
   if (double age = seconds_between(pose_->arrived, now); age > config_.timeout_s)
     return fmt::format("no pose on {} for {:.1f} s", config_.pose.topic, age);
   for (auto& [name, s] : sensors_) {
@@ -155,9 +163,9 @@ std::optional<std::string> RosbridgeRobot::stale(Clock::time_point now) {
   return std::nullopt;
 }
 
-std::optional<std::string> RosbridgeRobot::wait_ready(double seconds) {
+std::optional<std::string> TopicRobot::wait_ready(double seconds) {
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
-  client_.wait_connected(seconds);
+  link_->wait_connected(seconds);
   for (;;) {
     auto why = stale(Clock::now());
     if (!why || Clock::now() >= deadline) return why;
@@ -165,76 +173,87 @@ std::optional<std::string> RosbridgeRobot::wait_ready(double seconds) {
   }
 }
 
-std::optional<std::string> RosbridgeRobot::hold(double) {
+std::optional<std::string> TopicRobot::hold(double) {
   auto why = stale(Clock::now());
   if (why) return why;
   // Back after a lost link: withdraw what the robot may still be doing and say every action again
   // (the robot side may have restarted) before the run goes on.
-  if (actions_sent_on_ != client_.connections()) {
+  if (actions_sent_on_ != link_->connections()) {
     if (actions_sent_on_ != 0) stop();
-    actions_sent_on_ = client_.connections();
+    actions_sent_on_ = link_->connections();
     for (const auto& [name, value] : actions_)
       if (const ActionTopic* a = config_.action(name)) send_action(*a, value);
   }
   return std::nullopt;
 }
 
-bool RosbridgeRobot::read(const std::string& sensor) {
+bool TopicRobot::read(const std::string& sensor) {
   auto it = sensors_.find(sensor);
   if (it == sensors_.end()) return false;
   update_sensor(it->second);
   return it->second.value;
 }
 
-void RosbridgeRobot::send_action(const ActionTopic& a, bool value) {
-  bool sent = a.service.empty() ? client_.publish(a.topic, json{{a.field, value}})
-                                : client_.call_service(a.service, json{{a.service_field, value}}, a.service_type);
-  if (!sent) log_.push_back(fmt::format("rosbridge: action '{}' = {} not sent: the link is down", a.name, value));
+void TopicRobot::send_action(const ActionTopic& a, bool value) {
+  bool sent = a.service.empty() ? link_->publish(a.topic, json{{a.field, value}})
+                                : link_->call_service(a.service, json{{a.service_field, value}}, a.service_type);
+  if (!sent) log_.push_back(fmt::format("{}: action '{}' = {} not sent: the link is down", link_->name(), a.name, value));
 }
 
-void RosbridgeRobot::set(const std::string& action, bool value) {
+void TopicRobot::set(const std::string& action, bool value) {
   actions_[action] = value;
   if (const ActionTopic* a = config_.action(action)) send_action(*a, value);
 }
 
-Pose RosbridgeRobot::pose() const {
+Pose TopicRobot::pose() const {
   update_pose();
   return pose_ ? pose_->map : Pose{};
 }
 
-int RosbridgeRobot::region() const {
+int TopicRobot::region() const {
   update_pose();
   return region_;
 }
 
-void RosbridgeRobot::publish_twist(double linear, double angular) {
-  client_.publish(config_.motion.topic, json{{"linear", {{"x", linear}, {"y", 0.0}, {"z", 0.0}}},
+void TopicRobot::publish_twist(double linear, double angular) {
+  link_->publish(config_.motion.topic, json{{"linear", {{"x", linear}, {"y", 0.0}, {"z", 0.0}}},
                                              {"angular", {{"x", 0.0}, {"y", 0.0}, {"z", angular}}}});
 }
 
-void RosbridgeRobot::send_goal(Pose map_point, Pose map_from) {
+void TopicRobot::send_goal(Pose map_point, Pose map_from) {
   const Pose p = config_.calibration.apply(map_point);
   const Pose dir = config_.calibration.apply_vector({map_point.x - map_from.x, map_point.y - map_from.y});
   const double yaw = (dir.x == 0 && dir.y == 0) ? (pose_ ? pose_->yaw : 0) : std::atan2(dir.y, dir.x);
+  if (config_.motion.kind == Motion::Kind::Action) {
+    goal_id_ = link_->send_goal(NavGoal{p.x, p.y, yaw, config_.frame_id});
+    return;
+  }
   // A zero stamp asks for the latest transform, as Nav2's own tools send goals.
-  client_.publish(config_.motion.topic,
+  link_->publish(config_.motion.topic,
                   json{{"header", {{"frame_id", config_.frame_id}, {"stamp", {{"sec", 0}, {"nanosec", 0}}}}},
                        {"pose",
                         {{"position", {{"x", p.x}, {"y", p.y}, {"z", 0.0}}},
                          {"orientation", {{"x", 0.0}, {"y", 0.0}, {"z", std::sin(yaw / 2)}, {"w", std::cos(yaw / 2)}}}}}});
 }
 
-void RosbridgeRobot::stop() {
+void TopicRobot::stop() {
   moving_ = false;
   from_ = to_ = -1;
   waypoints_.clear();
   goal_sent_ = SIZE_MAX;
   if (config_.motion.kind == Motion::Kind::CmdVel) {
     publish_twist(0, 0);
+  } else if (config_.motion.kind == Motion::Kind::Action) {
+    link_->cancel_goals();
+  } else if (config_.transport == Transport::Ros1) {
+    if (ros1_cancel_topic())
+      link_->publish(config_.motion.cancel_topic, json{{"stamp", {{"secs", 0}, {"nsecs", 0}}}, {"id", ""}});
+    else if (pose_)
+      send_goal(pose_->map, pose_->map);
   } else if (!config_.motion.cancel_service.empty()) {
     json zero_uuid = json::array();
     for (int i = 0; i < 16; ++i) zero_uuid.push_back(0);
-    client_.call_service(config_.motion.cancel_service,
+    link_->call_service(config_.motion.cancel_service,
                          json{{"goal_info", {{"goal_id", {{"uuid", zero_uuid}}}, {"stamp", {{"sec", 0}, {"nanosec", 0}}}}}},
                          "action_msgs/srv/CancelGoal");
   } else if (pose_) {
@@ -242,7 +261,7 @@ void RosbridgeRobot::stop() {
   }
 }
 
-void RosbridgeRobot::shutdown() {
+void TopicRobot::shutdown() {
   stop();
   for (const auto& a : config_.actions) {
     actions_[a.name] = a.safe;
@@ -250,7 +269,7 @@ void RosbridgeRobot::shutdown() {
   }
 }
 
-bool RosbridgeRobot::goto_region(int from, int to) {
+bool TopicRobot::goto_region(int from, int to) {
   update_pose();
   if (from == to || to < 0) {
     if (moving_) stop();
@@ -279,21 +298,33 @@ bool RosbridgeRobot::goto_region(int from, int to) {
       for (std::size_t i = 1; i < last; ++i) waypoints_.push_back(plan.waypoints[i]);
       if (config_.motion.kind == Motion::Kind::CmdVel) waypoints_.push_back(plan.waypoints[last]);
     } catch (const InputError& e) {
-      log_.push_back("rosbridge: no path from region " + std::to_string(region_) + " to region " + std::to_string(to) +
+      log_.push_back(link_->name() + ": no path from region " + std::to_string(region_) + " to region " + std::to_string(to) +
                      " through a shared face (" + e.diagnostic().message + "); heading for the target directly");
     }
     waypoints_.push_back(geo_.interior_point(to));
   }
-  if (config_.motion.kind == Motion::Kind::Goal) {
+  if (config_.motion.kind != Motion::Kind::CmdVel) {
+    const bool action = config_.motion.kind == Motion::Kind::Action;
     auto reached = [&](Pose w) {
       const Pose a = config_.calibration.apply(w);
       return std::hypot(a.x - pose_->robot.x, a.y - pose_->robot.y) <= config_.motion.tolerance;
     };
-    while (next_ + 1 < waypoints_.size() && reached(waypoints_[next_])) ++next_;
-    if (goal_sent_ != next_ || goal_sent_on_ != client_.connections()) {
+    // The action says when a waypoint is reached by its own tolerance (move_base's xy_goal_tolerance).
+    auto succeeded = [&] { return action && goal_sent_ == next_ && link_->goal_state(goal_id_) == GoalState::Succeeded; };
+    while (next_ + 1 < waypoints_.size() && (reached(waypoints_[next_]) || succeeded())) ++next_;
+    bool resend = false;
+    // At most once a second: a server that refuses every goal is not flooded.
+    if (action && goal_sent_ == next_ && link_->goal_state(goal_id_) == GoalState::Failed &&
+        seconds_between(goal_sent_at_, Clock::now()) > 1) {
+      log_.push_back(fmt::format("{}: {} gave up the goal ({:.3g}, {:.3g}); sending it again", link_->name(),
+                                 config_.motion.topic, waypoints_[next_].x, waypoints_[next_].y));
+      resend = true;
+    }
+    if (resend || goal_sent_ != next_ || goal_sent_on_ != link_->connections()) {
       send_goal(waypoints_[next_], next_ == 0 ? here : waypoints_[next_ - 1]);
       goal_sent_ = next_;
-      goal_sent_on_ = client_.connections();
+      goal_sent_on_ = link_->connections();
+      goal_sent_at_ = Clock::now();
     }
   } else {
     const double near = 0.01 * geo_.scale();

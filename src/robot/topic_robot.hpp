@@ -1,5 +1,6 @@
-// A ROS robot through rosbridge v2 (robot/rosbridge_client.hpp): the executor's four handlers as
-// ROBOT.json maps them (robot/robot_config.hpp).
+// A ROS robot over a topic link (robot/topic_link.hpp: rosbridge v2, or a native ROS 1 node): the
+// executor's four handlers as ROBOT.json maps them (robot/robot_config.hpp). The mapping is the same
+// whatever the link: the messages come and go as JSON.
 //
 // - Sensors: the latest message of each sensor topic, its `field` compared as configured. A message
 //   of the wrong shape (no such field, a wrong type) is logged and ignored: the sensor keeps its last
@@ -13,7 +14,10 @@
 //   differential drive (turn toward the waypoint, drive while facing it, within the speed limits).
 //   Arrival is the pose being in the target region. Stopping: a zero Twist, or the Nav2 goal
 //   cancelled by calling the action's cancel service (action_msgs/srv/CancelGoal with a zero goal
-//   id and stamp: every goal), or, with no cancel service, a goal at the robot's own pose.
+//   id and stamp: every goal), or, with no cancel service, a goal at the robot's own pose. Over
+//   ROS 1: the goals go to move_base's action (actionlib; a goal the action reports succeeded counts
+//   as reached, one it aborts is sent again) or as PoseStamped on a goal topic, withdrawn on the
+//   action's cancel topic (an empty actionlib_msgs/GoalID: every goal).
 #pragma once
 
 #include <map>
@@ -21,15 +25,15 @@
 
 #include "robot/robot.hpp"
 #include "robot/robot_config.hpp"
-#include "robot/rosbridge_client.hpp"
+#include "robot/topic_link.hpp"
 #include "sim/geometry.hpp"
 #include "sim/motion_planner.hpp"
 
 namespace mnemo::robot {
 
-class RosbridgeRobot : public Robot {
+class TopicRobot : public Robot {
  public:
-  RosbridgeRobot(const RobotConfig& config, const sim::MapGeometry& geometry, RosbridgeOptions options = {});
+  TopicRobot(const RobotConfig& config, const sim::MapGeometry& geometry, std::unique_ptr<TopicLink> link);
 
   std::optional<std::string> wait_ready(double seconds) override;
   std::optional<std::string> hold(double time) override;
@@ -62,13 +66,14 @@ class RosbridgeRobot : public Robot {
   void send_action(const ActionTopic& a, bool value);
   void send_goal(Pose map_point, Pose map_from);
   void publish_twist(double linear, double angular);
+  bool ros1_cancel_topic() const;
   std::optional<std::string> stale(Clock::time_point now);
 
   const RobotConfig& config_;
   const sim::MapGeometry& geo_;
   sim::MotionPlanner planner_;
   Affine2 to_map_;
-  RosbridgeClient client_;
+  std::unique_ptr<TopicLink> link_;
   std::map<std::string, SensorState> sensors_;
   std::map<std::string, bool> actions_;  // the values set so far
   std::uint64_t actions_sent_on_ = 0;    // the connection they were last sent on
@@ -84,6 +89,8 @@ class RosbridgeRobot : public Robot {
   std::size_t next_ = 0;
   std::uint64_t goal_sent_on_ = 0;  // connection of the goal last sent (0: none)
   std::size_t goal_sent_ = SIZE_MAX;
+  std::uint64_t goal_id_ = 0;       // the action's goal of waypoint goal_sent_
+  Clock::time_point goal_sent_at_{};
   bool moving_ = false;             // a command that moves the robot is in force
 };
 

@@ -1,5 +1,5 @@
 // `mnemo run TASK.spec --robot ROBOT.json [--out DIR] [--duration S] [--no-stay-there]
-//  [--time-scale X] [--on-violation stop|wait] [--symbolic]`: compile, synthesize (robotics semantics) and execute
+//  [--time-scale X] [--on-violation stop|wait] [--symbolic] [--bag FILE]`: compile, synthesize (robotics semantics) and execute
 // the controller in real time on the robot ROBOT.json names (docs/robots.md), through the one run
 // loop (exec/run.hpp), streaming trace.jsonl and writing the summary and pictures into DIR at the end.
 //
@@ -24,6 +24,7 @@
 #include "exec/task_model.hpp"
 #include "robot/make_robot.hpp"
 #include "robot/robot_run.hpp"
+#include "robot/run_bag.hpp"
 #include "sim/geometry.hpp"
 #include "sim/places.hpp"
 #include "sim/report.hpp"
@@ -37,7 +38,7 @@ std::atomic<bool> g_stop{false};
 extern "C" void on_stop_signal(int) { g_stop.store(true); }
 
 struct RunArgs {
-  std::string spec, robot, out = "out/run";
+  std::string spec, robot, out = "out/run", bag;
   std::optional<double> duration, time_scale;
   bool no_stay_there = false, symbolic = false;
   StrategyKind strategy = StrategyKind::Eager;
@@ -100,6 +101,7 @@ int run_run(const RunArgs& args) {
     throw InputError(SourceLocation{}, fmt::format("--duration {:g} is too long at {:g} ticks a second", duration, rate),
                      {fmt::format("expected at most {:g} s", static_cast<double>(sim::kMaxTicks) / rate)});
   std::filesystem::create_directories(args.out);
+  if (!args.bag.empty() && !robot::ros1_built()) robot::make_bag_sink(args.bag);  // says why, before the synthesis
 
   RunnableOptions controller_options;
   controller_options.symbolic = args.symbolic;
@@ -136,6 +138,8 @@ int run_run(const RunArgs& args) {
   options.time_scale = args.time_scale.value_or(config.time_scale);
   options.stop = &g_stop;
   options.sinks = {&recorder, &trace, &narrator};
+  std::unique_ptr<RunSink> bag = args.bag.empty() ? nullptr : robot::make_bag_sink(args.bag);
+  if (bag) options.sinks.push_back(bag.get());
   const auto wall_start = std::chrono::steady_clock::now();
   robot::drive_robot(run, *robot, setup.start_where, options,
                      [](const std::string& line) { std::cerr << "mnemo: " << line << "\n"; });
@@ -165,6 +169,8 @@ Command add_run_command(CLI::App& parent) {
       ->capture_default_str();
   app->add_option("--duration", args->duration, "seconds of run time (default: until Ctrl-C; sim: the scenario's)")
       ->check(CLI::PositiveNumber);
+  app->add_option("--bag", args->bag,
+                  "also record the run as a ROS 1 bag: pose, region, target region and every proposition (docs/robots.md)");
   app->add_flag("--no-stay-there", args->no_stay_there,
                 "leave out the stay-there conditions, to show how memory is forgotten during motion");
   app->add_flag("--symbolic", args->symbolic, "run a symbolic controller (each move computed when needed)");

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -96,10 +97,18 @@ class Ros1Graph : public ::testing::Test {
                 {"motion", {{"action", "/move_base"}}}}
         .dump();
   }
-  Child run(double duration) {
-    return Child::start({MNEMO_BINARY, "run", kSpec, "--robot", dir_.write("ROBOT.json", robot_json()), "--out", dir_.path("run"),
-                         "--duration", std::to_string(duration)},
-                        dir_.path("run.out"), dir_.path("run.err"));
+  Child run(double duration, const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args = {MNEMO_BINARY, "run", kSpec, "--robot", dir_.write("ROBOT.json", robot_json()), "--out",
+                                     dir_.path("run"), "--duration", std::to_string(duration)};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return Child::start(args, dir_.path("run.out"), dir_.path("run.err"));
+  }
+  // A ROS tool's standard output (rosbag, rostopic), or the failure with what it said.
+  std::string tool(const std::vector<std::string>& args) {
+    Child c = Child::start(args, dir_.path("tool.out"), dir_.path("tool.err"));
+    const int code = c.wait(60);
+    EXPECT_EQ(code, 0) << args[1] << ": " << c.err();
+    return c.out();
   }
   json summary() const { return json::parse(Child::slurp(dir_.path("run/summary.json"))); }
   std::vector<json> events() const { return read_events(dir_ / "events.jsonl"); }
@@ -122,7 +131,7 @@ double set_time(const json& summary, const std::string& memory) {
 // goal) and publishes every action's safe value.
 TEST_F(Ros1Graph, TheRestaurantRunsOnMoveBaseRemembersAPulseAndShutsDownSafely) {
   start_robot({"--window", "truck", "1", "1.5", "--window", "customer", "8", "9", "--pulse", "order", "1", "0.3", "0.2"});
-  Child mnemo = run(20);
+  Child mnemo = run(20, {"--bag", dir_.path("run.bag")});
   ASSERT_EQ(mnemo.wait(90), 0) << mnemo.err();
   const json s = summary();
   ASSERT_GE(s["arrivals"].size(), 3u) << s["arrivals"];
@@ -159,6 +168,22 @@ TEST_F(Ros1Graph, TheRestaurantRunsOnMoveBaseRemembersAPulseAndShutsDownSafely) 
   EXPECT_GE(tux_true, 0) << "wear_tux was set after the loading dock";
   EXPECT_EQ(ev[last_tux]["value"], false) << "wear_tux ends at its safe value";
   EXPECT_NE(mnemo.err().find("the robot is stopped and every action is at its safe value"), std::string::npos);
+
+  // --bag: a real rosbag, read by ROS's own tools.
+  if (!fs::exists("/usr/bin/rosbag")) GTEST_SKIP() << "/usr/bin/rosbag is absent (python3-rosbag): the bag is not read back";
+  EXPECT_FALSE(fs::exists(dir_ / "run.bag.part"));
+  const std::string info = tool({"/usr/bin/python3", "/usr/bin/rosbag", "info", dir_.path("run.bag")});
+  for (const char* t : {"/mnemo/pose", "/mnemo/region", "/mnemo/target", "/mnemo/prop/m_order_kitchen", "/mnemo/prop/wear_tux",
+                        "geometry_msgs/PoseStamped", "std_msgs/String", "std_msgs/Bool"})
+    EXPECT_NE(info.find(t), std::string::npos) << t << "\n" << info;
+  // The regions in the bag are the arrivals of the summary, in order.
+  const std::string regions = tool({"/usr/bin/python3", "/usr/bin/rostopic", "echo", "-b", dir_.path("run.bag"), "-p", "/mnemo/region"});
+  std::vector<std::string> in_bag;
+  std::istringstream lines(regions);
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty() && line[0] != '%') in_bag.push_back(line.substr(line.rfind(',') + 1));
+  ASSERT_EQ(in_bag.size(), s["arrivals"].size()) << regions;
+  for (std::size_t i = 0; i < in_bag.size(); ++i) EXPECT_EQ(in_bag[i], s["arrivals"][i]["region"].get<std::string>()) << i;
 }
 
 // The master killed during the run and started again on its port: the run holds while it is gone

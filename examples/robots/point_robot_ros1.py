@@ -8,11 +8,14 @@ success on arrival, honours cancel (preempted) and a new goal (the old one preem
 too; sensors as std_msgs/Bool topics, true in their windows; actions subscribed as std_msgs/Bool.
 
     point_robot_ros1.py X Y SPEED [--sensor NAME]... [--window NAME FROM TO]...
-                        [--pulse NAME GOAL DELAY LENGTH]... [--action NAME]... [--events FILE]
+                        [--pulse NAME GOAL DELAY LENGTH]... [--every NAME PERIOD OFFSET LENGTH]...
+                        [--action NAME]... [--events FILE]
 
 --window: NAME is true from FROM to TO seconds after the node started; --pulse: true for LENGTH
-seconds, DELAY seconds after the GOAL-th goal (1: the first) was accepted. --events writes one JSON
-object a line of what the robot was told: goals, cancels, preemptions, arrivals, action values.
+seconds, DELAY seconds after the GOAL-th goal (1: the first) was accepted; --every: true for LENGTH
+seconds every PERIOD seconds from OFFSET on (long runs). --events writes one JSON object a line of
+what the robot was told (goals, cancels, preemptions, arrivals, action values) and of each change
+of a sensor it publishes, with the wall time (the latency figures of docs/robots.md use them).
 """
 import argparse
 import json
@@ -33,6 +36,7 @@ parser.add_argument("speed", type=float)
 parser.add_argument("--sensor", action="append", default=[])
 parser.add_argument("--window", nargs=3, action="append", default=[])
 parser.add_argument("--pulse", nargs=4, action="append", default=[])
+parser.add_argument("--every", nargs=4, action="append", default=[])
 parser.add_argument("--action", action="append", default=[])
 parser.add_argument("--events")
 args = parser.parse_args(rospy.myargv()[1:])
@@ -65,7 +69,9 @@ def execute(goal):
         state["goals"] += 1
         state["goal_times"].append(time.time())
         n = state["goals"]
-    event("goal", n=n, x=p.x, y=p.y, frame=goal.target_pose.header.frame_id)
+    # actionlib's client stamps the goal's id when it sends it: the goal's time on the wire
+    sent = server.current_goal.get_goal_id().stamp.to_sec()
+    event("goal", n=n, x=p.x, y=p.y, frame=goal.target_pose.header.frame_id, sent=sent)
     rate = rospy.Rate(50)
     while not rospy.is_shutdown():
         if server.is_preempt_requested():
@@ -98,13 +104,16 @@ rospy.Subscriber("/move_base_simple/goal", PoseStamped, simple_goal)
 for name in args.action:
     rospy.Subscriber("/" + name, Bool, action_value(name))
 pose_pub = rospy.Publisher("/amcl_pose", PoseWithCovarianceStamped, queue_size=1)
-sensors = sorted(set(args.sensor) | {w[0] for w in args.window} | {p[0] for p in args.pulse})
+sensors = sorted(set(args.sensor) | {w[0] for w in args.window} | {p[0] for p in args.pulse} | {e[0] for e in args.every})
 sensor_pubs = {s: rospy.Publisher("/" + s, Bool, queue_size=1) for s in sensors}
 
 
 def sensed(name, now):
     for s, a, b in args.window:
         if s == name and start + float(a) <= now < start + float(b):
+            return True
+    for s, period, offset, length in args.every:
+        if s == name and now >= start + float(offset) and (now - start - float(offset)) % float(period) < float(length):
             return True
     with lock:
         times = list(state["goal_times"])
@@ -115,6 +124,7 @@ def sensed(name, now):
     return False
 
 
+last_sensed = {}
 rate = rospy.Rate(50)
 while not rospy.is_shutdown():
     with lock:
@@ -131,7 +141,11 @@ while not rospy.is_shutdown():
     pose_pub.publish(msg)
     now = time.time()
     for s, pub in sensor_pubs.items():
-        pub.publish(Bool(sensed(s, now)))
+        value = sensed(s, now)
+        pub.publish(Bool(value))
+        if last_sensed.get(s) != value:
+            last_sensed[s] = value
+            event("sensor", name=s, value=value)
     try:
         rate.sleep()
     except rospy.ROSInterruptException:

@@ -16,13 +16,11 @@ namespace {
 class BagSink : public RunSink {
  public:
   explicit BagSink(const std::string& path) : path_(path), bag_(open(path)) {}
-  void on_start(const Run&, double time, const RunEvents&) override {
-    // Stamped on the wall clock, as a ROS user's other bags are: the start plus the run time.
-    start_ = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() - time;
-  }
   void on_step(const Run& run, const RunStep& step) override {
     BagStep b;
-    b.stamp = start_ + step.row.time;
+    // Stamped on the wall clock when the step was taken, as a ROS user's other bags are (so that the
+    // bag lines up with theirs, and a step's delay after a message is seen).
+    b.stamp = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     b.x = step.row.pose.x;
     b.y = step.row.pose.y;
     auto name = [&](int r) -> std::string {
@@ -57,7 +55,6 @@ class BagSink : public RunSink {
   }
   std::string path_;
   std::unique_ptr<Ros1Bag> bag_;
-  double start_ = 0;
 };
 
 }  // namespace

@@ -193,8 +193,13 @@ TEST_F(Ros1Graph, AKilledAndRestartedMasterHoldsTheRunWhichResumes) {
   start_robot({"--window", "truck", "0.5", "1", "--window", "customer", "2", "3", "--sensor", "order"});
   Child mnemo = run(16);
   // Wait for the robot to be under way, then take the master away for two seconds.
-  for (int i = 0; i < 400 && events().size() < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ASSERT_GE(events().size(), 3u) << mnemo.err();
+  auto goals = [&] {
+    int n = 0;
+    for (const json& e : events()) n += e["event"] == "goal";
+    return n;
+  };
+  for (int i = 0; i < 400 && goals() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_GE(goals(), 2) << mnemo.err();
   std::this_thread::sleep_for(std::chrono::seconds(2));
   master_.signal(SIGKILL);
   master_.wait(5);

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "http_exchange.hpp"  // tests/studio/
 #include "studio/studio.hpp"
 
 namespace beast = boost::beast;
@@ -107,17 +108,7 @@ int main(int argc, char** argv) {
     tcp::socket socket(io);
     socket.connect({net::ip::make_address("127.0.0.1"), port});
     auto call = [&](const std::string& target, const std::string& body) {
-      http::request<http::string_body> request(http::verb::post, target, 11);
-      request.set(http::field::host, host);
-      request.set(http::field::authorization, "token " + token);
-      request.keep_alive(true);
-      request.body() = body;
-      request.prepare_payload();
-      http::write(socket, request);
-      beast::flat_buffer buffer;
-      http::response<http::string_body> response;
-      http::read(socket, buffer, response);
-      return response.body();
+      return mnemo::testing::http_exchange(socket, "POST", target, {{"Host", host}, {"Authorization", "token " + token}}, body).body;
     };
     std::vector<double> ms;
     for (int i = 0; i < 100; ++i) {

@@ -1,5 +1,8 @@
 #include "studio/api_error.hpp"
 
+#include <exception>
+#include <new>
+
 namespace mnemo::studio {
 
 namespace {
@@ -36,6 +39,22 @@ nlohmann::json error_json(const std::string& message, const std::vector<Diagnost
   nlohmann::json list = nlohmann::json::array();
   for (const Diagnostic& d : diagnostics) list.push_back(diagnostic_json(d));
   return {{"error", {{"message", message}, {"diagnostics", list}}}};
+}
+
+ErrorAnswer current_error_answer() {
+  try {
+    throw;
+  } catch (const ApiError& e) {
+    return {e.status(), e.body()};
+  } catch (const InputError& e) {
+    return {400, error_json(e.diagnostic().message, {e.diagnostic()})};
+  } catch (const std::bad_alloc&) {
+    return {500, error_json("internal error: out of memory")};
+  } catch (const std::exception& e) {
+    return {500, error_json(std::string("internal error: ") + e.what())};
+  } catch (...) {
+    return {500, error_json("internal error")};
+  }
 }
 
 }  // namespace mnemo::studio

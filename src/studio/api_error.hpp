@@ -36,4 +36,12 @@ nlohmann::json diagnostic_json(const Diagnostic& d);
 // The error body of every failed request.
 nlohmann::json error_json(const std::string& message, const std::vector<Diagnostic>& diagnostics = {});
 
+// What the exception being handled answers (call it in a catch block): ApiError its status and
+// body, InputError 400 with its located diagnostic, anything else 500 "internal error: ...".
+struct ErrorAnswer {
+  int status = 500;
+  nlohmann::json body;
+};
+ErrorAnswer current_error_answer();
+
 }  // namespace mnemo::studio

@@ -115,4 +115,25 @@ std::string ChildJob::failure() const {
   return failure_;
 }
 
+bool ChildSlot::hold(std::shared_ptr<ChildJob> job) {
+  std::lock_guard lock(mutex_);
+  if (cancelled_) {
+    job->cancel();
+    return false;
+  }
+  job_ = std::move(job);
+  return true;
+}
+
+void ChildSlot::release() {
+  std::lock_guard lock(mutex_);
+  job_.reset();
+}
+
+void ChildSlot::cancel() {
+  std::lock_guard lock(mutex_);
+  cancelled_ = true;
+  if (job_) job_->cancel();
+}
+
 }  // namespace mnemo::studio

@@ -58,6 +58,22 @@ class ChildJob {
   std::thread watcher_;
 };
 
-const char* state_name(ChildJob::State s);  // "running", "done", "failed", "cancelled"
+const char* state_name(ChildJob::State s);
+
+// The child a thread is waiting for, killable from another thread: a live run deleted while it
+// synthesizes kills its child at once instead of waiting for it.
+class ChildSlot {
+ public:
+  // Holds `job` until release(); returns false, the job killed, when cancel() came first.
+  bool hold(std::shared_ptr<ChildJob> job);
+  void release();
+  // Kills the child held now and every one held from now on.
+  void cancel();
+
+ private:
+  std::mutex mutex_;
+  std::shared_ptr<ChildJob> job_;
+  bool cancelled_ = false;
+};  // "running", "done", "failed", "cancelled"
 
 }  // namespace mnemo::studio

@@ -47,7 +47,7 @@ std::string synthesize(const std::string& input) {
   std::optional<RepairRequest> repair;
   if (j.at("repairs").get<bool>()) repair = RepairRequest{request.text, request.stay_there};
   return synthesis_work(compile_request(folder, request), j.at("with_controller"), j.at("symbolic"), j.at("max_controller"),
-                        std::move(repair))();
+                        std::move(repair), request.strategy)();
 }
 
 // (Appended rather than operator+: GCC 12 warns falsely of an overlapping memcpy in "R" + ...)
@@ -76,7 +76,8 @@ std::string answer(const std::string& kind, const std::string& input, std::size_
 
 std::string synthesis_input(const TaskFolder& folder, const TaskRequest& request, bool with_controller, bool symbolic,
                             std::size_t max_controller, bool repairs) {
-  json r = {{"path", request.path}, {"text", request.text}, {"stay_there", request.stay_there}};
+  json r = {{"path", request.path}, {"text", request.text}, {"stay_there", request.stay_there},
+            {"strategy", strategy_name(request.strategy)}};
   if (request.regions_text) r["regions_text"] = *request.regions_text;
   return json{{"folder", folder.root().string()}, {"request", r}, {"with_controller", with_controller}, {"symbolic", symbolic},
               {"max_controller", max_controller}, {"repairs", repairs}}

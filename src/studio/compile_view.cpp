@@ -108,6 +108,11 @@ TaskRequest task_request(const json& body) {
     if (!it->is_boolean()) throw ApiError(400, "'stay_there' must be true or false");
     r.stay_there = it->get<bool>();
   }
+  if (auto it = body.find("strategy"); it != body.end() && !it->is_null()) {
+    std::optional<StrategyKind> kind = it->is_string() ? parse_strategy_kind(it->get<std::string>()) : std::nullopt;
+    if (!kind) throw ApiError(400, "'strategy' must be \"eager\" or \"standard\" (docs/strategies.md)");
+    r.strategy = *kind;
+  }
   return r;
 }
 

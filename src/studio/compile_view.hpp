@@ -14,6 +14,7 @@
 #include <string>
 
 #include "english/compile.hpp"
+#include "synth/strategy_kind.hpp"
 #include "studio/task_folder.hpp"
 
 namespace mnemo::studio {
@@ -25,6 +26,9 @@ struct TaskRequest {
   std::string text;                         // its text as edited
   std::optional<std::string> regions_text;  // the .regions as edited, else the file the task names
   bool stay_there = true;
+  // How a controller is extracted (synth/strategy_kind.hpp), for synthesize and runs; compile
+  // accepts and ignores it.
+  StrategyKind strategy = StrategyKind::Eager;
 };
 TaskRequest task_request(const nlohmann::json& body);
 

@@ -36,6 +36,28 @@ std::optional<std::string> default_start(const RunPlan& plan, Strategy& strategy
   return std::nullopt;
 }
 
+const char* phase_name(LiveRun::Phase p) {
+  switch (p) {
+    case LiveRun::Phase::Synthesizing: return "synthesizing";
+    case LiveRun::Phase::Running: return "running";
+    case LiveRun::Phase::Failed: return "failed";
+  }
+  return "failed";
+}
+
+// The sensors the page plays: with `fastslow: True` the completions (a region reached, an action
+// done) are sensed by the run itself (exec/completion.hpp), so they get no button.
+std::vector<std::string> page_sensors(const ExecutionModel& model) {
+  std::vector<std::string> out;
+  for (const auto& s : model.sensors) {
+    bool completion = std::find(model.fast_slow.region_done.begin(), model.fast_slow.region_done.end(), s) !=
+                      model.fast_slow.region_done.end();
+    for (const auto& [action, done] : model.fast_slow.action_done) completion = completion || done == s;
+    if (!completion) out.push_back(s);
+  }
+  return out;
+}
+
 std::string event_text(const char* kind, const PropositionChange& c) {
   return std::string(kind) + " " + c.name + (c.value ? " set" : " reset");
 }
@@ -79,6 +101,7 @@ LiveRun::World::World(std::shared_ptr<const RunPlan> p, const LiveRunOptions& op
       sensors(manual) {
   if (model.region_names.empty())
     for (const auto& r : plan->task.decomposition.pieces.regions) model.region_names.push_back(r.name);
+  model.keep_started_moves = plan->strategy == StrategyKind::Eager;  // as `mnemo simulate --strategy`
   if (options.robot) {  // started by the robot loop once the robot is ready, where the robot is
     config = options.robot;
     robot::check_robot_config(*config, model);
@@ -116,16 +139,46 @@ std::unique_ptr<LiveRun::World> LiveRun::build(std::shared_ptr<const RunPlan> pl
   return std::make_unique<World>(std::move(plan), options_);
 }
 
-LiveRun::LiveRun(std::string id, PlanMaker maker, std::shared_ptr<const RunPlan> plan, LiveRunOptions options)
+LiveRun::LiveRun(std::string id, PlanMaker maker, LiveRunOptions options)
     : id_(std::move(id)), maker_(std::move(maker)), options_(std::move(options)) {
-  world_ = build(std::move(plan));
   speed_ = std::clamp(options_.speed, 1, 50);
   thread_ = std::thread([this] {
+    if (!prepare()) return;
     if (options_.robot)
       robot_loop();
     else
       loop();
   });
+}
+
+bool LiveRun::prepare() {
+  std::optional<ErrorAnswer> failure;
+  try {
+    std::unique_ptr<World> world = build(maker_(options_.stay_there, child_));
+    std::lock_guard lock(world_mutex_);
+    world_ = std::move(world);
+    phase_ = Phase::Running;
+  } catch (...) {
+    failure = current_error_answer();
+  }
+  if (!failure) {
+    broadcast(status_message(true));
+    return true;
+  }
+  {
+    std::lock_guard lock(world_mutex_);
+    phase_ = Phase::Failed;
+    failure_ = std::move(*failure);
+  }
+  broadcast(status_message());
+  std::lock_guard lock(command_mutex_);
+  if (ending_) broadcast(json{{"type", "end"}, {"reason", end_reason_}}.dump());
+  return false;
+}
+
+LiveRun::Phase LiveRun::phase() const {
+  std::lock_guard lock(world_mutex_);
+  return phase_;
 }
 
 LiveRun::~LiveRun() { end("the run was deleted"); }
@@ -139,21 +192,38 @@ void LiveRun::end(const std::string& reason) {
     }
     drive_stop_ = true;
   }
+  child_.cancel();  // a synthesis still running (the first, or a stay_there's)
   wake_.notify_all();
   if (thread_.joinable() && thread_.get_id() != std::this_thread::get_id()) thread_.join();
 }
 
 json LiveRun::describe() const {
   std::lock_guard lock(world_mutex_);
-  json memory = json::array();
-  for (const auto& m : world_->plan->task.memories) memory.push_back(m.name);
-  return {{"run", id_}, {"columns", world_->run->columns()}, {"sensors", world_->model.sensors},
-          {"actions", world_->model.actions}, {"memory", memory}, {"controller", world_->strategy->kind()},
-          {"note", world_->plan->note}, {"robot", options_.robot ? json(options_.robot_file) : json(nullptr)}};
+  return describe_locked();
 }
 
-std::string LiveRun::status_message() const {
-  json s{{"type", "status"}, {"running", !over_.load()}, {"paused", paused_.load()}, {"speed", speed_.load()}};
+json LiveRun::describe_locked() const {
+  json out{{"run", id_}, {"state", phase_name(phase_)}, {"robot", options_.robot ? json(options_.robot_file) : json(nullptr)}};
+  if (phase_ == Phase::Failed) {
+    out["status"] = failure_.status;
+    out["error"] = failure_.body["error"];
+  }
+  if (phase_ != Phase::Running) return out;
+  json memory = json::array();
+  for (const auto& m : world_->plan->task.memories) memory.push_back(m.name);
+  out.update({{"columns", world_->run->columns()}, {"sensors", page_sensors(world_->model)}, {"actions", world_->model.actions},
+              {"memory", memory}, {"controller", world_->strategy->kind()}, {"note", world_->plan->note},
+              {"strategy", strategy_name(world_->plan->strategy)}});
+  return out;
+}
+
+std::string LiveRun::status_message(bool described) const {
+  json run = describe();
+  const bool running = run["state"] == "running";
+  json s{{"type", "status"}, {"state", run["state"]}, {"running", running && !over_.load()}, {"paused", paused_.load()},
+         {"speed", speed_.load()}};
+  if (run.contains("error")) s["error"] = run["error"];
+  if (described) s["run"] = std::move(run);
   if (options_.robot) {
     s["robot"] = options_.robot_file;
     std::lock_guard lock(robot_status_mutex_);
@@ -166,7 +236,7 @@ std::string LiveRun::status_message() const {
 int LiveRun::subscribe(std::function<void(const std::string&)> send) {
   std::lock_guard lock(subscriber_mutex_);
   int n = next_subscriber_++;
-  send(status_message());
+  send(status_message(true));
   if (!last_step_.empty()) send(last_step_);
   subscribers_[n] = std::move(send);
   return n;
@@ -189,13 +259,15 @@ std::optional<std::string> LiveRun::command(const std::string& text) {
   auto type = j.find("type");
   if (type == j.end() || !type->is_string()) return error("the message has no \"type\"");
   const std::string t = *type;
+  if (Phase p = phase(); p != Phase::Running)
+    return error(t + (p == Phase::Synthesizing ? ": the run is still synthesizing its controller" : ": the run failed; start a new one"));
   if (t == "pulse" || t == "set") {
     auto sensor = j.find("sensor");
     if (sensor == j.end() || !sensor->is_string()) return error(t + ": \"sensor\" must be a sensor's name");
     std::vector<std::string> sensors;
     {
       std::lock_guard lock(world_mutex_);
-      sensors = world_->model.sensors;
+      if (world_) sensors = page_sensors(world_->model);
     }
     if (std::find(sensors.begin(), sensors.end(), sensor->get<std::string>()) == sensors.end()) {
       std::string near = closest_name(*sensor, sensors);
@@ -212,6 +284,7 @@ std::optional<std::string> LiveRun::command(const std::string& text) {
   } else if (t != "pause" && t != "resume" && t != "step" && t != "restart") {
     return error("unknown message type '" + t + "' (expected pulse, set, speed, pause, resume, step, restart, stay_there)");
   }
+
   if (options_.robot) {
     const std::string& robot = options_.robot_file;
     if (t == "pulse" || t == "set") return error(t + ": the sensors are the robot's (" + robot + "), not the page's");
@@ -263,7 +336,7 @@ void LiveRun::rebuild(const json& c) {
     plan = world_->plan;
   }
   if (c["type"] == "stay_there" && c["value"].get<bool>() != options_.stay_there) {
-    plan = maker_(c["value"].get<bool>());  // compiles and synthesizes: may take a while
+    plan = maker_(c["value"].get<bool>(), child_);  // compiles and synthesizes: may take a while
     options_.stay_there = c["value"].get<bool>();
   }
   std::unique_ptr<World> fresh = build(plan);
@@ -340,6 +413,8 @@ void LiveRun::loop() {
 
 Download LiveRun::download(const std::string& file) const {
   std::lock_guard lock(world_mutex_);
+  if (phase_ != Phase::Running)
+    throw ApiError(409, "the run " + id_ + (phase_ == Phase::Synthesizing ? " is still synthesizing: nothing to download yet" : " failed: nothing to download"));
   const decompose::Decomposition& d = world_->plan->task.decomposition;
   sim::SimulationResult r = world_->result_so_far();
   if (file == "trace.jsonl") return {"application/x-ndjson", sim::trace_jsonl(r, d.pieces)};

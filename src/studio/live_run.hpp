@@ -2,6 +2,12 @@
 // explicit (ExplicitStrategy) or symbolic (studio/symbolic_child.hpp: in a child process), the simulated robot (sim/robot.hpp) and sensors played by the page
 // (sim/manual_sensors.hpp) or by a scenario file (sim/scenario.hpp), on a thread of its own.
 //
+// Phases: the run is created "synthesizing" and its thread first waits for the synthesis child
+// (so that no server thread ever does), then builds the run and is "running"; a failed synthesis,
+// an unrealizable task or a start the controller has no state for make it "failed", with the
+// error the request would have had. end() kills a synthesis child still running. Subscribers hear
+// each change in a "status" message (studio-api.md).
+//
 // Pacing: every 50 ms of wall time the run advances `speed` ticks of 1/20 s (so x1 is real time
 // and x50 is 2.5 s of run time per 50 ms), then sends ONE "step" message with the last tick's row
 // and every event of the batch: 20 updates a second at any speed. Commands from the page (pulse,
@@ -34,6 +40,9 @@
 #include "english/compile.hpp"
 #include "exec/handlers.hpp"
 #include "sim/scenario.hpp"
+#include "studio/api_error.hpp"
+#include "studio/child_job.hpp"
+#include "synth/strategy_kind.hpp"
 
 namespace mnemo::robot {
 struct RobotConfig;
@@ -47,10 +56,12 @@ struct RunPlan {
   std::optional<Controller> controller;
   std::optional<SymbolicController> symbolic;
   std::string note;  // why the controller is symbolic when the request did not ask ("" otherwise)
+  StrategyKind strategy = StrategyKind::Eager;  // standard: started moves are not kept (as simulate)
 };
 // Compiles the task (with or without its stay-there conditions) and synthesizes it in a child
-// process; throws InputError or ApiError (unrealizable, failed).
-using PlanMaker = std::function<std::shared_ptr<const RunPlan>(bool stay_there)>;
+// process held in `child` (so that it can be killed); throws InputError or ApiError (unrealizable,
+// failed, cancelled).
+using PlanMaker = std::function<std::shared_ptr<const RunPlan>(bool stay_there, ChildSlot& child)>;
 
 struct LiveRunOptions {
   int speed = 1;               // 1..50
@@ -73,15 +84,18 @@ struct Download {
 
 class LiveRun {
  public:
-  // Builds the first run (InputError for a start the controller has no state for) and starts its
-  // thread, running at once.
-  LiveRun(std::string id, PlanMaker maker, std::shared_ptr<const RunPlan> plan, LiveRunOptions options);
+  enum class Phase { Synthesizing, Running, Failed };
+
+  // Starts the thread at once: it makes the plan, builds the first run and runs it.
+  LiveRun(std::string id, PlanMaker maker, LiveRunOptions options);
   ~LiveRun();  // ends the thread
   LiveRun(const LiveRun&) = delete;
   LiveRun& operator=(const LiveRun&) = delete;
 
-  // {"run", "columns", "sensors", "actions", "memory", "controller" ("explicit" or "symbolic"), "note",
-  //  "robot" (ROBOT.json's path, or null for the built-in simulator)}
+  Phase phase() const;
+  // {"run", "state", "robot" (ROBOT.json's path, or null for the built-in simulator)} and, running,
+  // {"columns", "sensors", "actions", "memory", "controller" ("explicit" or "symbolic"), "note",
+  // "strategy"}; failed, {"status", "error"} (the HTTP status and error object of api_error.hpp).
   nlohmann::json describe() const;
   // `send` gets every message from now on (it must not block: the server queues it); a "status"
   // message and the latest "step" come at once.
@@ -99,6 +113,9 @@ class LiveRun {
   struct World;
   class RobotSink;
   std::unique_ptr<World> build(std::shared_ptr<const RunPlan> plan) const;
+  // The synthesizing phase; false when the run failed (or was ended meanwhile).
+  bool prepare();
+  nlohmann::json describe_locked() const;
   void loop();
   void robot_loop();  // instead of loop() with a robot
   void apply_on_robot(const nlohmann::json& command);
@@ -112,14 +129,18 @@ class LiveRun {
   void rebuild(const nlohmann::json& command);
   void tick_batch(int ticks);
   void broadcast(const std::string& message);
-  std::string status_message() const;
+  // With `described`, the run's description too ("run": describe()), for a page that starts drawing.
+  std::string status_message(bool described = false) const;
 
   const std::string id_;
   PlanMaker maker_;
   LiveRunOptions options_;
 
   mutable std::mutex world_mutex_;  // the run's objects: ticks, restarts, downloads
-  std::unique_ptr<World> world_;
+  std::unique_ptr<World> world_;    // once running
+  Phase phase_ = Phase::Synthesizing;
+  ErrorAnswer failure_;             // once failed
+  ChildSlot child_;                 // the synthesis child the thread waits for
 
   std::mutex command_mutex_;
   std::condition_variable wake_;

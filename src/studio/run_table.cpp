@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "robot/robot_config.hpp"
+#include "exec/task_model.hpp"
 #include "sim/scenario.hpp"
 #include "studio/api_error.hpp"
 #include "studio/compile_view.hpp"
@@ -15,19 +16,25 @@ using nlohmann::json;
 
 namespace {
 
-// Compiles and synthesizes in a child, waiting for it: a run needs its controller before it starts.
-std::shared_ptr<const RunPlan> make_plan(const TaskFolder& folder, TaskRequest request, const ChildLimits& limits, bool symbolic) {
+// Compiles and synthesizes in a child, waiting for it on the run's own thread: a run needs its
+// controller before it starts.
+std::shared_ptr<const RunPlan> make_plan(const TaskFolder& folder, TaskRequest request, const ChildLimits& limits, bool symbolic,
+                                         ChildSlot& slot) {
   english::CompiledTask task = compile_request(folder, request);
-  ChildJob job("synthesize", synthesis_input(folder, request, true, symbolic), limits);
-  job.wait(limits.seconds + 5);
-  if (job.state() != ChildJob::State::Done) throw ApiError(500, "the synthesis failed: " + job.failure());
-  SynthesisAnswer answer = read_synthesis_answer(job.answer());
+  auto job = std::make_shared<ChildJob>("synthesize", synthesis_input(folder, request, true, symbolic), limits);
+  const bool held = slot.hold(job);
+  job->wait(limits.seconds + 5);
+  slot.release();
+  if (!held || job->state() == ChildJob::State::Cancelled) throw ApiError(409, "the run was ended while it synthesized");
+  if (job->state() != ChildJob::State::Done) throw ApiError(500, "the synthesis failed: " + job->failure());
+  SynthesisAnswer answer = read_synthesis_answer(job->answer());
   if (!answer.result.value("realizable", false))
     throw ApiError(400, "the task is unrealizable: " + answer.result.value("cause", std::string()) +
                             " (POST /api/synthesize explains it)");
   if (!answer.controller && !answer.symbolic) throw ApiError(500, "the synthesis gave no controller");
   return std::make_shared<const RunPlan>(
-      RunPlan{std::move(task), std::move(answer.controller), std::move(answer.symbolic), answer.result.value("note", std::string())});
+      RunPlan{std::move(task), std::move(answer.controller), std::move(answer.symbolic), answer.result.value("note", std::string()),
+              request.strategy});
 }
 
 const char* transport_name(robot::Transport t) {
@@ -123,27 +130,31 @@ json RunTable::create(const json& body) {
     if (!it->is_boolean()) throw ApiError(400, "'symbolic' must be true or false");
     symbolic = *it;
   }
-  {
-    std::lock_guard lock(mutex_);
-    if (runs_.size() >= kMaxRuns)
-      throw ApiError(409, fmt::format("{} runs are open; DELETE /api/runs/ID one first", runs_.size()));
-  }
-  PlanMaker maker = [&folder = folder_, request, limits = limits_, symbolic](bool stay_there) {
+  // A task that does not compile, or a robot file that does not fit it, is a located 400 at once.
+  const english::CompiledTask task = compile_request(folder_, request);
+  if (options.robot) robot::check_robot_config(*options.robot, task_execution_model(task));
+  PlanMaker maker = [&folder = folder_, request, limits = limits_, symbolic](bool stay_there, ChildSlot& child) {
     TaskRequest again = request;
     again.stay_there = stay_there;
-    return make_plan(folder, again, limits, symbolic);
+    return make_plan(folder, again, limits, symbolic, child);
   };
-  std::shared_ptr<const RunPlan> plan = make_plan(folder_, request, limits_, symbolic);
-  std::string id;
-  {
-    std::lock_guard lock(mutex_);
-    id = std::string("r").append(std::to_string(next_++));
+  std::lock_guard lock(mutex_);
+  // Failed runs stay for GET (a script reads why) but hold no thread: they do not count as open,
+  // and past kMaxRuns of them some are dropped.
+  std::size_t open = 0, failed = 0;
+  for (const auto& [id, run] : runs_) (run->phase() == LiveRun::Phase::Failed ? failed : open)++;
+  if (open >= kMaxRuns) throw ApiError(409, fmt::format("{} runs are open; DELETE /api/runs/ID one first", open));
+  for (auto it = runs_.begin(); failed > kMaxRuns && it != runs_.end();) {
+    if (it->second->phase() == LiveRun::Phase::Failed) {
+      it = runs_.erase(it);
+      --failed;
+    } else {
+      ++it;
+    }
   }
-  auto run = std::make_shared<LiveRun>(id, maker, plan, std::move(options));
-  {
-    std::lock_guard lock(mutex_);
-    runs_[id] = run;
-  }
+  std::string id = std::string("r").append(std::to_string(next_++));
+  auto run = std::make_shared<LiveRun>(id, std::move(maker), std::move(options));
+  runs_[id] = run;
   return run->describe();
 }
 

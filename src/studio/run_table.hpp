@@ -1,7 +1,8 @@
 // The studio's live runs (POST /api/runs, the WebSocket /api/runs/ID/live, downloads, DELETE):
-// r1, r2, ... A run is created by compiling the task, synthesizing its controller in a child
-// process (studio/child_job.hpp, the explicit controller passed back over the pipe) and starting a
-// LiveRun (studio/live_run.hpp) on it.
+// r1, r2, ... POST compiles the task (a located 400 at once) and answers with a LiveRun
+// (studio/live_run.hpp) still "synthesizing": its own thread waits for the synthesis child
+// (studio/child_job.hpp, the controller passed back over the pipe) and starts the run, so no
+// server thread waits for a child.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -22,7 +23,7 @@ class RunTable {
   static constexpr std::size_t kMaxRuns = 16;  // each holds a thread and its trace
 
   RunTable(TaskFolder& folder, ChildLimits limits) : folder_(folder), limits_(limits) {}
-  // The body of POST /api/runs; answers {"run", "columns", "sensors", "actions", "memory"}.
+  // The body of POST /api/runs; answers LiveRun::describe(), {"run", "state": "synthesizing", ...}.
   nlohmann::json create(const nlohmann::json& body);
   std::shared_ptr<LiveRun> find(const std::string& id) const;  // ApiError 404
   nlohmann::json status(const std::string& id) const;

@@ -4,7 +4,6 @@
 
 #include <cctype>
 #include <cstdio>
-#include <new>
 #include <string>
 
 #include "ltlmop/region_map.hpp"
@@ -144,14 +143,9 @@ HttpAnswer Studio::handle(const HttpCall& call) {
       }
     }
     return route(call.method, path, query, call.body);
-  } catch (const ApiError& e) {
-    return json_answer(e.body(), e.status());
-  } catch (const InputError& e) {
-    return json_answer(error_json(e.diagnostic().message, {e.diagnostic()}), 400);
-  } catch (const std::bad_alloc&) {
-    return json_answer(error_json("internal error: out of memory"), 500);
-  } catch (const std::exception& e) {
-    return json_answer(error_json(std::string("internal error: ") + e.what()), 500);
+  } catch (...) {
+    ErrorAnswer e = current_error_answer();
+    return json_answer(e.body, e.status);
   }
 }
 

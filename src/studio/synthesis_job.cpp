@@ -59,15 +59,17 @@ json repairs_field(const english::CompiledTask& task, analysis::Problem problem,
 }  // namespace
 
 std::function<std::string()> synthesis_work(english::CompiledTask task, bool with_controller, bool symbolic,
-                                            std::size_t max_controller, std::optional<RepairRequest> repair) {
-  return [task = std::move(task), with_controller, symbolic, max_controller, repair = std::move(repair)]() -> std::string {
+                                            std::size_t max_controller, std::optional<RepairRequest> repair,
+                                            StrategyKind strategy) {
+  return [task = std::move(task), with_controller, symbolic, max_controller, repair = std::move(repair), strategy]() -> std::string {
     auto begin = std::chrono::steady_clock::now();
-    RunSynthesis run = synthesize_for_run(task.spec, {InitSemantics::Robotics, symbolic, max_controller});
+    RunSynthesis run = synthesize_for_run(task.spec, {InitSemantics::Robotics, symbolic, max_controller, strategy});
     SynthesisResult& r = run.result;
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     json result = {{"realizable", r.realizable}, {"seconds", seconds}, {"states", 0}, {"transitions", 0},
                    {"cause", ""}, {"cause_id", "none"}, {"core", json::array()}, {"play", json::array()},
-                   {"diagnostics", json::array()}, {"controller", r.symbolic ? "symbolic" : "explicit"}, {"note", ""}};
+                   {"diagnostics", json::array()}, {"controller", r.symbolic ? "symbolic" : "explicit"}, {"note", ""},
+                   {"strategy", strategy_name(strategy)}};
     if (run.too_large)
       result["note"] = fmt::format("the explicit controller is over {} states and transitions: the run uses the symbolic controller",
                                    max_controller);

@@ -17,6 +17,7 @@
 #include "automaton/controller.hpp"
 #include "automaton/symbolic_controller.hpp"
 #include "english/compile.hpp"
+#include "synth/strategy_kind.hpp"
 
 namespace mnemo::studio {
 
@@ -35,7 +36,8 @@ struct RepairRequest {
 // on the edited text read back with the task's own map.
 std::function<std::string()> synthesis_work(english::CompiledTask task, bool with_controller, bool symbolic = false,
                                             std::size_t max_controller = kMaxLiveController,
-                                            std::optional<RepairRequest> repair = std::nullopt);
+                                            std::optional<RepairRequest> repair = std::nullopt,
+                                            StrategyKind strategy = StrategyKind::Eager);
 
 struct SynthesisAnswer {
   // {"realizable", "states", "transitions", "seconds", "cause", "cause_id", "core": [{"line",

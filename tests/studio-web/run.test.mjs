@@ -36,11 +36,23 @@ test('synthesize: realizable, with the controller size', { skip: why }, async ()
   await s.screenshot(f.page, 'panel-run', 'synthesize');
 });
 
+// Every state the run line goes through, from now on.
+const recordRunStates = () => f.page.evaluate(() => {
+  const box = document.getElementById('run-state');
+  window.__runStates = [];
+  new MutationObserver(() => window.__runStates.push(box.dataset.state)).observe(box, { attributes: true, childList: true });
+});
+
 test('with stay-there, an order clicked while the robot is between regions takes it to the kitchen; the trace says so', { skip: why }, async () => {
   assert.ok(await f.page.getByTestId('stay-there').isChecked());
   await f.page.getByTestId('speed').fill('10');
+  await recordRunStates();
   await f.page.getByTestId('btn-run').click();
   await f.page.getByTestId('sensor-order').waitFor();
+  // POST /api/runs answers at once: the page says "synthesizing…" until the WebSocket says it runs.
+  const states = await f.page.evaluate(() => window.__runStates.filter((x, i, all) => x !== all[i - 1]));
+  assert.equal(states[0], 'synthesizing', states.join(' '));
+  assert.ok(states.includes('running'), states.join(' '));
   const t0 = await clickWhileBetween('order');
   await f.page.waitForFunction(() => window.__mnemo.live.log.some((r) => r.region === 'kitchen' || (r.in ?? []).includes('kitchen')),
     null, { timeout: 60000 });
@@ -142,5 +154,16 @@ test('live updates and frames per second (a figure, not a timed assertion)', { s
   });
   assert.ok(b.frames > a.frames, 'the page kept drawing');
   await f.page.getByTestId('btn-stop').click();
+  assert.deepEqual(f.errors, []);
+});
+
+test('an unrealizable task: the run says "failed" with the reason, and Run works again', { skip: why }, async () => {
+  const text = await f.page.evaluate(() => window.__mnemo.editor.text());
+  await f.page.evaluate((t) => window.__mnemo.editor.setText(t), `${text}\nAlways not kitchen.\n`);
+  await f.page.getByTestId('btn-run').click();
+  await f.page.waitForFunction(() => document.getElementById('run-state').dataset.state === 'failed', null, { timeout: 60000 });
+  assert.match(await f.page.getByTestId('run-state').textContent(), /failed: .*unrealizable/);
+  assert.equal(await f.page.getByTestId('btn-run').isDisabled(), false);
+  await f.page.evaluate((t) => window.__mnemo.editor.setText(t), text);
   assert.deepEqual(f.errors, []);
 });

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sys/socket.h>
 #include <sys/time.h>
+#include <unistd.h>
 
 #include <boost/asio/connect.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -25,7 +26,9 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
+#include "http_exchange.hpp"
 #include "studio/child_process.hpp"
 #include "studio/server.hpp"
 #include "studio/studio.hpp"
@@ -95,9 +98,8 @@ class StudioFixture : public ::testing::Test {
     options.web_dir = folder_.outside() / "no-web";
     options.limits.seconds = 120;
     studio_ = std::make_unique<studio::Studio>(options);
-    studio::ServerOptions server_options;
-    server_options.token = kTestToken;
-    server_ = std::make_unique<studio::Server>(*studio_, server_options);
+    server_options_.token = kTestToken;
+    server_ = std::make_unique<studio::Server>(*studio_, server_options_);
     thread_ = std::thread([this] { server_->run(); });
   }
   void TearDown() override {
@@ -119,19 +121,10 @@ class StudioFixture : public ::testing::Test {
 
   Reply call(const std::string& method, const std::string& target, const std::string& body = "") {
     tcp::socket socket = connect();
-    http::request<http::string_body> request(http::string_to_verb(method), target, 11);
-    request.set(http::field::host, host_of(port()));
-    request.set(http::field::authorization, "token " + kTestToken);
-    request.set(http::field::content_type, "application/json");
-    request.body() = body;
-    request.prepare_payload();
-    http::write(socket, request);
-    beast::flat_buffer buffer;
-    http::response_parser<http::string_body> parser;
-    parser.body_limit(64 << 20);
-    http::read(socket, buffer, parser);
-    auto response = parser.release();
-    return {static_cast<int>(response.result_int()), response.body(), std::string(response[http::field::content_type])};
+    HttpReply r = http_exchange(socket, method, target,
+                                {{"Host", host_of(port())}, {"Authorization", "token " + kTestToken}, {"Content-Type", "application/json"}},
+                                body);
+    return {r.status, r.body, r.content_type};
   }
   Reply call(const std::string& method, const std::string& target, const json& body) { return call(method, target, body.dump()); }
 
@@ -149,7 +142,33 @@ class StudioFixture : public ::testing::Test {
     return j;
   }
 
+  // GET /api/runs/ID until the run is no longer "synthesizing" (at most `seconds`): its description.
+  json wait_run(const std::string& id, double seconds = 120) {
+    json j = call("GET", "/api/runs/" + id).j();
+    auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (j["state"] == "synthesizing" && std::chrono::steady_clock::now() < end) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      j = call("GET", "/api/runs/" + id).j();
+    }
+    return j;
+  }
+  // POST /api/runs, which answers at once with the run "synthesizing", then wait_run: the run
+  // "running" or "failed". A refused request's answer is returned as it is ({"error"}, no "run").
+  json start_and_wait(const json& body) {
+    Reply r = call("POST", "/api/runs", body);
+    if (r.status != 200) return r.j();
+    json j = r.j();
+    EXPECT_TRUE(j["state"] == "synthesizing" || j["state"] == "running") << j;
+    return wait_run(j["run"]);
+  }
+  json restaurant_run(json more = json::object()) {
+    json body{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}};
+    body.update(more);
+    return start_and_wait(body);
+  }
+
   TempFolder folder_;
+  studio::ServerOptions server_options_;  // a fixture's constructor may change them
   net::io_context io_;
   std::unique_ptr<studio::Studio> studio_;
   std::unique_ptr<studio::Server> server_;
@@ -219,5 +238,29 @@ class LiveClient {
 };
 
 using test_support::shell;  // a shell command's output and error together
+
+// What a studio must not leak, counted in this process (the in-process studio's): its threads and
+// its child processes (pids whose parent is this process).
+inline int thread_count() {
+  int n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator("/proc/self/task")) ++n;
+  return n;
+}
+inline std::vector<int> child_pids() {
+  std::vector<int> out;
+  const std::string me = std::to_string(::getpid());
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.empty() || !std::all_of(name.begin(), name.end(), ::isdigit)) continue;
+    std::string stat = slurp(e.path() / "stat");
+    std::size_t close = stat.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(stat.substr(close + 2));
+    std::string state, ppid;
+    rest >> state >> ppid;
+    if (ppid == me) out.push_back(std::stoi(name));
+  }
+  return out;
+}
 
 }  // namespace mnemo::testing

@@ -12,27 +12,14 @@ namespace {
 
 using Guard = StudioFixture;
 
-struct RawReply {
-  int status = 0;
-  std::string body, set_cookie;
-};
-
 // One request with exactly the headers given (no Host unless given).
-RawReply raw(unsigned short port, const std::string& method, const std::string& target,
-             const std::map<std::string, std::string>& headers, const std::string& body = "") {
+HttpReply raw(unsigned short port, const std::string& method, const std::string& target,
+              const std::map<std::string, std::string>& headers, const std::string& body = "") {
   net::io_context io;
   tcp::socket socket(io);
   socket.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
   set_timeouts(socket, 30);
-  http::request<http::string_body> request(http::string_to_verb(method), target, 11);
-  for (const auto& [name, value] : headers) request.set(name, value);
-  request.body() = body;
-  request.prepare_payload();
-  http::write(socket, request);
-  beast::flat_buffer buffer;
-  http::response<http::string_body> response;
-  http::read(socket, buffer, response);
-  return {static_cast<int>(response.result_int()), response.body(), std::string(response[http::field::set_cookie])};
+  return http_exchange(socket, method, target, HttpHeaders(headers.begin(), headers.end()), body);
 }
 
 // The status of a WebSocket upgrade to `target` with these headers and the studio's Host unless
@@ -70,7 +57,7 @@ TEST_F(Guard, WithoutTheSecretNothingIsServedAndNothingChanges) {
   EXPECT_EQ(call("GET", "/api/jobs/j1").status, 404);  // nor a synthesis
   // The refusal comes before the body is read: a body over the limit is refused as such.
   Reply big = [&] {
-    RawReply r = raw(port(), "PUT", "/api/file", {{"Host", host}}, std::string(5 << 20, 'x'));
+    HttpReply r = raw(port(), "PUT", "/api/file", {{"Host", host}}, std::string(5 << 20, 'x'));
     return Reply{r.status, r.body, {}};
   }();
   EXPECT_EQ(big.status, 403);
@@ -79,7 +66,7 @@ TEST_F(Guard, WithoutTheSecretNothingIsServedAndNothingChanges) {
 
 TEST_F(Guard, TheSecretIsAcceptedAsTheCookieTheStudioSetsAsTokenAndAsAuthorization) {
   const std::string host = host_of(port());
-  RawReply first = raw(port(), "GET", "/?token=" + kTestToken + "&open=restaurant/restaurant.spec", {{"Host", host}});
+  HttpReply first = raw(port(), "GET", "/?token=" + kTestToken + "&open=restaurant/restaurant.spec", {{"Host", host}});
   EXPECT_EQ(first.status, 200);
   const std::string cookie = "mnemo_token_" + std::to_string(port()) + "=" + kTestToken;
   EXPECT_EQ(first.set_cookie, cookie + "; Path=/; HttpOnly; SameSite=Strict");
@@ -97,7 +84,7 @@ TEST_F(Guard, AHostThatDoesNotNameTheStudioIsRefused) {
     EXPECT_EQ(raw(port(), "GET", "/api/files", {{"Host", host}, {"Authorization", kAuth}}).status, 200) << host;
   for (const std::string& host : std::vector<std::string>{"evil.example:" + p, "127.0.0.1", "127.0.0.1:1", "localhost.evil.example:" + p,
                                                          "127.0.0.2:" + p, ":" + p, ""}) {
-    RawReply r = raw(port(), "PUT", "/api/file", {{"Host", host}, {"Authorization", kAuth}},
+    HttpReply r = raw(port(), "PUT", "/api/file", {{"Host", host}, {"Authorization", kAuth}},
                      json{{"path", "pwned.spec"}, {"text", "x"}, {"create", true}}.dump());
     EXPECT_EQ(r.status, 403) << "'" << host << "'";
   }
@@ -120,7 +107,7 @@ TEST_F(Guard, AnotherOriginIsRefusedEvenWithTheSecret) {
   EXPECT_FALSE(fs::exists(folder_.tasks() / "pwned.spec"));
   EXPECT_EQ(call("GET", "/api/runs/r1").status, 404);
   // The studio's own page is welcome.
-  RawReply own = raw(port(), "PUT", "/api/file", {{"Host", host}, {"Origin", "http://" + host}, {"Authorization", kAuth}},
+  HttpReply own = raw(port(), "PUT", "/api/file", {{"Host", host}, {"Origin", "http://" + host}, {"Authorization", kAuth}},
                      json{{"path", "mine.spec"}, {"text", "x"}, {"create", true}}.dump());
   EXPECT_EQ(own.status, 200) << own.body;
 }

@@ -19,9 +19,8 @@ bool has_event(const json& step, const std::string& kind, const std::string& nam
 }
 
 TEST_F(Live, AnOrderPulseIsRememberedAndTheRobotReachesTheKitchen) {
-  Reply r = call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"speed", 10}});
-  ASSERT_EQ(r.status, 200) << r.body;
-  json run = r.j();
+  json run = restaurant_run({{"speed", 10}});
+  ASSERT_EQ(run["state"], "running") << run;
   std::string id = run["run"];
   EXPECT_EQ(run["sensors"], json({"truck", "customer", "order"}));
   EXPECT_NE(std::find(run["memory"].begin(), run["memory"].end(), "m_order_kitchen"), run["memory"].end());
@@ -62,7 +61,7 @@ TEST_F(Live, AnOrderPulseIsRememberedAndTheRobotReachesTheKitchen) {
 }
 
 TEST_F(Live, PauseStepSpeedAndBadMessages) {
-  json run = call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}}).j();
+  json run = restaurant_run();
   LiveClient live(port(), run["run"]);
   live.send({{"type", "pause"}});
   auto paused = live.read_until([](const json& m) { return m["type"] == "status" && m["paused"] == true; }, 10);
@@ -97,7 +96,7 @@ TEST_F(Live, PauseStepSpeedAndBadMessages) {
 }
 
 TEST_F(Live, StayThereOffRecompilesAndRestarts) {
-  json run = call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"speed", 50}}).j();
+  json run = restaurant_run({{"speed", 50}});
   LiveClient live(port(), run["run"]);
   auto late = live.read_until([](const json& m) { return m["type"] == "step" && m["t"].get<double>() > 3; }, 20);
   ASSERT_TRUE(late);
@@ -107,9 +106,8 @@ TEST_F(Live, StayThereOffRecompilesAndRestarts) {
 }
 
 TEST_F(Live, AScenarioPlaysTheSensorsAndBadRunsAreRefused) {
-  json run = call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"speed", 50},
-                                            {"scenario", "restaurant/story.json"}}).j();
-  ASSERT_TRUE(run.contains("run")) << run;
+  json run = restaurant_run({{"speed", 50}, {"scenario", "restaurant/story.json"}});
+  ASSERT_EQ(run["state"], "running") << run;
   LiveClient live(port(), run["run"]);
   auto customer = live.read_until([](const json& m) { return m["type"] == "step" && m["props"]["customer"] == true; }, 30);
   EXPECT_TRUE(customer) << "the scenario's customer was never sensed";
@@ -117,11 +115,20 @@ TEST_F(Live, AScenarioPlaysTheSensorsAndBadRunsAreRefused) {
   // under AddressSanitizer (its allocator's locks are not fork-safe), and the refusals below fork.
   EXPECT_EQ(call("DELETE", "/api/runs/" + run["run"].get<std::string>()).status, 200);
   EXPECT_EQ(call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"scenario", "../x.json"}}).status, 403);
-  EXPECT_EQ(call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"start", "kichen"}}).status, 400);
+  // What only the synthesis finds makes the run "failed", with the status and error the request
+  // would have had.
+  json bad_start = restaurant_run({{"start", "kichen"}});
+  EXPECT_EQ(bad_start["state"], "failed") << bad_start;
+  EXPECT_EQ(bad_start["status"], 400);
   std::string text = spec_text() + "\nAlways not kitchen.\n";
-  Reply unrealizable = call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", text}});
-  EXPECT_EQ(unrealizable.status, 400);
-  EXPECT_NE(unrealizable.j()["error"]["message"].get<std::string>().find("unrealizable"), std::string::npos);
+  json unrealizable = start_and_wait(json{{"path", "restaurant/restaurant.spec"}, {"text", text}});
+  EXPECT_EQ(unrealizable["state"], "failed");
+  EXPECT_EQ(unrealizable["status"], 400);
+  EXPECT_NE(unrealizable["error"]["message"].get<std::string>().find("unrealizable"), std::string::npos) << unrealizable;
+  // A task that does not compile is refused at once, located.
+  Reply broken = call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text() + "\nGo to kichen.\n"}});
+  EXPECT_EQ(broken.status, 400);
+  EXPECT_GT(broken.j()["error"]["diagnostics"][0]["line"].get<int>(), 0) << broken.body;
 }
 
 // The same scenario under the explicit controller and under the symbolic one (asked for, as a task
@@ -129,10 +136,9 @@ TEST_F(Live, AScenarioPlaysTheSensorsAndBadRunsAreRefused) {
 // symbolic controller's moves are canonical (automaton/strategy.hpp). Only the state numbers differ.
 TEST_F(Live, TheSymbolicControllerRunsTheSameRunAsTheExplicitOne) {
   auto start = [&](bool symbolic) {
-    Reply r = call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"speed", 50},
-                                            {"scenario", "restaurant/story.json"}, {"symbolic", symbolic}});
-    EXPECT_EQ(r.status, 200) << r.body;
-    return r.j();
+    json run = restaurant_run({{"speed", 50}, {"scenario", "restaurant/story.json"}, {"symbolic", symbolic}});
+    EXPECT_EQ(run["state"], "running") << run;
+    return run;
   };
   json explicit_run = start(false), symbolic_run = start(true);
   ASSERT_TRUE(explicit_run.contains("run") && symbolic_run.contains("run"));
@@ -166,6 +172,38 @@ TEST_F(Live, TheSymbolicControllerRunsTheSameRunAsTheExplicitOne) {
   ASSERT_GT(std::min(a.size(), b.size()), 800u);  // 40 s at 20 ticks a second
   for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) ASSERT_EQ(a[k], b[k]) << "tick " << k;
   EXPECT_EQ(call("POST", "/api/runs", json{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}, {"symbolic", 1}}).status, 400);
+}
+
+// The strategy (docs/strategies.md) is the request's, for synthesis and runs alike; with
+// `fastslow: True` the completions are sensed by the run, so the page gets no button for them.
+TEST_F(Live, TheStrategyIsTheRequestsAndFastSlowCompletionsAreNotThePages) {
+  const json task{{"path", "restaurant/restaurant.spec"}, {"text", spec_text()}};
+  json standard = task;
+  standard["strategy"] = "standard";
+  Reply job = call("POST", "/api/synthesize", standard);
+  ASSERT_EQ(job.status, 200) << job.body;
+  json done = wait_job(job.j()["job"]);
+  EXPECT_EQ(done["result"]["strategy"], "standard") << done;
+  json wrong = task;
+  wrong["strategy"] = "lazy";
+  EXPECT_EQ(call("POST", "/api/synthesize", wrong).status, 400);
+  EXPECT_EQ(call("POST", "/api/runs", wrong).status, 400);
+  json run = start_and_wait(standard);
+  EXPECT_EQ(run["strategy"], "standard") << run;
+  EXPECT_EQ(restaurant_run()["strategy"], "eager");
+
+  std::string text = spec_text();
+  const std::string options = "CompileOptions:\n";
+  ASSERT_NE(text.find(options), std::string::npos);
+  text.insert(text.find(options) + options.size(), "fastslow: True\n");
+  json fast = start_and_wait(json{{"path", "restaurant/restaurant.spec"}, {"text", text}});
+  ASSERT_EQ(fast["state"], "running") << fast;
+  EXPECT_EQ(fast["sensors"], json({"truck", "customer", "order"}));
+  const json& columns = fast["columns"];
+  EXPECT_NE(std::find(columns.begin(), columns.end(), "wear_tux_ac"), columns.end()) << columns;
+  LiveClient live(port(), fast["run"]);
+  live.send({{"type", "pulse"}, {"sensor", "wear_tux_ac"}});
+  EXPECT_TRUE(live.read_until([](const json& m) { return m["type"] == "error"; }, 10));
 }
 
 }  // namespace

@@ -219,7 +219,7 @@ TEST_F(StudioRobot, ADroppedLinkHoldsTheRunThenItGoesOnOnTheSymbolicController) 
   start_robot();
   Reply r = start_run(stand_in_file(), {{"symbolic", true}});
   ASSERT_EQ(r.status, 200) << r.body;
-  EXPECT_EQ(r.j()["controller"], "symbolic");
+  EXPECT_EQ(wait_run(r.j()["run"])["controller"], "symbolic");
   LiveClient live(port(), r.j()["run"]);
   ASSERT_TRUE(live.read_until([](const json& m) { return m["type"] == "step" && in(m, "check_in_desk"); }, 20));
   stand_in->drop_connections(1.0);

@@ -1,4 +1,6 @@
-// The live run: POST /api/runs, then the WebSocket /api/runs/ID/live. Steps are queued as they arrive
+// The live run: POST /api/runs, answered at once with the run "synthesizing", then the WebSocket
+// /api/runs/ID/live, whose status says when it runs (with its columns and sensors) or failed (with
+// the error). Steps are queued as they arrive
 // and drawn once a frame (the server batches when fast), so a run at x50 does not redraw 1000 times a
 // second. Sensors are buttons: a click is a pulse of the set length, or, with the sensor's switch on,
 // toggles it. Memory events are lettered A, B, ... on the map and the timeline. With a robot picked
@@ -52,9 +54,11 @@ export class LiveRun {
     this.send(msg);
   }
 
-  setRunning(on) {
+  // `synthesizing`: only Stop (which kills the synthesis).
+  setRunning(on, synthesizing = false) {
     for (const id of ['btn-stop', 'btn-pause', 'btn-step', 'btn-restart']) $(id).disabled = !on;
-    $('btn-run').disabled = on;
+    $('btn-run').disabled = on || synthesizing;
+    if (synthesizing) $('btn-stop').disabled = false;
     if (on && this.robot) $('btn-step').disabled = true;  // a real robot runs in real time
   }
 
@@ -86,20 +90,33 @@ export class LiveRun {
     this.robot = res.robot ?? null;
     $('speed').disabled = !!this.robot;
     this.restarting = false;
-    this.columns = res.columns ?? [];
+    this.begun = false;
+    this.columns = [];
     this.resetDrawing();
-    this.sensorButtons(res.sensors ?? [], !!this.robot);
-    this.downloads();
-    Object.assign(this.metrics.live, { messages: 0, steps: 0, frames: 0, started: performance.now() });
+    $('sensor-buttons').replaceChildren();
+    $('downloads').replaceChildren();
+    this.setRunning(false, true);
+    $('run-state').textContent = 'synthesizing…';
+    $('run-state').dataset.state = 'synthesizing';
+    this.status(`run ${this.id}: synthesizing…`);
     const ws = new WebSocket(api.liveUrl(this.id));
     this.ws = ws;
     ws.onmessage = (m) => this.receive(JSON.parse(m.data));
     ws.onclose = () => { if (this.ws === ws) { this.ws = null; this.setRunning(false); } };
-    ws.onopen = () => this.setRunning(true);
-    $('run-state').textContent = 'running';
+  }
+
+  // The run's description, once it runs (the first status that says "running" carries it).
+  begin(run) {
+    this.begun = true;
+    this.columns = run.columns ?? [];
+    this.resetDrawing();
+    this.sensorButtons(run.sensors ?? [], !!this.robot);
+    this.downloads();
+    Object.assign(this.metrics.live, { messages: 0, steps: 0, frames: 0, started: performance.now() });
+    this.setRunning(true);
     // A large task runs on the symbolic controller: say so, with the server's reason.
     const on = this.robot ? ` on the robot ${this.robot}` : '';
-    this.status(res.controller === 'symbolic' ? `run ${this.id} started${on} on the symbolic controller${res.note ? ` (${res.note})` : ''}`
+    this.status(run.controller === 'symbolic' ? `run ${this.id} started${on} on the symbolic controller${run.note ? ` (${run.note})` : ''}`
                                               : `run ${this.id} started${on}`);
     this.frame();
   }
@@ -142,7 +159,19 @@ export class LiveRun {
       this.restarting = false;
       this.status(`run: ${msg.message}`, 'error');
       $('run-state').textContent = `error: ${msg.message}`;
+    } else if (msg.type === 'status' && msg.state === 'synthesizing') {
+      $('run-state').textContent = 'synthesizing…';
+      $('run-state').dataset.state = 'synthesizing';
+    } else if (msg.type === 'status' && msg.state === 'failed') {
+      // What the request would have answered: an unrealizable task, a start with no state, ...
+      const message = msg.error?.message ?? 'the run failed';
+      this.status(`run: ${message}`, 'error');
+      $('run-state').textContent = `failed: ${message}`;
+      $('run-state').dataset.state = 'failed';
+      this.setRunning(false);
+      $('btn-stop').disabled = true;
     } else if (msg.type === 'status') {
+      if (!this.begun && msg.run) this.begin(msg.run);
       this.restarting = false;
       this.paused = !!msg.paused;
       $('btn-pause').textContent = this.paused ? 'Resume' : 'Pause';

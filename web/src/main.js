@@ -37,7 +37,9 @@ function showDirty() {
 }
 
 function compileRequest() {
-  const req = { path: task.path ?? 'untitled.spec', text: editor.text(), stay_there: $('stay-there').checked };
+  // (compile ignores the strategy; synthesize and run extract the controller with it)
+  const req = { path: task.path ?? 'untitled.spec', text: editor.text(), stay_there: $('stay-there').checked,
+                strategy: $('strategy').value };
   if (regionsDirty()) req.regions_text = regionsText(map.regions);
   return req;
 }

@@ -30,7 +30,7 @@ using tcp = net::ip::tcp;
 
 namespace {
 
-constexpr auto kIdle = std::chrono::seconds(60);
+constexpr auto kBody = std::chrono::seconds(60);  // after the headers
 constexpr std::size_t kMaxQueued = 512;  // messages waiting for a slow page; older steps are dropped past it
 
 // One page's view of a live run: messages from the run are queued and written one at a time.
@@ -100,8 +100,9 @@ class LiveSession : public std::enable_shared_from_this<LiveSession> {
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(tcp::socket&& socket, Studio& studio, const RequestGuard& guard, std::size_t body_limit)
-      : stream_(std::move(socket)), studio_(studio), guard_(guard), body_limit_(body_limit) {}
+  HttpSession(tcp::socket&& socket, Studio& studio, const RequestGuard& guard, const ServerOptions& options)
+      : stream_(std::move(socket)), studio_(studio), guard_(guard), body_limit_(options.body_limit),
+        header_timeout_(options.header_timeout) {}
 
   void start() { net::dispatch(stream_.get_executor(), beast::bind_front_handler(&HttpSession::read, shared_from_this())); }
 
@@ -109,7 +110,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void read() {
     parser_.emplace();
     parser_->body_limit(body_limit_);
-    stream_.expires_after(kIdle);
+    stream_.expires_after(header_timeout_);
     http::async_read_header(stream_, buffer_, *parser_, beast::bind_front_handler(&HttpSession::on_header, shared_from_this()));
   }
 
@@ -124,6 +125,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (!verdict.allowed()) return reply_denied(verdict);
     if (ec) return on_read(ec, bytes);
     set_cookie_ = std::move(verdict.set_cookie);
+    stream_.expires_after(kBody);
     http::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
   }
 
@@ -226,6 +228,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   Studio& studio_;
   const RequestGuard& guard_;
   std::size_t body_limit_;
+  std::chrono::milliseconds header_timeout_;
   std::string set_cookie_;
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
@@ -243,7 +246,7 @@ struct Server::Impl {
   void accept() {
     acceptor.async_accept(net::make_strand(io), [this](beast::error_code ec, tcp::socket socket) {
       if (ec == net::error::operation_aborted || !acceptor.is_open()) return;
-      if (!ec) std::make_shared<HttpSession>(std::move(socket), studio, *guard, options.body_limit)->start();
+      if (!ec) std::make_shared<HttpSession>(std::move(socket), studio, *guard, options)->start();
       accept();
     });
   }

@@ -3,13 +3,16 @@
 //
 // Asynchronous Beast over one io_context run by a few threads, so a slow request (a compile, a
 // run's synthesis) never holds the others; synthesis itself happens in child processes. Each
-// connection is a strand. Bodies over `body_limit` are answered 413 (the rest of the upload is read
-// and dropped for a few seconds so that the client sees the answer), malformed HTTP 400, idle
-// connections time out after 60 s. Every request passes studio/request_guard.hpp's checks (Host,
-// Origin, the secret) on its headers, before its body is read. stop() is safe from any thread and
-// from a signal_set.
+// connection is a strand, not a thread. Bodies over `body_limit` are answered 413 (the rest of the
+// upload is read and dropped for a few seconds so that the client sees the answer), malformed
+// HTTP 400. A request's headers must arrive within `header_timeout` of the connection's start or
+// of the last answer (a slow-loris client, or an idle keep-alive connection, is closed then), its
+// body within 60 s more. Every request passes studio/request_guard.hpp's checks (Host, Origin, the
+// secret) on its headers, before its body is read. stop() is safe from any thread and from a
+// signal_set.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -23,6 +26,7 @@ struct ServerOptions {
   unsigned short port = 0;  // 0: the system chooses
   int threads = 4;
   std::size_t body_limit = std::size_t{4} << 20;
+  std::chrono::milliseconds header_timeout{10'000};
   // The secret every request must carry (studio/request_guard.hpp); "" asks none (--no-token).
   // Host and Origin are checked either way.
   std::string token;

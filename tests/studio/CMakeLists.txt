@@ -9,10 +9,12 @@ mnemo_test(test_studio_cli SOURCES test_studio_cli.cpp DEPS ${studio_test_deps})
 mnemo_test(test_studio_guard SOURCES test_studio_guard.cpp DEPS ${studio_test_deps})
 # Live runs on a robot: the stand-in rosbridge robot of tests/robot (a real server on 127.0.0.1).
 mnemo_test(test_studio_robot SOURCES test_studio_robot.cpp DEPS ${studio_test_deps} mnemo_stand_in)
+# Faults (#28): deleted and killed syntheses, vanishing clients, a 100 MB body, slow-loris clients.
+mnemo_test(test_studio_faults SOURCES test_studio_faults.cpp DEPS ${studio_test_deps} mnemo_stand_in)
 mnemo_test(test_manual_sensors SOURCES test_manual_sensors.cpp DEPS mnemo_sim)
 mnemo_test(test_symbolic_child SOURCES test_symbolic_child.cpp DEPS mnemo_studio)
 # They compare with, or run, the built command; the studio's children are `mnemo studio-child`.
 foreach(t test_studio_files test_studio_compile test_studio_jobs test_studio_live test_studio_cli test_studio_guard
-          test_studio_robot test_symbolic_child)
+          test_studio_robot test_studio_faults test_symbolic_child)
   add_dependencies(${t} mnemo)
 endforeach()

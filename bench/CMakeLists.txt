@@ -5,6 +5,10 @@ target_link_libraries(mnemo-bench PRIVATE mnemo_synth mnemo_io)
 add_executable(mnemo-studio-bench studio_timing.cpp)
 target_link_libraries(mnemo-studio-bench PRIVATE mnemo_studio mnemo_beast_http_client nlohmann_json::nlohmann_json)
 target_include_directories(mnemo-studio-bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/studio)  # http_exchange.hpp
+# Issue #28: N live runs x M clients on one studio: updates a second, late ones, the runs' pace.
+add_executable(mnemo-studio-load studio_load.cpp)
+target_link_libraries(mnemo-studio-load PRIVATE mnemo_beast_http_client nlohmann_json::nlohmann_json)
+target_include_directories(mnemo-studio-load PRIVATE ${CMAKE_SOURCE_DIR}/tests/studio)
 # Issue #21: each mission pattern on examples/missions/wards.regions: memories, BDD sizes, synthesis time.
 add_executable(mnemo-mission-bench mission_patterns.cpp)
 target_link_libraries(mnemo-mission-bench PRIVATE mnemo_english mnemo_synth benchmark::benchmark)

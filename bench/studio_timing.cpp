@@ -5,10 +5,6 @@
 // stime from /proc/PID/stat).
 //
 //   mnemo-studio-bench MNEMO_BINARY EXAMPLES_FOLDER [SECONDS]
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
@@ -24,6 +20,7 @@
 #include <vector>
 
 #include "http_exchange.hpp"  // tests/studio/
+#include "studio_process.hpp"
 #include "studio/studio.hpp"
 
 namespace beast = boost::beast;
@@ -48,18 +45,6 @@ void report(const char* name, std::vector<double> ms) {
   std::sort(ms.begin(), ms.end());
   std::cout << json{{"figure", name}, {"runs", ms.size()}, {"median_ms", ms[ms.size() / 2]},
                     {"p95_ms", ms[ms.size() * 95 / 100]}, {"max_ms", ms.back()}}.dump() << "\n";
-}
-
-double cpu_seconds(pid_t pid) {
-  std::string stat = slurp("/proc/" + std::to_string(pid) + "/stat");
-  std::istringstream in(stat.substr(stat.rfind(')') + 2));
-  std::string field;
-  double utime = 0, stime = 0;
-  for (int i = 3; i <= 15 && in >> field; ++i) {
-    if (i == 14) utime = std::stod(field);
-    if (i == 15) stime = std::stod(field);
-  }
-  return (utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
 }  // namespace
@@ -88,23 +73,13 @@ int main(int argc, char** argv) {
     report("compile_restaurant_in_process", ms);
   }
 
-  int out[2];
-  if (pipe(out) != 0) return 1;
-  pid_t pid = fork();
-  if (pid == 0) {
-    dup2(out[1], 1);
-    execl(binary.c_str(), binary.c_str(), "studio", folder.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  close(out[1]);
-  std::string line;
-  for (char c; read(out[0], &c, 1) == 1 && c != '\n';) line += c;
-  const auto port = static_cast<unsigned short>(std::stoi(line.substr(line.rfind(':') + 1)));
-  const std::string token = line.substr(line.find("?token=") + 7), host = "127.0.0.1:" + std::to_string(port);
-
   net::io_context io;
   int status_code = 0;
   try {
+    const mnemo::bench::StudioProcess studio(binary, folder);
+    const unsigned short port = studio.port();
+    const std::string& token = studio.token();
+    const std::string host = studio.host();
     tcp::socket socket(io);
     socket.connect({net::ip::make_address("127.0.0.1"), port});
     auto call = [&](const std::string& target, const std::string& body) {
@@ -122,7 +97,13 @@ int main(int argc, char** argv) {
     beast::websocket::stream<tcp::socket> ws(io);
     ws.next_layer().connect({net::ip::make_address("127.0.0.1"), port});
     ws.handshake(host, "/api/runs/" + run["run"].get<std::string>() + "/live?token=" + token);
-    const double cpu_before = cpu_seconds(pid);
+    for (json m; m["state"] != "running";) {  // POST answers while the run synthesizes
+      beast::flat_buffer buffer;
+      ws.read(buffer);
+      m = json::parse(beast::buffers_to_string(buffer.data()));
+      if (m["state"] == "failed") throw std::runtime_error("the run failed: " + m.dump());
+    }
+    const double cpu_before = studio.cpu_seconds();
     const auto begin = Clock::now();
     long steps = 0;
     while (ms_since(begin) < seconds * 1000) {
@@ -130,15 +111,12 @@ int main(int argc, char** argv) {
       ws.read(buffer);
       if (json::parse(beast::buffers_to_string(buffer.data()))["type"] == "step") ++steps;
     }
-    const double wall = ms_since(begin) / 1000, cpu = cpu_seconds(pid) - cpu_before;
+    const double wall = ms_since(begin) / 1000, cpu = studio.cpu_seconds() - cpu_before;
     std::cout << json{{"figure", "live_run_x1"}, {"seconds", wall}, {"updates", steps}, {"updates_per_second", steps / wall},
                       {"server_cpu_seconds", cpu}, {"server_cpu_share_of_one_core", cpu / wall}}.dump() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "mnemo-studio-bench: " << e.what() << "\n";
     status_code = 1;
   }
-  kill(pid, SIGTERM);
-  int status = 0;
-  waitpid(pid, &status, 0);
   return status_code;
 }

@@ -1,7 +1,8 @@
 // `mnemo studio [FOLDER] [--port N] [--host H] [--web DIR] [--no-token]`: the local web studio over
 // the tasks in FOLDER (src/studio/). Prints one line, `studio: http://HOST:PORT/?token=SECRET`, and
 // serves until SIGINT or SIGTERM, then ends its runs and synthesis processes and exits 0. Listens on
-// 127.0.0.1 unless --host says otherwise, and warns when it does: the API reads and writes the
+// 127.0.0.1 unless --host says otherwise, and warns when that is not a loopback address (all of
+// 127.0.0.0/8, ::1, localhost are this machine only): the API reads and writes the
 // folder's files and can drive a robot. The secret is new at each start; every request must carry
 // it (studio/request_guard.hpp). --no-token, for scripts, is refused beyond loopback addresses.
 //
@@ -32,9 +33,6 @@ struct StudioArgs {
   bool no_token = false;
 };
 
-// The addresses a user means by "this machine only" (127.0.0.2 and the like are a choice worth a word).
-bool usual_loopback(const std::string& host) { return host == "127.0.0.1" || host == "localhost" || host == "::1"; }
-
 int run_studio(const StudioArgs& args) {
   std::error_code ec;
   if (!std::filesystem::is_directory(args.folder, ec))
@@ -49,6 +47,12 @@ int run_studio(const StudioArgs& args) {
   options.web_dir = args.web;
   studio::Studio studio(options);
   std::string host = args.host == "localhost" ? "127.0.0.1" : args.host;
+  // Said before listening, so that it is said even when the address cannot be used. All of
+  // 127.0.0.0/8 and ::1 are this machine only.
+  if (!studio::loopback_host(args.host))
+    std::cerr << "mnemo: warning: the studio listens on " << args.host
+              << ", not only on this machine: whoever has its address and secret can read and write the files in " << args.folder
+              << " and drive its robots\n";
   std::optional<studio::Server> server;
   const std::string token = args.no_token ? "" : studio::new_token();
   try {
@@ -62,10 +66,6 @@ int run_studio(const StudioArgs& args) {
     throw InputError(SourceLocation{}, "cannot listen on " + args.host + ":" + std::to_string(args.port) + ": " + e.what(),
                      {"choose another --port, or 0 to let the system choose"});
   }
-  if (!usual_loopback(args.host))
-    std::cerr << "mnemo: warning: the studio listens on " << args.host
-              << ", not only on this machine: whoever has its address and secret can read and write the files in " << args.folder
-              << " and drive its robots\n";
   std::string shown = host.find(':') != std::string::npos ? "[" + host + "]" : host;
   std::cout << "studio: http://" << shown << ":" << server->port() << "/"
             << (token.empty() ? "" : "?token=" + token) << std::endl;

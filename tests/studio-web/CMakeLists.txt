@@ -8,7 +8,7 @@ if(NOT TARGET studio_web OR NOT MNEMO_NODE)
   return()
 endif()
 
-foreach(name first_screen editor run regions tasks robot repair guard)
+foreach(name first_screen editor run regions tasks robot repair guard waiting)
   add_test(NAME studio_web_${name}
            COMMAND "${MNEMO_NODE}" --test --test-reporter=spec "${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.mjs")
   set_tests_properties(studio_web_${name} PROPERTIES

@@ -94,17 +94,26 @@ TEST(StudioCommand, NoTokenServesScriptsOnLoopbackOnlyAndIsRefusedBeyond) {
   close(open.err_fd);
 }
 
-TEST(StudioCommand, WarnsWhenNotOnlyOn127001AndRefusesAMissingFolder) {
+TEST(StudioCommand, WarnsWhenNotOnlyOnThisMachineAndRefusesAMissingFolder) {
   TempFolder t;
+  // 127.0.0.2 is this machine too (all of 127.0.0.0/8 is loopback): no warning.
   Child c = start_studio({t.tasks().string(), "--host", "127.0.0.2"});
   std::string line = read_for(c.out_fd, 30, true);
   EXPECT_EQ(line.rfind("studio: http://127.0.0.2:", 0), 0u) << line;
-  std::string warning = read_for(c.err_fd, 2, true);
-  EXPECT_NE(warning.find("warning: the studio listens on 127.0.0.2"), std::string::npos) << warning;
   kill(c.pid, SIGINT);
   EXPECT_EQ(c.wait(30), 0);
+  EXPECT_EQ(read_for(c.err_fd, 2, false).find("warning"), std::string::npos);
   close(c.out_fd);
   close(c.err_fd);
+  // An address beyond it is warned of before listening: here TEST-NET-1 (RFC 5737), which no
+  // machine has, so that nothing listens beyond 127.0.0.1 in a test.
+  Child far = start_studio({t.tasks().string(), "--host", "192.0.2.1"});
+  EXPECT_EQ(far.wait(30), 2);
+  std::string said = read_for(far.err_fd, 2, false);
+  EXPECT_NE(said.find("warning: the studio listens on 192.0.2.1, not only on this machine"), std::string::npos) << said;
+  EXPECT_NE(said.find("cannot listen on 192.0.2.1"), std::string::npos) << said;
+  close(far.out_fd);
+  close(far.err_fd);
 
   Child bad = start_studio({(t.tasks() / "none").string()});
   EXPECT_EQ(bad.wait(30), 2);

@@ -21,10 +21,12 @@ class Faults : public StudioFixture {
   Faults() { server_options_.header_timeout = std::chrono::milliseconds(1000); }
 
   void SetUp() override {
+    const int before = thread_count();
     StudioFixture::SetUp();
-    // Once a request is answered every server thread is up: the count to come back to.
     ASSERT_EQ(call("PUT", "/api/file", json{{"path", "saved.spec"}, {"text", kSaved}, {"create", true}}).status, 200);
-    threads_ = thread_count();
+    // The count to come back to: this program's and the server's (which start as it serves).
+    threads_ = before + server_options_.threads;
+    ASSERT_TRUE(test::eventually([&] { return thread_count() == threads_; }, 10)) << thread_count();
   }
 
   // Syntheses that never end until killed: the children run `mnemo studio-child hold`, which

@@ -264,11 +264,14 @@ std::optional<std::string> LiveRun::command(const std::string& text) {
   if (t == "pulse" || t == "set") {
     auto sensor = j.find("sensor");
     if (sensor == j.end() || !sensor->is_string()) return error(t + ": \"sensor\" must be a sensor's name");
-    std::vector<std::string> sensors;
+    std::vector<std::string> sensors, all;
     {
       std::lock_guard lock(world_mutex_);
-      if (world_) sensors = page_sensors(world_->model);
+      if (world_) sensors = page_sensors(world_->model), all = world_->model.sensors;
     }
+    const std::string name = *sensor;
+    if (std::find(sensors.begin(), sensors.end(), name) == sensors.end() && std::find(all.begin(), all.end(), name) != all.end())
+      return error(t + ": '" + name + "' is a completion, sensed by the run itself (fastslow: True)");
     if (std::find(sensors.begin(), sensors.end(), sensor->get<std::string>()) == sensors.end()) {
       std::string near = closest_name(*sensor, sensors);
       return error("no sensor '" + sensor->get<std::string>() + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?"));

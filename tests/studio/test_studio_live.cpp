@@ -203,7 +203,9 @@ TEST_F(Live, TheStrategyIsTheRequestsAndFastSlowCompletionsAreNotThePages) {
   EXPECT_NE(std::find(columns.begin(), columns.end(), "wear_tux_ac"), columns.end()) << columns;
   LiveClient live(port(), fast["run"]);
   live.send({{"type", "pulse"}, {"sensor", "wear_tux_ac"}});
-  EXPECT_TRUE(live.read_until([](const json& m) { return m["type"] == "error"; }, 10));
+  auto error = live.read_until([](const json& m) { return m["type"] == "error"; }, 10);
+  ASSERT_TRUE(error);
+  EXPECT_NE((*error)["message"].get<std::string>().find("sensed by the run itself"), std::string::npos) << *error;
 }
 
 }  // namespace

@@ -69,6 +69,11 @@ struct RawSocket {
   bool send(const std::string& bytes) {
     return ::send(socket.native_handle(), bytes.data(), bytes.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(bytes.size());
   }
+  // Whether the server has sent something (an answer) that is not read yet.
+  bool answered() {
+    char c = 0;
+    return ::recv(socket.native_handle(), &c, 1, MSG_DONTWAIT | MSG_PEEK) > 0;
+  }
   // Whether the server has closed its side (a read that finds the end, or an error).
   bool closed_by_peer() {
     char c = 0;
@@ -170,8 +175,10 @@ TEST_F(Faults, A100MegabyteBodyIsRefusedAndAnUploadCutOffChangesNothing) {
   for (bool chunked : {false, true}) {
     RawSocket upload(port());
     ASSERT_TRUE(upload.send(head + (chunked ? "Transfer-Encoding: chunked\r\n\r\n" : "Content-Length: 104857600\r\n\r\n")));
-    bool cut = false;  // the server may close once it has answered and drained for a while
-    for (int mb = 0; mb < 100 && !cut; ++mb) {
+    // Up to 100 MB, until the answer is there (the server reads and drops the rest for a while
+    // after answering, then closes; a client still sending then would lose the answer to a reset).
+    bool cut = false;
+    for (int mb = 0; mb < 100 && !cut && !upload.answered(); ++mb) {
       std::string piece = mb == 0 ? start + megabyte.substr(start.size()) : megabyte;
       if (chunked) piece = fmt::format("{:x}\r\n{}\r\n", piece.size(), piece);
       cut = !upload.send(piece);

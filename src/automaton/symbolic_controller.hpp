@@ -23,6 +23,7 @@ struct SymbolicGoal {
   std::vector<std::uint32_t> y;               // y[r] = Y_j^r, y[0] = false
   std::vector<std::vector<std::uint32_t>> x;  // x[r][i] = X_{j,r,i}, r < y.size() - 1
   std::vector<char> forced;                   // eager: layer r is an attractor step (never waits)
+  std::vector<std::uint32_t> moves_down, goal_moves;  // eager by move cost: per layer (else empty)
 };
 
 // An environment safety requirement, where it came from, and its BDD (over current and primed).

@@ -12,6 +12,7 @@
 #include "english/meaning.hpp"
 #include "english/parser.hpp"
 #include "english/regions.hpp"
+#include "ltlmop/move_lengths.hpp"
 #include "ltlmop/region_encoding.hpp"
 
 namespace mnemo::english {
@@ -234,6 +235,9 @@ CompiledTask compile_spec(const ltlmop::SpecFile& file, const ltlmop::RegionMap&
                              m.stay && stay_there});
   if (slow) slow->add_requirements(task.spec);
   else encoding.add_topology(task.spec);
+  // The eager strategy's forced moves take the shortest route in the map (fast-slow moves are
+  // commands whose completion is sensed: ranked by steps).
+  if (!slow) task.spec.move_costs = ltlmop::region_move_costs(d.pieces, encoding);
   check_parts(task.spec);
   return task;
 }

@@ -7,6 +7,7 @@
 // it accepts exactly the controllers all of whose environment-fair plays satisfy the guarantees).
 #pragma once
 
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -32,9 +33,13 @@ ExplicitVerdicts explicit_verdicts(const Gr1Spec& spec);
 // its goal: the least k such that the system can force, within k steps and whatever the
 // environment does, a transition satisfying J^s_j into the winning region (staying in it), without
 // any environment liveness; -1 where it cannot. What an eager strategy must never wait at.
+// `cost`: the same ranked by the specification's move costs (gr1/spec.hpp): the least total cost
+// within which the system can force the goal (-1 where it cannot; with no costs, `distance`).
 struct ForcedProgress {
   std::vector<char> winning;              // Z, by state
   std::vector<std::vector<int>> distance;  // [j][state]
+  std::vector<std::vector<int>> cost;      // [j][state]
+  std::function<int(std::size_t, std::size_t)> move_cost;  // of the transition between two states
 };
 ForcedProgress explicit_forced_progress(const Gr1Spec& spec);
 

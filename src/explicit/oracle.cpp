@@ -1,6 +1,7 @@
 // The explicit-state GR(1) oracle: the same fixpoint as synth/synthesis.hpp (Piterman, Pnueli and
 // Sa'ar 2006, with slugs' transition-based livenesses), computed over all 2^n valuations with every
 // requirement evaluated on every pair of states. Deliberately naive, so that it is obviously right.
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -167,6 +168,37 @@ ForcedProgress explicit_forced_progress(const Gr1Spec& spec) {
       if (!grew) break;
     }
     out.distance.push_back(std::move(distance));
+  }
+  // The same by move cost (a transition costs 1 + the extra of the first MoveCost holding on it):
+  // the least total cost within which the system can force the goal.
+  std::vector<CompiledFormula> cost_formulas;
+  int max_cost = 1;
+  for (const MoveCost& c : spec.move_costs) {
+    cost_formulas.emplace_back(c.transition);
+    max_cost = std::max(max_cost, 1 + c.extra);
+  }
+  std::vector<int> cost(g.size * g.size, 1);
+  for (std::size_t v = 0; v < g.size; ++v)
+    for (std::size_t w = 0; w < g.size; ++w)
+      for (std::size_t c = 0; c < cost_formulas.size(); ++c)
+        if (cost_formulas[c](g.valuation[v], g.valuation[w])) {
+          cost[v * g.size + w] = 1 + spec.move_costs[c].extra;
+          break;
+        }
+  out.move_cost = [cost, size = g.size](std::size_t v, std::size_t w) { return cost[v * size + w]; };
+  for (const std::vector<char>& goal : g.sys_live) {
+    std::vector<int> distance(g.size, -1);
+    for (int k = 1, quiet = 0; quiet < max_cost || k <= max_cost; ++k) {
+      const StateSet reach = cpre(g, [&](std::size_t v, std::size_t w) {
+        const int c = cost[v * g.size + w];
+        return (goal[v * g.size + w] && z[w] && c <= k) || (distance[w] >= 0 && distance[w] + c <= k);
+      });
+      bool grew = false;
+      for (std::size_t s = 0; s < g.size; ++s)
+        if (reach[s] && z[s] && distance[s] < 0) distance[s] = k, grew = true;
+      quiet = grew ? 0 : quiet + 1;
+    }
+    out.cost.push_back(std::move(distance));
   }
   return out;
 }

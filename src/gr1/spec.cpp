@@ -90,6 +90,7 @@ int Gr1Spec::add_variable(const std::string& name, Owner owner) {
     std::unordered_map<const FormulaNode*, Formula> memo;
     for (auto& part : parts)
       for (Requirement& r : part) r.formula = renumber(r.formula, at, memo);
+    for (MoveCost& c : move_costs) c.transition = renumber(c.transition, at, memo);
   }
   variables.insert(variables.begin() + at, Variable{name, owner});
   return at;

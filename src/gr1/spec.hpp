@@ -52,11 +52,21 @@ struct Requirement {
   int origin = -1;       // index of the user's sentence it belongs to (-1: none / background)
 };
 
+// A preference among moves, not a requirement: a transition satisfying `transition` (it reads the
+// current and the next state) costs 1 + `extra`, every other one 1; where several hold, the first
+// counts. The eager strategy ranks its forced layers by this cost instead of by steps
+// (synth/eager_layers.hpp): the map's distances (ltlmop/move_lengths.hpp). Verdicts never depend on it.
+struct MoveCost {
+  Formula transition;
+  int extra = 0;  // >= 0
+};
+
 struct Gr1Spec {
   // Inputs first, then outputs, each in declaration order: this is also the column order of the
   // controllers written for this specification.
   std::vector<Variable> variables;
   std::array<std::vector<Requirement>, 6> parts;
+  std::vector<MoveCost> move_costs;  // empty: every move costs 1 (the eager layers rank by steps)
 
   std::vector<Requirement>& operator[](Part p) { return parts[static_cast<std::size_t>(p)]; }
   const std::vector<Requirement>& operator[](Part p) const { return parts[static_cast<std::size_t>(p)]; }

@@ -32,6 +32,10 @@ nlohmann::ordered_json header_of(const SymbolicController& c) {
   for (const SymbolicGoal& g : c.goals) {
     nlohmann::ordered_json goal = {{"y", g.y}, {"x", g.x}};
     if (!g.forced.empty()) goal["forced"] = std::vector<int>(g.forced.begin(), g.forced.end());
+    if (!g.moves_down.empty()) {
+      goal["moves_down"] = g.moves_down;
+      goal["goal_moves"] = g.goal_moves;
+    }
     goals.push_back(goal);
   }
   nlohmann::ordered_json assumptions = nlohmann::ordered_json::array();
@@ -146,6 +150,10 @@ class Parser {
       goal.x = g.at("x").get<std::vector<std::vector<std::uint32_t>>>();
       if (g.contains("forced"))
         for (int f : g.at("forced").get<std::vector<int>>()) goal.forced.push_back(f != 0 ? 1 : 0);
+      if (g.contains("moves_down")) {
+        goal.moves_down = ids(g.at("moves_down"));
+        goal.goal_moves = ids(g.at("goal_moves"));
+      }
       c.goals.push_back(std::move(goal));
     }
     for (const auto& a : h.at("assumptions"))
@@ -167,6 +175,8 @@ class Parser {
       if (g.y.empty() || g.x.size() != g.y.size() - 1)
         fail(2, 1, "a goal strategy's layers do not fit (x needs one layer fewer than y, y at least one)");
       if (!g.forced.empty() && g.forced.size() != g.x.size()) fail(2, 1, "a goal strategy's 'forced' has not one entry per layer");
+      if (!g.moves_down.empty() && (g.moves_down.size() != g.x.size() || g.goal_moves.size() != g.x.size()))
+        fail(2, 1, "a goal strategy's 'moves_down' or 'goal_moves' has not one entry per layer");
       for (const auto& layer : g.x)
         if (layer.size() != c.env_liveness.size()) fail(2, 1, "a goal strategy's layer has not one set per environment liveness");
     }
@@ -214,6 +224,8 @@ class Parser {
       for (std::uint32_t id : *list) check(id);
     for (const SymbolicGoal& g : c.goals) {
       for (std::uint32_t id : g.y) check(id);
+      for (std::uint32_t id : g.moves_down) check(id);
+      for (std::uint32_t id : g.goal_moves) check(id);
       for (const auto& layer : g.x)
         for (std::uint32_t id : layer) check(id);
     }

@@ -28,6 +28,11 @@ struct GoalStrategy {
   // Eager layers (eager_layers.hpp): forced[r] when layer r is an attractor step, whose states
   // never wait; empty for the standard layers.
   std::vector<char> forced;
+  // Eager layers ranked by the specification's move costs (gr1/spec.hpp; empty without): per layer,
+  // over the current and the next state, the moves a state of the layer may take: moves_down[r]
+  // into the lower layers within its distance (Y_j^r' for a waiting layer), goal_moves[r] the moves
+  // whose cost its distance allows for reaching the goal (true for a waiting layer).
+  std::vector<bdd> moves_down, goal_moves;
 };
 
 struct WinningRegion {

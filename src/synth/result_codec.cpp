@@ -148,6 +148,8 @@ void put_symbolic(Writer& w, const SymbolicController& c) {
     for (const auto& layer : g.x) put_ids(w, layer);
     w.put<std::uint64_t>(g.forced.size());
     for (char f : g.forced) w.put<std::uint8_t>(static_cast<std::uint8_t>(f));
+    put_ids(w, g.moves_down);
+    put_ids(w, g.goal_moves);
   }
   w.put<std::uint64_t>(c.assumptions.size());
   for (const SymbolicAssumption& a : c.assumptions) {
@@ -185,6 +187,8 @@ SymbolicController get_symbolic(Reader& r) {
     for (auto& layer : g.x) layer = get_ids(r);
     g.forced.resize(r.count(sizeof(std::uint8_t)));
     for (char& f : g.forced) f = static_cast<char>(r.get<std::uint8_t>());
+    g.moves_down = get_ids(r);
+    g.goal_moves = get_ids(r);
   }
   c.assumptions.resize(r.count(sizeof(std::uint32_t) + 2 * sizeof(std::uint64_t) + 2 * sizeof(std::int32_t)));
   for (SymbolicAssumption& a : c.assumptions) {

@@ -117,6 +117,7 @@ class Extractor {
     for (const GoalStrategy& g : region.goals) {
       std::vector<bdd> ys;
       for (const bdd& y : g.y) ys.push_back(game.prime(y));
+      if (!g.moves_down.empty()) ys.assign(g.moves_down.begin(), g.moves_down.end());  // by cost: over (v, v')
       next_y_.push_back(std::move(ys));
       std::vector<std::vector<bdd>> xs;
       for (const auto& layer : g.x) {
@@ -199,9 +200,13 @@ class Extractor {
 
     // What the state's options read of it; states that agree on these have the same successors.
     const bdd here = cube_of(all_, v);
-    const std::array<bdd, 4> local{game_.sys_trans_at(here), bdd_restrict(game_.sys_liveness[j], here),
-                                   bdd_restrict(not_env_liveness_[i], here), game_.env_trans_at(here)};
-    const OptionsKey key{j, r, i, local[0].id(), local[1].id(), local[2].id(), local[3].id()};
+    const GoalStrategy& g = region_.goals[j];
+    const bool by_cost = !g.moves_down.empty();
+    const bdd goal_here = bdd_restrict(game_.sys_liveness[j], here);
+    const std::array<bdd, 5> local{game_.sys_trans_at(here), by_cost ? goal_here & bdd_restrict(g.goal_moves[r], here) : goal_here,
+                                   bdd_restrict(not_env_liveness_[i], here), game_.env_trans_at(here),
+                                   by_cost ? bdd_restrict(next_y_[j][r], here) : next_y_[j][r]};
+    const OptionsKey key{j, r, i, local[0].id(), local[1].id(), local[2].id(), local[3].id(), local[4].id()};
     auto known = successors_by_options_.find(key);
     if (known != successors_by_options_.end()) {
       ++classes_reused_;
@@ -215,10 +220,10 @@ class Extractor {
     const std::size_t next_goal = (j + 1) % region_.goals.size();
     Successors successors;
     bool waits = false;
-    const std::vector<Step> steps = steps_of(local, next_y_[j][r], next_x_[j][r][i], waits);
+    const std::vector<Step> steps = steps_of(local, local[4], next_x_[j][r][i], waits);
     check_size(0, steps.size());
     for (const Step& step : steps) successors.successors.push_back(state_of(step.next, step.reaches_goal ? next_goal : j));
-    successors.waits_for = waits && waiting_layer(region_.goals[j], r) ? static_cast<int>(i) : -1;
+    successors.waits_for = waits && waiting_layer(g, r) ? static_cast<int>(i) : -1;
     waits_for_[id] = successors.waits_for;
     // Where states rarely share their options (every variable matters, as on grids), the pinned
     // BDDs would only fill the node table, and with it cause collections and reorderings.
@@ -243,13 +248,13 @@ class Extractor {
   };
 
   // The successors a state's options allow, sorted, from what the options read of the state: rho_s,
-  // J^s_j, !J^e_i and rho_e restricted to it. All next inputs at once: the relation over (x', y') of
+  // J^s_j (by cost: the goal moves its distance allows), !J^e_i, rho_e and the b-option's target
+  // restricted to it. All next inputs at once: the relation over (x', y') of
   // the first possible option, made a function of x' by taking each output 0 where some completion
   // allows it, in declared order.
-  std::vector<Step> steps_of(const std::array<bdd, 4>& local, const bdd& next_lower, const bdd& next_same,
+  std::vector<Step> steps_of(const std::array<bdd, 5>& local, const bdd& next_lower, const bdd& next_same,
                              bool& waits) const {
-    const auto& [moves, goal_here, unfair_here, env_here] = local;
-    const CanonicalChoice c = canonical_choice({moves, goal_here, unfair_here, env_here}, {next_z_, next_lower, next_same},
+    const CanonicalChoice c = canonical_choice({local[0], local[1], local[2], local[3]}, {next_z_, next_lower, next_same},
                                                game_.next_outputs, next_outputs_);
     waits = c.waits != bddfalse;
     const bdd& choice = c.choice;
@@ -304,7 +309,7 @@ class Extractor {
   std::vector<int> inputs_, outputs_, next_outputs_, all_;  // BuDDy variables, in declared order
   bdd next_z_;
   std::vector<bdd> not_env_liveness_;
-  std::vector<std::vector<bdd>> next_y_;
+  std::vector<std::vector<bdd>> next_y_;  // [j][r]: Y_j^r', or by cost the layer's moves_down
   std::vector<std::vector<std::vector<bdd>>> next_x_;
   // The states found so far, in BFS order, and the index from (valuation, goal) to state.
   std::vector<Key> valuations_;
@@ -315,7 +320,7 @@ class Extractor {
   std::vector<std::unordered_map<Key, int>> by_goal_;
   // Successors by (j, r, i) and the node numbers of the restricted relations, which stay
   // referenced in pinned_: node numbers are canonical and survive reordering.
-  using OptionsKey = std::tuple<std::size_t, std::size_t, std::size_t, BDD, BDD, BDD, BDD>;
+  using OptionsKey = std::tuple<std::size_t, std::size_t, std::size_t, BDD, BDD, BDD, BDD, BDD>;
   struct Successors {
     std::vector<int> successors;
     int waits_for = -1;

@@ -8,7 +8,9 @@
 //   a. rho_s & J^s_j & Z'          -> goal (j+1) mod n
 //   b. rho_s & Y_j^r'              -> goal j, lower rank
 //   c. rho_s & !J^e_i & X_{j,r,i}'  -> goal j, same rank
-// and among its outputs the least (each output 0 where possible, in declared order). Every part of
+// and among its outputs the least (each output 0 where possible, in declared order). In an eager
+// layer ranked by move costs (eager_layers.hpp) the callers narrow a. and b. to the layer's
+// goal_moves and moves_down (restricted to the state): the moves on a cheapest route. Every part of
 // the choice is pointwise in x': restricting the options to one x' first gives that x''s move.
 #pragma once
 

@@ -80,6 +80,8 @@ SymbolicController export_symbolic(const SymbolicGame& game, const WinningRegion
     SymbolicGoal goal;
     goal.y = table.add(g.y);
     goal.forced = g.forced;
+    goal.moves_down = table.add(g.moves_down);
+    goal.goal_moves = table.add(g.goal_moves);
     for (const auto& layer : g.x) goal.x.push_back(table.add(layer));
     c.goals.push_back(std::move(goal));
   }
@@ -97,6 +99,8 @@ SymbolicSizes symbolic_sizes(const WinningRegion& region) {
     ys.insert(ys.end(), g.y.begin(), g.y.end());
     all.insert(all.end(), g.y.begin(), g.y.end());
     for (const auto& layer : g.x) all.insert(all.end(), layer.begin(), layer.end());
+    all.insert(all.end(), g.moves_down.begin(), g.moves_down.end());
+    all.insert(all.end(), g.goal_moves.begin(), g.goal_moves.end());
   }
   auto count = [](std::vector<bdd>& v) { return v.empty() ? 0 : bdd_anodecount(v.data(), static_cast<int>(v.size())); };
   return {count(ys), count(all)};

@@ -66,8 +66,11 @@ SymbolicStrategy::SymbolicStrategy(const SymbolicController& c)
     GoalStrategy goal;
     goal.y = all(g.y);
     goal.forced.assign(g.forced.begin(), g.forced.end());
+    goal.moves_down = all(g.moves_down);
+    goal.goal_moves = all(g.goal_moves);
     std::vector<bdd> ys;
     for (const bdd& y : goal.y) ys.push_back(bdd_replace(y, to_next_));
+    if (!goal.moves_down.empty()) ys = goal.moves_down;  // by cost: over (v, v')
     next_y_.push_back(std::move(ys));
     std::vector<std::vector<bdd>> xs;
     for (const auto& layer : g.x) {
@@ -138,8 +141,12 @@ SymbolicStrategy::State& SymbolicStrategy::expanded(int state) {
   if (s.expanded) return s;
   s.cell = locate_cell(goals_[s.goal], [&](const bdd& set) { return holds(set, s.valuation); });
   const bdd here = current_cube(s.valuation);
+  const GoalStrategy& g = goals_[s.goal];
+  const bool by_cost = !g.moves_down.empty();
   s.local = {conjoin_restricted(sys_trans_, here), bdd_restrict(sys_liveness_[s.goal], here),
              bdd_restrict(not_env_liveness_[s.cell.i], here), conjoin_restricted(env_trans_, here)};
+  if (by_cost) s.local.goal_here &= bdd_restrict(g.goal_moves[s.cell.r], here);
+  s.lower = by_cost ? bdd_restrict(next_y_[s.goal][s.cell.r], here) : next_y_[s.goal][s.cell.r];
   s.expanded = true;
   return s;
 }
@@ -180,7 +187,7 @@ std::vector<int> SymbolicStrategy::moves(int state, const std::vector<bool>& inp
   if (local.env_here == bddfalse) return {};
   const std::size_t j = s.goal;
   const bdd next_z = bdd_restrict(next_z_, x);
-  const bdd next_lower = bdd_restrict(next_y_[j][s.cell.r], x);
+  const bdd next_lower = bdd_restrict(s.lower, x);
   const bdd next_same = bdd_restrict(next_x_[j][s.cell.r][s.cell.i], x);
   const CanonicalChoice choice =
       canonical_choice(local, {next_z, next_lower, next_same}, next_outputs_, next_output_vars_);

@@ -66,7 +66,8 @@ class SymbolicStrategy : public Strategy {
     std::size_t goal = 0;
     bool expanded = false;
     StrategyCell cell;
-    LocalOptions local;  // rho_s, J^s_j, !J^e_i and rho_e restricted to the state
+    LocalOptions local;  // rho_s, J^s_j (by cost: the goal moves allowed), !J^e_i and rho_e restricted to the state
+    bdd lower;           // the b-option's target restricted to the state: Y_j^r', or by cost moves_down
     int waits_for = -1;  // the liveness a move from it waited for (c-step), once one did
   };
   bool holds(const bdd& f, const std::vector<bool>& current) const;
@@ -84,7 +85,7 @@ class SymbolicStrategy : public Strategy {
   bdd z_, next_z_, initial_;
   std::vector<bdd> env_trans_, sys_trans_, sys_liveness_, not_env_liveness_;
   std::vector<GoalStrategy> goals_;
-  std::vector<std::vector<bdd>> next_y_;                // [j][r]
+  std::vector<std::vector<bdd>> next_y_;                // [j][r]: Y_j^r', or by cost moves_down[r]
   std::vector<std::vector<std::vector<bdd>>> next_x_;  // [j][r][i]
   std::vector<std::pair<BrokenAssumption, bdd>> assumptions_;
   bddPair* to_next_ = nullptr;

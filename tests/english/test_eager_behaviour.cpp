@@ -5,7 +5,8 @@
 //                    eager robot enters lab and ward1 again and again (the standard one stays).
 //   after_call.spec  "Stay in lobby until you have sensed call." + "Repeatedly visit ward2.": with
 //                    a 0.2 s call every 30 s the eager robot reaches ward2 within seconds of the
-//                    first call and never turns back during a motion.
+//                    first call, never turns back during a motion, and stays in ward2 (each tick
+//                    there meets the goal).
 // The ablation: without the stay-there conditions the call is forgotten (the paper's problem 2);
 // with LTLMoP's re-choice during motion (the executor without keep_started_moves) and the
 // standard strategy, the pulse's end turns the robot back.
@@ -27,13 +28,14 @@
 namespace mnemo::english {
 namespace {
 
-const std::string kFolder = std::string(MNEMO_SOURCE_DIR) + "/tests/english/six_rooms/";
+const std::string kFolder = std::string(MNEMO_SOURCE_DIR) + "/tests/english/";
 
 struct Setup {
   StrategyKind strategy = StrategyKind::Eager;
   bool stay_there = true;
   bool symbolic = false;
   bool keep_started_moves = true;
+  bool by_steps = false;  // the eager layers ranked by steps, the map's distances left out
 };
 
 struct Outcome {
@@ -49,10 +51,12 @@ struct Outcome {
   }
 };
 
-Outcome simulate_task(const std::string& spec, const std::string& scenario, const Setup& setup) {
+Outcome simulate_task(std::string spec, std::string scenario, const Setup& setup) {
+  if (spec.find('/') == std::string::npos) spec = "six_rooms/" + spec, scenario = "six_rooms/" + scenario;
   CompileOptions compile;
   compile.stay_there = setup.stay_there;
   CompiledTask task = compile_task(kFolder + spec, compile);
+  if (setup.by_steps) task.spec.move_costs.clear();
   RunSynthesisOptions options;
   options.symbolic = setup.symbolic;
   options.strategy = setup.strategy;
@@ -106,7 +110,9 @@ TEST(EagerBehaviour, Ward2IsReachedWithinSecondsOfEachShortCallAndNoMoveTurnsBac
     const double ward2 = eager.first("ward2");
     ASSERT_GE(ward2, 0) << "ward2 never reached";
     EXPECT_LT(ward2, 10 + 15) << "ward2 is two rooms from the lobby: seconds, not minutes";
-    EXPECT_GE(eager.count("ward2"), 10) << "and again and again";
+    // And stays: every tick in ward2 meets the goal, and leaving would only cost a way back (the
+    // eager layers rank by the map's distances: staying is the cheapest move that meets it).
+    EXPECT_EQ(eager.entries.back().second, "ward2");
     EXPECT_EQ(eager.result.rechoices_during_motion, 0);
     std::printf("after the call (%s): ward2 first at %.1f s, entered %d times, %d re-choices during motion\n",
                 symbolic ? "symbolic" : "explicit", ward2, eager.count("ward2"), eager.result.rechoices_during_motion);
@@ -124,11 +130,39 @@ TEST(EagerBehaviour, AblationForgettingWithoutTheStaysAndTurningBackWithTheStand
               "standard strategy and re-choice %d (%d)\n",
               both.count("ward2"), both.result.rechoices_during_motion, no_stays.count("ward2"),
               no_stays.result.rechoices_during_motion, standard.count("ward2"), standard.result.rechoices_during_motion);
-  EXPECT_GE(both.count("ward2"), 10);
+  EXPECT_GE(both.count("ward2"), 1);
   EXPECT_EQ(both.result.rechoices_during_motion, 0);
   EXPECT_LT(no_stays.count("ward2"), both.count("ward2")) << "without the stays a call ending in motion is lost";
   EXPECT_GT(standard.result.rechoices_during_motion, 0) << "the standard rules turn back when a pulse ends";
   EXPECT_LT(standard.count("ward2"), both.count("ward2"));
+}
+
+// The shortest route (detour/: start, b, c and dock in a row, a large yard below touching all four):
+// ranked by steps the robot goes start -> yard -> dock (two steps), ranked by the map's distances
+// start -> b -> c -> dock (three steps, the shorter way), and reaches the dock sooner having
+// travelled less; both patrol with no violation.
+TEST(EagerBehaviour, TheShortestRouteInTheMapNotTheFewestSteps) {
+  for (bool symbolic : {false, true}) {
+    SCOPED_TRACE(symbolic ? "symbolic" : "explicit");
+    const Outcome distance = simulate_task("detour/patrol.spec", "detour/quiet.json", {StrategyKind::Eager, true, symbolic});
+    const Outcome steps = simulate_task("detour/patrol.spec", "detour/quiet.json", {StrategyKind::Eager, true, symbolic, true, true});
+    EXPECT_TRUE(distance.result.violations.empty());
+    EXPECT_TRUE(steps.result.violations.empty());
+    ASSERT_GE(distance.entries.size(), 3u);
+    EXPECT_EQ(distance.entries[0].second, "b");
+    EXPECT_EQ(distance.entries[1].second, "c");
+    EXPECT_EQ(distance.entries[2].second, "dock");
+    EXPECT_EQ(distance.count("yard"), 0);
+    ASSERT_GE(steps.entries.size(), 2u);
+    EXPECT_EQ(steps.entries[0].second, "yard");
+    EXPECT_EQ(steps.entries[1].second, "dock");
+    EXPECT_LT(distance.first("dock"), steps.first("dock"));
+    EXPECT_GT(distance.result.goals.size(), steps.result.goals.size());
+    std::printf("detour (%s), 120 s: by distance the dock first at %.1f s, %zu goals, %.0f units travelled; "
+                "by steps at %.1f s, %zu goals, %.0f units\n",
+                symbolic ? "symbolic" : "explicit", distance.first("dock"), distance.result.goals.size(),
+                distance.result.distance, steps.first("dock"), steps.result.goals.size(), steps.result.distance);
+  }
 }
 
 }  // namespace

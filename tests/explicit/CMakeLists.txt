@@ -7,3 +7,4 @@ mnemo_test(test_explicit_differential SOURCES test_differential.cpp DEPS mnemo_e
 mnemo_test(test_explicit_corpus_controllers SOURCES test_corpus_controllers.cpp DEPS mnemo_explicit mnemo_synth mnemo_io SLOW)
 # Issue #27: eager controllers verified, and never waiting where progress can be forced.
 mnemo_test(test_explicit_eager SOURCES test_eager.cpp DEPS mnemo_explicit mnemo_synth mnemo_io)
+mnemo_test(test_explicit_eager_cost SOURCES test_eager_cost.cpp DEPS mnemo_explicit mnemo_synth mnemo_io)

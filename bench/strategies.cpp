@@ -5,10 +5,16 @@
 //   goals/h      system livenesses reached per simulated hour
 //   idle-forced  seconds a run stands still (the pose unchanged over a tick) although the system can
 //                force its current goal without the environment's help (the state lies in a forced
-//                layer of the eager strategy's layers: synth/eager_layers.hpp)
+//                layer of the eager strategy's layers: synth/eager_layers.hpp) and the tick's step
+//                does not meet that goal (standing where the goal holds is not idling)
+// Three strategies: standard, eager ranked by steps (the task's move costs left out: no map
+// distances, no cooperative waiting place), and eager (the default: the map's distances).
+// A second table, routes: on tasks with no events, the first goal's time and path, by steps
+// against by distance.
 // Not a test: figures for the README's benchmark section. Usage: mnemo-strategy-bench [SHARED_DIR];
 // `mnemo-strategy-bench --picture FILE` writes docs/strategies-map.svg instead: the issue's patrol
 // for 30 s with no call, both strategies' paths on the six-room map.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -47,6 +53,8 @@ std::string scenario_text(const english::CompiledTask& task, const std::string& 
 Figures run(const english::CompiledTask& task, const Controller& controller, const SymbolicStrategy& eager_layers,
             StrategyKind kind, const std::string& start) {
   Figures f;
+  std::vector<CompiledFormula> goals;
+  for (const Formula& g : task.spec.livenesses(Part::SysLiveness)) goals.emplace_back(g);
   const ltlmop::RegionMap map(task.decomposition.pieces);
   ExecutionModel model = task_execution_model(task);
   model.keep_started_moves = kind == StrategyKind::Eager;
@@ -62,11 +70,56 @@ Figures run(const english::CompiledTask& task, const Controller& controller, con
       const TraceRow& a = r.trace[k - 1];
       const TraceRow& b = r.trace[k];
       if (a.pose.x != b.pose.x || a.pose.y != b.pose.y) continue;
+      const ControllerState& from = controller.states[static_cast<std::size_t>(a.state)];
       const ControllerState& s = controller.states[static_cast<std::size_t>(b.state)];
+      const std::size_t j = std::stoul(from.rank);
+      if (goals[j](from.valuation, s.valuation)) continue;  // the goal met in place
       if (eager_layers.forced_progress(s.valuation, std::stoul(s.rank))) f.idle_forced += (b.time - a.time) / 3;
     }
   }
   return f;
+}
+
+// The first goal on a quiet run (no events), ranked by steps against by the map's distances:
+// when it is reached, the path travelled to it, and goals reached in 10 minutes.
+void routes(const std::string& source) {
+  std::printf("\n| task (no events, 600 s) | first goal s, by steps | by distance | path to it, by steps | by distance "
+              "| goals, by steps | by distance |\n|---|---|---|---|---|---|---|\n");
+  for (const Task& t : std::vector<Task>{{"detour: patrol start and dock", source + "/tests/english/detour/patrol.spec", "start"},
+                                         {"issue 27: patrol lab and ward1", source + "/tests/english/six_rooms/patrol.spec", "lobby"}}) {
+    english::CompiledTask task = english::compile_task(t.spec_path);
+    double first[2] = {-1, -1}, path[2] = {0, 0};
+    std::size_t goals[2] = {0, 0};
+    for (int by_distance = 0; by_distance < 2; ++by_distance) {
+      english::CompiledTask variant = task;
+      if (!by_distance) variant.spec.move_costs.clear();
+      const RunSynthesis s = synthesize_for_run(variant.spec, {});
+      ExplicitStrategy strategy(*s.result.controller);
+      sim::SimulationOptions options;
+      options.spec = &variant.spec;
+      const ltlmop::RegionMap map(variant.decomposition.pieces);
+      const sim::SimulationResult r = sim::simulate(
+          strategy, task_execution_model(variant), map,
+          sim::parse_scenario(R"({"duration": 600, "speed": 40, "start": {"region": ")" + t.start + R"("}})", "quiet.json"),
+          options);
+      goals[by_distance] = r.goals.size();
+      if (r.goals.empty()) continue;
+      // The first goal met after leaving the start (a goal met where the robot starts is no route).
+      for (const auto& g : r.goals)
+        if (g.time > 0.5) {
+          first[by_distance] = g.time;
+          break;
+        }
+      Pose last = r.trace.front().pose;
+      for (const TraceRow& row : r.trace) {
+        if (row.time > first[by_distance]) break;
+        path[by_distance] += std::hypot(row.pose.x - last.x, row.pose.y - last.y);
+        last = row.pose;
+      }
+    }
+    std::printf("| %s | %.1f | %.1f | %.0f | %.0f | %zu | %zu |\n", t.name.c_str(), first[0], first[1], path[0], path[1],
+                goals[0], goals[1]);
+  }
 }
 
 int picture(const std::string& path) {
@@ -108,25 +161,30 @@ int main(int argc, char** argv) {
       {"missions: call -> office eventually, patrol", source + "/bench/strategy_tasks/call_office.spec", "hall"}};
   const std::string waiter = shared + "/corpus/ltlmop/robotWaiter/robotWaiter.spec";
   if (std::filesystem::exists(waiter)) tasks.push_back({"corpus: robotWaiter (infinitely often food_ready)", waiter, "kitchen"});
-  std::printf("| task | goals/h standard | goals/h eager | idle-forced s/h standard | idle-forced s/h eager | "
-              "re-choices/h standard | eager |\n|---|---|---|---|---|---|---|\n");
+  std::printf("| task | goals/h standard | eager by steps | eager | idle-forced s/h standard | by steps | eager | "
+              "re-choices/h standard | by steps | eager |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Task& t : tasks) {
     const english::CompiledTask task = english::compile_task(t.spec_path);
+    english::CompiledTask by_steps_task = task;
+    by_steps_task.spec.move_costs.clear();
     RunSynthesisOptions options;
     options.strategy = StrategyKind::Standard;
     const RunSynthesis standard = synthesize_for_run(task.spec, options);
     options.strategy = StrategyKind::Eager;
     const RunSynthesis eager = synthesize_for_run(task.spec, options);
+    const RunSynthesis by_steps = synthesize_for_run(by_steps_task.spec, options);
     options.symbolic = true;
     RunSynthesis layers = synthesize_for_run(task.spec, options);
-    if (!standard.result.controller || !eager.result.controller || !layers.result.symbolic) {
-      std::printf("| %s | unrealizable or too large | | | | | |\n", t.name.c_str());
+    if (!standard.result.controller || !eager.result.controller || !by_steps.result.controller || !layers.result.symbolic) {
+      std::printf("| %s | unrealizable or too large | | | | | | | | |\n", t.name.c_str());
       continue;
     }
     const SymbolicStrategy forced(*layers.result.symbolic);
     const Figures s = run(task, *standard.result.controller, forced, StrategyKind::Standard, t.start);
+    const Figures b = run(task, *by_steps.result.controller, forced, StrategyKind::Eager, t.start);
     const Figures e = run(task, *eager.result.controller, forced, StrategyKind::Eager, t.start);
-    std::printf("| %s | %.0f | %.0f | %.0f | %.0f | %.1f | %.1f |\n", t.name.c_str(), s.goals, e.goals, s.idle_forced,
-                e.idle_forced, s.rechoices, e.rechoices);
+    std::printf("| %s | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.1f | %.1f | %.1f |\n", t.name.c_str(), s.goals, b.goals,
+                e.goals, s.idle_forced, b.idle_forced, e.idle_forced, s.rechoices, b.rechoices, e.rechoices);
   }
+  routes(source);
 }

@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "explicit/explicit.hpp"
+#include "reachable.hpp"
 #include "formula/formula.hpp"
 #include "io/slugsin.hpp"
 #include "synth/synthesis.hpp"
@@ -22,35 +23,22 @@ struct Tally {
   int controllers = 0, forced_states = 0, waits[2] = {0, 0}, failures = 0;
 };
 
-std::size_t index_of(const std::vector<bool>& v) {
-  std::size_t s = 0;
-  for (std::size_t k = 0; k < v.size(); ++k) s |= static_cast<std::size_t>(v[k]) << k;
-  return s;
-}
-
 // The reachable states (v, j) with a forced distance d > 0 whose some move neither reaches goal j
 // nor lowers d: waits where progress could be forced.
 int waits_where_progress_is_forced(const Gr1Spec& spec, const Controller& c, const ForcedProgress& forced, int& forced_states) {
   std::vector<CompiledFormula> goals;
   for (const Formula& f : spec.livenesses(Part::SysLiveness)) goals.emplace_back(f);
-  std::vector<char> seen(c.states.size(), 0);
-  std::vector<int> stack(c.initial.begin(), c.initial.end());
   int waits = 0;
-  while (!stack.empty()) {
-    const int s = stack.back();
-    stack.pop_back();
-    if (seen[static_cast<std::size_t>(s)]) continue;
-    seen[static_cast<std::size_t>(s)] = 1;
+  for (int s : mnemo::testing::reachable_states(c)) {
     const ControllerState& st = c.states[static_cast<std::size_t>(s)];
     const std::size_t j = std::stoul(st.rank);
-    const int d = forced.distance[j][index_of(st.valuation)];
+    const int d = forced.distance[j][mnemo::testing::index_of(st.valuation)];
     if (d > 0) ++forced_states;
     bool waited = false;
     for (int t : st.successors) {
-      stack.push_back(t);
       if (d <= 0) continue;
       const std::vector<bool>& w = c.states[static_cast<std::size_t>(t)].valuation;
-      const std::size_t wi = index_of(w);
+      const std::size_t wi = mnemo::testing::index_of(w);
       const bool goal = goals[j](st.valuation, w) && forced.winning[wi];
       const int dw = forced.distance[j][wi];
       if (!goal && !(dw > 0 && dw < d)) waited = true;
@@ -98,12 +86,7 @@ void check_one(std::uint64_t seed, Tally& tally) {
 
 TEST(Eager, EveryControllerIsVerifiedAndTheEagerOneNeverWaitsWhereProgressIsForced) {
   Tally tally;
-#ifdef __SANITIZE_ADDRESS__
-  const std::uint64_t count = 100;
-#else
-  const std::uint64_t count = 1200;
-#endif
-  for (std::uint64_t seed = 7000; seed < 7000 + count && tally.failures < 5; ++seed) check_one(seed, tally);
+  mnemo::testing::for_seeds(7000, 1200, 100, tally.failures, [&](std::uint64_t seed) { check_one(seed, tally); });
   std::printf("%d controllers verified; %d reachable eager states can force their goal; states waiting there: "
               "eager %d, standard %d\n",
               tally.controllers, tally.forced_states, tally.waits[0], tally.waits[1]);

@@ -12,6 +12,7 @@
 
 #include "../symbolic/agreement.hpp"
 #include "explicit/explicit.hpp"
+#include "reachable.hpp"
 #include "io/slugsin.hpp"
 #include "io/symbolic_file.hpp"
 #include "synth/synthesis.hpp"
@@ -19,12 +20,6 @@
 using namespace mnemo;
 
 namespace {
-
-std::size_t index_of(const std::vector<bool>& v) {
-  std::size_t s = 0;
-  for (std::size_t k = 0; k < v.size(); ++k) s |= static_cast<std::size_t>(v[k]) << k;
-  return s;
-}
 
 // Random costs: the transition formulas of another random specification over the same
 // propositions (they read everything), each with an extra cost of 0 to 6.
@@ -44,25 +39,18 @@ struct Tally {
 int moves_off_the_cheapest_route(const Gr1Spec& spec, const Controller& c, const ForcedProgress& f, Tally& tally) {
   std::vector<CompiledFormula> goals;
   for (const Formula& g : spec.livenesses(Part::SysLiveness)) goals.emplace_back(g);
-  std::vector<char> seen(c.states.size(), 0);
-  std::vector<int> stack(c.initial.begin(), c.initial.end());
   int off = 0;
-  while (!stack.empty()) {
-    const int s = stack.back();
-    stack.pop_back();
-    if (seen[static_cast<std::size_t>(s)]) continue;
-    seen[static_cast<std::size_t>(s)] = 1;
+  for (int s : mnemo::testing::reachable_states(c)) {
     const ControllerState& st = c.states[static_cast<std::size_t>(s)];
     const std::size_t j = std::stoul(st.rank);
-    const std::size_t vi = index_of(st.valuation);
+    const std::size_t vi = mnemo::testing::index_of(st.valuation);
     const int d = f.cost[j][vi];
     if (d > 0) ++tally.forced_states;
     bool bad = false;
     for (int t : st.successors) {
-      stack.push_back(t);
       if (d <= 0) continue;
       const std::vector<bool>& w = c.states[static_cast<std::size_t>(t)].valuation;
-      const std::size_t wi = index_of(w);
+      const std::size_t wi = mnemo::testing::index_of(w);
       const int move = f.move_cost(vi, wi);
       const bool goal = goals[j](st.valuation, w) && f.winning[wi] && move <= d;
       const int dw = f.cost[j][wi];
@@ -111,12 +99,7 @@ void check_one(std::uint64_t seed, Tally& tally) {
 
 TEST(EagerCost, EveryForcedMoveIsOnACheapestRouteAndTheSymbolicControllerAgrees) {
   Tally tally;
-#ifdef __SANITIZE_ADDRESS__
-  const std::uint64_t count = 60;
-#else
-  const std::uint64_t count = 800;
-#endif
-  for (std::uint64_t seed = 9000; seed < 9000 + count && tally.failures < 5; ++seed) check_one(seed, tally);
+  mnemo::testing::for_seeds(9000, 800, 60, tally.failures, [&](std::uint64_t seed) { check_one(seed, tally); });
   std::printf("%d controllers with move costs verified; %d reachable states can force their goal; moves that "
               "took a cheaper route than the fewest steps: %d\n",
               tally.controllers, tally.forced_states, tally.cheaper_than_steps);

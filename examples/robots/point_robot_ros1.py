@@ -25,6 +25,7 @@ import time
 
 import actionlib
 import rospy
+from actionlib_msgs.msg import GoalID
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
 from move_base_msgs.msg import MoveBaseAction, MoveBaseResult
 from std_msgs.msg import Bool
@@ -92,6 +93,14 @@ def simple_goal(msg):
     event("simple_goal", x=msg.pose.position.x, y=msg.pose.position.y)
 
 
+def cancel_simple(msg):
+    # move_base withdraws its goal, one sent on /move_base_simple/goal too, on an empty GoalID
+    with lock:
+        had = state["target"] is not None
+        state["target"] = None
+    event("cancel", id=msg.id, moving=had)
+
+
 def action_value(name):
     return lambda msg: event("action", name=name, value=msg.data)
 
@@ -101,6 +110,7 @@ start = time.time()
 server = actionlib.SimpleActionServer("move_base", MoveBaseAction, execute_cb=execute, auto_start=False)
 server.start()
 rospy.Subscriber("/move_base_simple/goal", PoseStamped, simple_goal)
+rospy.Subscriber("/move_base/cancel", GoalID, cancel_simple)
 for name in args.action:
     rospy.Subscriber("/" + name, Bool, action_value(name))
 pose_pub = rospy.Publisher("/amcl_pose", PoseWithCovarianceStamped, queue_size=1)

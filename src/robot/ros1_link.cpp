@@ -452,7 +452,10 @@ void Ros1Link::cancel_goals() {
   std::lock_guard lock(impl_->m);
   ++impl_->goal_seq;
   if (!impl_->action_client) return;
-  impl_->action_client->cancelAllGoals();
+  // Every goal stamped up to now, not "every goal" (a zero stamp): a goal still on its way on the
+  // goal topic's own connection is cancelled by the server when it arrives after this (actionlib
+  // keeps the last cancel's stamp).
+  impl_->action_client->cancelGoalsAtAndBeforeTime(ros::Time::now());
   impl_->last_publish = Clock::now();
 }
 

@@ -267,6 +267,13 @@ void TopicRobot::shutdown() {
     actions_[a.name] = a.safe;
     send_action(a, a.safe);
   }
+  // ROS 1 orders messages per connection only: a goal published just before the cancel may reach
+  // move_base after it, on the goal topic's own connection. The cancel is said again once that goal
+  // has had time to arrive.
+  if (ros1_cancel_topic()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    link_->publish(config_.motion.cancel_topic, json{{"stamp", {{"secs", 0}, {"nsecs", 0}}}, {"id", ""}});
+  }
 }
 
 bool TopicRobot::goto_region(int from, int to) {

@@ -89,12 +89,14 @@ class Ros1Graph : public ::testing::Test {
     robot_ = Child::start(args, dir_.path("robot.out"), dir_.path("robot.err"));
   }
   std::string robot_json() const {
+    json motion = {{"action", "/move_base"}};
+    if (simple_goals_) motion = {{"goal_topic", "/move_base_simple/goal"}, {"tolerance", 1}};
     return json{{"transport", "ros1"},
                 {"master_uri", master_uri_},
                 {"sensors",
                  {{"truck", {{"topic", "/truck"}}}, {"customer", {{"topic", "/customer"}}}, {"order", {{"topic", "/order"}, {"timeout_s", 0}}}}},
                 {"actions", {{"wear_tux", {{"topic", "/wear_tux"}, {"safe", false}}}}},
-                {"motion", {{"action", "/move_base"}}}}
+                {"motion", motion}}
         .dump();
   }
   Child run(double duration, const std::vector<std::string>& extra = {}) {
@@ -117,6 +119,7 @@ class Ros1Graph : public ::testing::Test {
   int port_ = 0;
   std::string master_uri_;
   Child master_, robot_;
+  bool simple_goals_ = false;
 };
 
 double set_time(const json& summary, const std::string& memory) {
@@ -184,6 +187,26 @@ TEST_F(Ros1Graph, TheRestaurantRunsOnMoveBaseRemembersAPulseAndShutsDownSafely) 
     if (!line.empty() && line[0] != '%') in_bag.push_back(line.substr(line.rfind(',') + 1));
   ASSERT_EQ(in_bag.size(), s["arrivals"].size()) << regions;
   for (std::size_t i = 0; i < in_bag.size(); ++i) EXPECT_EQ(in_bag[i], s["arrivals"][i]["region"].get<std::string>()) << i;
+}
+
+// move_base's other door: PoseStamped goals on /move_base_simple/goal, withdrawn at the end by an
+// empty actionlib_msgs/GoalID on /move_base/cancel, which the robot hears while still moving.
+TEST_F(Ros1Graph, GoalsOnMoveBaseSimpleGoalAreCancelledOnItsCancelTopic) {
+  simple_goals_ = true;
+  start_robot({"--window", "truck", "0.5", "1", "--window", "customer", "2", "3", "--sensor", "order"});
+  Child mnemo = run(6);
+  ASSERT_EQ(mnemo.wait(90), 0) << mnemo.err();
+  const json s = summary();
+  ASSERT_GE(s["arrivals"].size(), 3u) << s["arrivals"];
+  EXPECT_EQ(s["arrivals"][1]["region"], "check_in_desk");
+  int last_goal = -1, last_cancel = -1, goals = 0;
+  const std::vector<json> ev = events();
+  for (std::size_t i = 0; i < ev.size(); ++i) {
+    if (ev[i]["event"] == "simple_goal") last_goal = static_cast<int>(i), ++goals;
+    if (ev[i]["event"] == "cancel") last_cancel = static_cast<int>(i);
+  }
+  EXPECT_GE(goals, 3);
+  EXPECT_GT(last_cancel, last_goal) << "the end of the run withdraws the goal";
 }
 
 // The master killed during the run and started again on its port: the run holds while it is gone

@@ -15,11 +15,13 @@
 // layer keeps the moves its states may take (GoalStrategy::moves_down, goal_moves: a move of cost c
 // into W_{k-c}, or to the goal at a cost <= k), and strategy_step.hpp's choice (goal first, then a
 // lower rank) takes only those: every move keeps to a cheapest route and lowers the rank, never
-// waiting where a forced-progress move exists. Every cost is >= 1, so the rank falls at each step. A state that needs the
-// environment's help is ranked by forced steps to the nearest waiting layer, so the robot goes to
-// where that help suffices soonest and waits there (cooperative, in the sense of Ehlers, Könighofer
-// and Bloem, IROS 2015, but without assuming anything of the environment: the strategy stays
-// winning). Slugs' --biasForAction (Ehlers and Raman) adds an attractor step before each waiting
+// waiting where a forced-progress move exists. Every cost is >= 1, so the rank falls at each step.
+// A state that needs the environment's help is ranked by forced cost to the nearest waiting layer:
+// the robot goes to the nearest place where it may wait for that help and waits there
+// (cooperative, in the sense of Ehlers, Könighofer and Bloem, IROS 2015, but without assuming
+// anything of the environment: the strategy stays winning). It does not yet choose the waiting
+// place from which the help brings the goal soonest (docs/strategies.md says what was tried).
+// Slugs' --biasForAction (Ehlers and Raman) adds an attractor step before each waiting
 // round too, but towards the last layer only; here the first attractor is towards the goal itself.
 //
 // The chain satisfies what extraction's proof needs of the standard layers (strategy_extraction.hpp):

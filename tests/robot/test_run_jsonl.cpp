@@ -41,7 +41,11 @@ json read_json(const fs::path& p) { return json::parse(Child::slurp(p.string()))
 TEST(RunOverJsonl, APythonPointRobotRunsAsTheSimulator) {
   if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "/usr/bin/python3 is absent (scripts/install-deps.sh installs it)";
   TempDir dir("mnemo-jsonl");
-  std::ofstream(dir.path / "scenario.json") << R"({"duration": 80, "start": {"region": "entrance"}, "events": [
+  // 50 s: the truck, the loading dock and the customer's memory, up to the kitchen. Not longer:
+  // standing in the loading dock the controller meets a goal every tick and so cycles through its
+  // goals, and a robot whose ticks lag the simulator's by one (a real-time run) is pursuing
+  // another goal when the customer comes, so it may serve the dining rooms in another order.
+  std::ofstream(dir.path / "scenario.json") << R"({"duration": 50, "start": {"region": "entrance"}, "events": [
     {"sensor": "truck", "from": 1.0, "to": 1.5}, {"sensor": "customer", "from": 40, "to": 41}]})";
   Child sim = Child::start({MNEMO_BINARY, "simulate", kSpec, "--scenario", (dir.path / "scenario.json").string(), "--out",
                             (dir.path / "sim").string()},
@@ -60,7 +64,7 @@ TEST(RunOverJsonl, APythonPointRobotRunsAsTheSimulator) {
                    std::to_string(speed), "truck", "1.0", "1.5", "customer", "40", "41"}},
       {"timeout_s", 5}}.dump();
   Child run = Child::start({MNEMO_BINARY, "run", kSpec, "--robot", (dir.path / "ROBOT.json").string(), "--out",
-                            (dir.path / "run").string(), "--duration", "80", "--time-scale", "20"},
+                            (dir.path / "run").string(), "--duration", "50", "--time-scale", "20"},
                            dir.path.string());
   ASSERT_EQ(run.wait(120), 0) << run.err();
   const json a = read_json(dir.path / "sim" / "summary.json"), b = read_json(dir.path / "run" / "summary.json");

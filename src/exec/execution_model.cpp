@@ -5,6 +5,11 @@
 
 namespace mnemo {
 
+bool FastSlowModel::is_completion(const std::string& name) const {
+  if (std::find(region_done.begin(), region_done.end(), name) != region_done.end()) return true;
+  return std::any_of(action_done.begin(), action_done.end(), [&](const auto& a) { return a.second == name; });
+}
+
 std::vector<int> proposition_regions(const ltlmop::RegionMap& map) {
   std::vector<int> out;
   for (std::size_t i = 0; i < map.regions.size(); ++i)

@@ -31,6 +31,10 @@ struct FastSlowModel {
   // Completions the robot reports itself (a real robot that knows when it is done): read from its
   // sensor handler like any sensor.
   std::vector<std::string> reported;
+
+  // Whether `name` is one of the completions (a region reached, an action done): the run senses
+  // those itself, so neither a robot file nor the studio's buttons must provide them.
+  bool is_completion(const std::string& name) const;
 };
 
 struct ExecutionModel {

@@ -310,14 +310,8 @@ void check_robot_config(const RobotConfig& c, const ExecutionModel& model) {
                      {"expected \"" + key + "\": {\"" + name + "\": {\"topic\": \"/" + name + "\", \"type\": \"std_msgs/Bool\"}, ...}"});
   };
   // A fast-slow run senses the completions itself (exec/completion.hpp) unless the robot reports them.
-  auto completion = [&](const std::string& name) {
-    if (is(model.fast_slow.region_done, name)) return true;
-    for (const auto& [action, done] : model.fast_slow.action_done)
-      if (done == name) return true;
-    return false;
-  };
   for (const auto& name : model.sensors)
-    if (!c.sensor(name) && !completion(name)) missing("sensor", "sensors", name);
+    if (!c.sensor(name) && !model.fast_slow.is_completion(name)) missing("sensor", "sensors", name);
   for (const auto& name : model.actions)
     if (!c.action(name)) missing("action", "actions", name);
 }

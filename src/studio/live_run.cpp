@@ -49,12 +49,8 @@ const char* phase_name(LiveRun::Phase p) {
 // done) are sensed by the run itself (exec/completion.hpp), so they get no button.
 std::vector<std::string> page_sensors(const ExecutionModel& model) {
   std::vector<std::string> out;
-  for (const auto& s : model.sensors) {
-    bool completion = std::find(model.fast_slow.region_done.begin(), model.fast_slow.region_done.end(), s) !=
-                      model.fast_slow.region_done.end();
-    for (const auto& [action, done] : model.fast_slow.action_done) completion = completion || done == s;
-    if (!completion) out.push_back(s);
-  }
+  for (const auto& s : model.sensors)
+    if (!model.fast_slow.is_completion(s)) out.push_back(s);
   return out;
 }
 
